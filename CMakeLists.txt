@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(uno VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Real-time monocular visual odometry for onboard computers")
+
+# ---- options ----------------------------------------------------------------
+option(UNO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(UNO_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(UNO_WERROR "Treat warnings as errors (CI sets this)" OFF)
+option(UNO_WITH_V4L2 "Build the V4L2 capture adapter (platform/v4l2)" OFF)
+option(UNO_WITH_LIBCAMERA "Build the libcamera capture adapter (platform/libcamera)" OFF)
+option(UNO_BUILD_TRAINING "Build the offline training tools (libtorch)" OFF)
+set(UNO_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# ---- reproducibility ----------------------------------------------------------
+# Replays must give the same bits on every machine: no fused multiply-add
+# contraction (aarch64 GCC fuses a*b+c by default), no -ffast-math, and no
+# SIMD-width-dependent reduction order inside Eigen. These are interface
+# settings: code that includes uno's headers must see the same Eigen ABI.
+add_library(uno_build_flags INTERFACE)
+target_compile_options(uno_build_flags INTERFACE -ffp-contract=off -fno-fast-math -Wall -Wextra)
+if(UNO_WERROR)
+  target_compile_options(uno_build_flags INTERFACE -Werror)
+endif()
+target_compile_definitions(uno_build_flags INTERFACE EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=0)
+if(UNO_SANITIZE)
+  target_compile_options(uno_build_flags INTERFACE -fsanitize=${UNO_SANITIZE} -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=all)
+  target_link_options(uno_build_flags INTERFACE -fsanitize=${UNO_SANITIZE})
+endif()
+
+# ---- dependencies (Debian packages, nothing downloaded) ----------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(Threads REQUIRED)
+# Debian's libopencv-core-dev ships no OpenCVConfig.cmake: find core directly.
+find_path(OPENCV_CORE_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY NAMES opencv_core REQUIRED)
+add_library(uno_opencv_core UNKNOWN IMPORTED)
+set_target_properties(uno_opencv_core PROPERTIES IMPORTED_LOCATION ${OPENCV_CORE_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${OPENCV_CORE_INCLUDE_DIR})
+
+# ---- the library and the CLI ----------------------------------------------------
+add_subdirectory(src)
+
+foreach(adapter V4L2 LIBCAMERA)
+  if(UNO_WITH_${adapter})
+    message(FATAL_ERROR "UNO_WITH_${adapter}: the capture adapters are not in this tree yet (issue #6).")
+  endif()
+endforeach()
+if(UNO_BUILD_TRAINING)
+  message(FATAL_ERROR "UNO_BUILD_TRAINING: the training tools are not in this tree yet.")
+endif()
+
+if(UNO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UNO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

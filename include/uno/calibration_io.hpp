@@ -1,0 +1,30 @@
+// Calibration files, detected by content:
+//   - the simple calib.txt of ../shared/data ("fx fy cx cy [k1 k2 p1 p2 [k3]]",
+//     then "width height"; '#' comments),
+//   - KITTI odometry calib.txt ("P0: 12 numbers"; size from the images),
+//   - Kalibr camchain YAML (cam0: camera_model, intrinsics, distortion_model,
+//     distortion_coeffs, resolution),
+//   - EuRoC sensor.yaml (the same keys at the top level),
+//   - OpenCV YAML (camera_matrix, distortion_coefficients, image_width,
+//     image_height), read with OpenCV core's FileStorage.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "uno/camera/camera.hpp"
+#include "uno/result.hpp"
+
+namespace uno {
+
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+
+// size_hint fills the image size for formats that do not carry one (KITTI);
+// when a file does carry one, a differing hint is an error (wrong calibration
+// for these images).
+Result<Camera> load_calibration(const std::string& path, std::optional<ImageSize> size_hint = std::nullopt);
+
+}  // namespace uno

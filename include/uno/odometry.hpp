@@ -1,0 +1,59 @@
+// Odometry: the facade users program against. Configure once, push frames
+// in order, read poses from a PoseSink.
+//
+//   auto odo = uno::Odometry::create(camera, config);      // allocates everything
+//   while (auto frame = source.next()) odo->process(*frame, sink);
+//   odo->finish(sink);
+//
+// process() performs no heap allocation after the first few frames and
+// never throws; failures come back as a Status.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "uno/camera/camera.hpp"
+#include "uno/frame.hpp"
+#include "uno/odometry_config.hpp"
+#include "uno/pose_sink.hpp"
+#include "uno/result.hpp"
+
+namespace uno {
+
+struct OdometryStats {
+  std::uint64_t frames = 0;          // frames pushed
+  std::uint64_t with_pose = 0;       // frames that received a pose
+  std::uint64_t without_pose = 0;    // frames reported as kNoEstimate
+  std::uint64_t keyframes = 0;
+  std::uint64_t reinitialisations = 0;  // tracking lost and recovered
+  std::uint64_t degraded = 0;        // frames processed with a capacity reached (e.g. features capped)
+};
+
+class Odometry {
+ public:
+  static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config);
+  ~Odometry();
+  Odometry(const Odometry&) = delete;
+  Odometry& operator=(const Odometry&) = delete;
+
+  // Processes one frame. Every frame whose estimate became final is passed
+  // to sink in index order, exactly once: frames seen during initialisation
+  // get their pose when it succeeds (or kNoEstimate when it cannot give one).
+  Status process(const Frame& frame, PoseSink& sink);
+
+  // End of stream: reports the frames still pending.
+  Status finish(PoseSink& sink);
+
+  const OdometryStats& stats() const;
+  // One line on how tracking went (re-initialisations, degeneracies seen).
+  std::string summary() const;
+
+  class Impl;
+
+ private:
+  explicit Odometry(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace uno

@@ -1,0 +1,15 @@
+#include "uno/pose_estimate.hpp"
+
+namespace uno {
+
+const char* to_string(TrackingState state) {
+  switch (state) {
+    case TrackingState::kNoEstimate: return "none";
+    case TrackingState::kInitialising: return "initialising";
+    case TrackingState::kTracking: return "tracking";
+    case TrackingState::kRecovered: return "recovered";
+  }
+  return "?";
+}
+
+}  // namespace uno

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (data directory lookup, temporary folders).
+add_library(uno_test_support INTERFACE)
+target_include_directories(uno_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+# Tests look for ../shared/data next to the project unless UNO_DATA_DIR says otherwise.
+target_compile_definitions(uno_test_support INTERFACE
+  UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  UNO_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  UNO_CLI_PATH="$<TARGET_FILE:uno_cli>")
+
+# uno_add_test(NAME source... [LABELS label...])
+function(uno_add_test name)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE uno uno_test_support GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(area core camera io eval frontend geometry synthetic vo cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
