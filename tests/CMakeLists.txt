@@ -18,7 +18,7 @@ function(uno_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(area core camera io eval frontend geometry synthetic vo cli)
+foreach(area core camera io dataset eval frontend geometry pose synthetic vo pipeline cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
