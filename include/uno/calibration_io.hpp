@@ -6,7 +6,10 @@
 //     distortion_coeffs, resolution),
 //   - EuRoC sensor.yaml (the same keys at the top level),
 //   - OpenCV YAML (camera_matrix, distortion_coefficients, image_width,
-//     image_height), read with OpenCV core's FileStorage.
+//     image_height; optional distortion_model: plumb_bob | equidistant |
+//     fisheye), which also covers ROS camera_info files.
+// YAML is read with OpenCV core's FileStorage. Every failure is kInput,
+// "PATH:LINE: what is wrong" where the line is known.
 #pragma once
 
 #include <optional>
@@ -14,6 +17,7 @@
 
 #include "uno/camera/camera.hpp"
 #include "uno/result.hpp"
+#include "uno/se3.hpp"
 
 namespace uno {
 
@@ -26,5 +30,10 @@ struct ImageSize {
 // when a file does carry one, a differing hint is an error (wrong calibration
 // for these images).
 Result<Camera> load_calibration(const std::string& path, std::optional<ImageSize> size_hint = std::nullopt);
+
+// EuRoC sensor.yaml extrinsics: T_BS (cam0 -> body/IMU frame), "data" holds
+// the 4x4 matrix row-major. The rotation is checked to be orthonormal and
+// re-orthonormalised to full double precision.
+Result<SE3> load_euroc_T_body_cam(const std::string& sensor_yaml);
 
 }  // namespace uno

@@ -12,7 +12,8 @@
 
 namespace uno {
 
-// Decodes into `gray`, reusing its storage when the size is unchanged.
+// Decodes into `gray`, reusing its storage when the size is unchanged. On
+// failure `gray` is left empty (0x0, storage kept), never half-decoded.
 Status read_gray_image(const std::string& path, Image* gray);
 
 // Reads only the header: width and height.
