@@ -1,0 +1,75 @@
+#include "dataset/dataset_parts.hpp"
+
+#include <utility>
+
+#include "uno/image_io.hpp"
+#include "uno/trajectory_io.hpp"
+
+namespace uno::dataset {
+
+std::filesystem::path normalized_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::path absolute = std::filesystem::absolute(dir, ec);
+  if (ec) absolute = dir;
+  absolute = absolute.lexically_normal();
+  if (absolute.filename().empty() && absolute.has_parent_path()) absolute = absolute.parent_path();
+  return absolute;
+}
+
+Result<Camera> load_calibration_file(const std::filesystem::path& path, std::optional<ImageSize> size_hint) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return input_error("missing calibration file " + path.string());
+  return load_calibration(path.string(), size_hint);
+}
+
+Result<ImageSize> image_size_of(const std::string& image_path) {
+  ImageSize size;
+  UNO_TRY(read_image_size(image_path, &size.width, &size.height));
+  return size;
+}
+
+Result<std::optional<Camera>> calibration_override(const DatasetOptions& options, const std::string& first_image) {
+  if (options.calib_path.empty()) return std::optional<Camera>{};
+  auto size = image_size_of(first_image);
+  if (!size) return size.error();
+  auto camera = load_calibration_file(options.calib_path, *size);
+  if (!camera) return camera.error();
+  return std::optional<Camera>(*camera);
+}
+
+Result<std::vector<ImageEntry>> pair_times_with_images(const std::vector<TimeNs>& times,
+                                                       const std::vector<std::string>& images,
+                                                       const std::filesystem::path& times_path,
+                                                       const std::filesystem::path& image_dir) {
+  if (times.size() != images.size()) {
+    return input_error(times_path.string() + " has " + std::to_string(times.size()) + " times but " +
+                       image_dir.string() + " holds " + std::to_string(images.size()) +
+                       " images (one time per image, in file-name order)");
+  }
+  std::vector<ImageEntry> frames(times.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = {times[i], images[i]};
+  return frames;
+}
+
+Status attach_tum_groundtruth(const std::filesystem::path& path, Dataset* dataset) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return ok_status();
+  auto trajectory = read_trajectory(path.string(), TrajectoryFormat::kTum);
+  if (!trajectory) return trajectory.error();
+  dataset->groundtruth = std::move(*trajectory);
+  dataset->groundtruth_path = path.string();
+  return ok_status();
+}
+
+Result<Dataset> make_dataset(DatasetLayout layout, const std::filesystem::path& dir, const Camera& camera,
+                             std::vector<ImageEntry> frames) {
+  auto source =
+      ImageListSource::create(camera, std::move(frames), std::string(to_string(layout)) + " layout: " + dir.string());
+  if (!source) return source.error();
+  Dataset dataset;
+  dataset.layout = layout;
+  dataset.source = std::move(*source);
+  return dataset;
+}
+
+}  // namespace uno::dataset

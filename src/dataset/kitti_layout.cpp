@@ -1,0 +1,80 @@
+// KITTI odometry: image_0/NNNNNN.png, times.txt (seconds, one per image),
+// calib.txt (P0; the image size comes from the first image), optional
+// poses (12 numbers per line, cam0-to-world, one per image, no times).
+#include "dataset/dataset_parts.hpp"
+#include "dataset/image_folder.hpp"
+#include "dataset/layout_readers.hpp"
+#include "dataset/times_file.hpp"
+#include "uno/trajectory_io.hpp"
+
+namespace uno::dataset {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool file_exists(const fs::path& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+// options.kitti_poses, else DIR/poses.txt, else the devkit's
+// DIR/../../poses/<seq>.txt for DIR = .../sequences/<seq>; empty if none.
+Result<fs::path> find_poses_file(const fs::path& dir, const DatasetOptions& options) {
+  if (!options.kitti_poses.empty()) {
+    if (!file_exists(options.kitti_poses)) return input_error("missing poses file " + options.kitti_poses);
+    return fs::path(options.kitti_poses);
+  }
+  if (file_exists(dir / "poses.txt")) return dir / "poses.txt";
+  if (dir.parent_path().filename() == "sequences") {
+    const auto devkit_poses = dir.parent_path().parent_path() / "poses" / (dir.filename().string() + ".txt");
+    if (file_exists(devkit_poses)) return devkit_poses;
+  }
+  return fs::path();
+}
+
+// KITTI poses carry no times: they take times.txt's, pose i for frame i.
+Status attach_kitti_groundtruth(const fs::path& poses_path, const std::vector<TimeNs>& times, Dataset* dataset) {
+  auto trajectory = read_trajectory(poses_path.string(), TrajectoryFormat::kKitti);
+  if (!trajectory) return trajectory.error();
+  if (trajectory->size() != times.size()) {
+    return input_error(poses_path.string() + " has " + std::to_string(trajectory->size()) +
+                       " poses but the sequence has " + std::to_string(times.size()) + " frames (one pose per frame)");
+  }
+  for (std::size_t i = 0; i < times.size(); ++i) (*trajectory)[i].t_ns = times[i];
+  dataset->groundtruth = std::move(*trajectory);
+  dataset->groundtruth_path = poses_path.string();
+  return ok_status();
+}
+
+Result<Camera> kitti_camera(const fs::path& dir, const DatasetOptions& options, const std::string& first_image) {
+  auto camera_override = calibration_override(options, first_image);
+  if (!camera_override) return camera_override.error();
+  if (*camera_override) return **camera_override;
+  auto size = image_size_of(first_image);
+  if (!size) return size.error();
+  return load_calibration_file(dir / "calib.txt", *size);
+}
+
+}  // namespace
+
+Result<Dataset> open_kitti_layout(const fs::path& dir, const DatasetOptions& options) {
+  const auto image_dir = dir / "image_0";
+  const auto times_path = dir / "times.txt";
+  auto images = list_image_files(image_dir);
+  if (!images) return images.error();
+  auto times = read_times_file(times_path);
+  if (!times) return times.error();
+  auto frames = pair_times_with_images(*times, *images, times_path, image_dir);
+  if (!frames) return frames.error();
+  auto camera = kitti_camera(dir, options, images->front());
+  if (!camera) return camera.error();
+  auto poses_path = find_poses_file(dir, options);
+  if (!poses_path) return poses_path.error();
+
+  auto dataset = make_dataset(DatasetLayout::kKitti, dir, *camera, std::move(*frames));
+  if (!dataset) return dataset.error();
+  if (!poses_path->empty()) UNO_TRY(attach_kitti_groundtruth(*poses_path, *times, &*dataset));
+  return dataset;
+}
+
+}  // namespace uno::dataset
