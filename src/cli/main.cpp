@@ -1,6 +1,45 @@
+// uno: the command-line front door. Subcommands:
+//   uno run [SOURCE] [options]   odometry on a dataset, synthetic sequence, ...
+//   uno eval EST GT [options]    trajectory accuracy (ATE, RPE, KITTI)
+//   uno --version | --help
 #include <cstdio>
+#include <cstring>
 
-int main() {
-  std::printf("uno %s\n", "0.1.0");
-  return 0;
+#include "cli/run_command.hpp"
+#include "eval/eval_command.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: uno <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
+    "      [--threads N] [--config FILE] [--quiet]\n"
+    "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts) or synthetic:car|drone|handheld;\n"
+    "      none: the built-in synthetic sequence.\n"
+    "  eval EST GT [--format tum|kitti] [--no-scale] [--rpe-delta N] [--max-dt S] [--plot FILE.svg]\n"
+    "\n"
+    "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const char* command = argv[1];
+  if (std::strcmp(command, "--help") == 0 || std::strcmp(command, "-h") == 0 || std::strcmp(command, "help") == 0) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (std::strcmp(command, "--version") == 0 || std::strcmp(command, "version") == 0) {
+    std::printf("uno %s\n", UNO_VERSION_STRING);
+    return 0;
+  }
+  if (std::strcmp(command, "run") == 0) return uno::cli::run_command(argc - 1, argv + 1, stdout, stderr);
+  if (std::strcmp(command, "eval") == 0) return uno::eval_command(argc - 1, argv + 1, stdout, stderr);
+  std::fprintf(stderr, "uno: unknown command '%s'\n\n%s", command, kUsage);
+  return 2;
 }

@@ -1,0 +1,41 @@
+#include "cli/args.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+namespace uno::cli {
+
+Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, const std::vector<OptionSpec>& specs) {
+  ParsedArgs parsed;
+  for (int i = first; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.size() < 2 || arg.rfind("--", 0) != 0) {
+      parsed.positional.push_back(arg);
+      continue;
+    }
+    const OptionSpec* spec = nullptr;
+    for (const auto& s : specs) {
+      if (s.name == arg) spec = &s;
+    }
+    if (spec == nullptr) return usage_error("unknown option '" + arg + "'");
+    if (!spec->takes_value) {
+      parsed.values[arg] = "";
+      continue;
+    }
+    if (i + 1 >= argc) return usage_error("option '" + arg + "' needs a value");
+    parsed.values[arg] = argv[++i];
+  }
+  return parsed;
+}
+
+Result<long long> parse_count(const std::string& option, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || value < 0) {
+    return usage_error("option '" + option + "' expects a non-negative integer, got '" + text + "'");
+  }
+  return value;
+}
+
+}  // namespace uno::cli

@@ -1,0 +1,173 @@
+#include "cli/run_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/source_factory.hpp"
+#include "uno/eval.hpp"
+#include "uno/odometry.hpp"
+#include "uno/trajectory_io.hpp"
+
+namespace uno::cli {
+namespace {
+
+const std::vector<OptionSpec> kRunOptions = {
+    {"--calib", true},   {"--out", true},     {"--format", true}, {"--max-frames", true},
+    {"--threads", true}, {"--config", true},  {"--quiet", false},
+};
+
+// Ground truth in TUM files is sampled at the frame times; 20 ms matches
+// `uno eval`'s default association window.
+constexpr TimeNs kEvalMaxDtNs = 20'000'000;
+
+// Forwards estimates to the optional trajectory file and keeps them in
+// memory for the end-of-run evaluation.
+class RunSink final : public PoseSink {
+ public:
+  RunSink(std::unique_ptr<TrajectoryFileSink> file, std::size_t expected_frames) : file_(std::move(file)) {
+    trajectory_.reserve(expected_frames);
+  }
+  Status write(const PoseEstimate& estimate) override {
+    if (!estimate.has_pose()) return ok_status();
+    trajectory_.push_back({estimate.t_ns, estimate.T_world_cam});
+    return file_ ? file_->write(estimate) : ok_status();
+  }
+  Status flush() override { return file_ ? file_->flush() : ok_status(); }
+  const Trajectory& trajectory() const { return trajectory_; }
+
+ private:
+  std::unique_ptr<TrajectoryFileSink> file_;
+  Trajectory trajectory_;
+};
+
+int fail(std::FILE* err, const Error& error) {
+  std::fprintf(err, "uno run: %s\n", error.message.c_str());
+  return static_cast<int>(error.code);
+}
+
+struct RunOptions {
+  std::string source;
+  SourceOptions source_options;
+  std::string out_path;
+  TrajectoryFormat format = TrajectoryFormat::kTum;
+  std::optional<std::uint64_t> max_frames;
+  OdometryConfig config;
+  bool quiet = false;
+};
+
+Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
+  auto parsed = parse_args(argc, argv, 1, kRunOptions);
+  if (!parsed) return parsed.error();
+  RunOptions options;
+  if (parsed->positional.size() > 1) return usage_error("run takes at most one SOURCE, got " + std::to_string(parsed->positional.size()));
+  if (!parsed->positional.empty()) options.source = parsed->positional[0];
+  options.source_options.calib_path = parsed->get("--calib").value_or("");
+  options.out_path = parsed->get("--out").value_or("");
+  options.quiet = parsed->has("--quiet");
+  if (auto f = parsed->get("--format")) {
+    auto format = parse_trajectory_format(*f);
+    if (!format) return format.error();
+    options.format = *format;
+  }
+  if (auto config_path = parsed->get("--config")) {
+    auto config = load_odometry_config(*config_path);
+    if (!config) return config.error();
+    options.config = *config;
+  }
+  if (auto n = parsed->get("--max-frames")) {
+    auto count = parse_count("--max-frames", *n);
+    if (!count) return count.error();
+    options.max_frames = static_cast<std::uint64_t>(*count);
+  }
+  if (auto n = parsed->get("--threads")) {
+    auto count = parse_count("--threads", *n);
+    if (!count) return count.error();
+    if (*count < 1) return usage_error("option '--threads' must be at least 1");
+    options.config.threads = static_cast<int>(*count);
+  }
+  return options;
+}
+
+void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint64_t> total, const OdometryStats& s) {
+  if (total) {
+    std::fprintf(err, "\r  frame %llu/%llu  pose %llu  none %llu  kf %llu ", static_cast<unsigned long long>(frame),
+                 static_cast<unsigned long long>(*total), static_cast<unsigned long long>(s.with_pose),
+                 static_cast<unsigned long long>(s.without_pose), static_cast<unsigned long long>(s.keyframes));
+  } else {
+    std::fprintf(err, "\r  frame %llu  pose %llu ", static_cast<unsigned long long>(frame),
+                 static_cast<unsigned long long>(s.with_pose));
+  }
+  std::fflush(err);
+}
+
+void print_evaluation(std::FILE* out, const Trajectory& estimate, const Trajectory& groundtruth) {
+  const PosePairs pairs = associate_by_time(estimate, groundtruth, kEvalMaxDtNs);
+  auto ate = compute_ate(pairs, /*with_scale=*/true);
+  if (!ate) {
+    std::fprintf(out, "ATE n/a: %s\n", ate.error().message.c_str());
+    return;
+  }
+  std::fprintf(out, "%s\n", ate_summary_line(*ate, /*with_scale=*/true).c_str());
+}
+
+}  // namespace
+
+int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* err) {
+  auto options = parse_run_options(argc, argv);
+  if (!options) return fail(err, options.error());
+
+  auto opened = open_source(options->source, options->source_options);
+  if (!opened) return fail(err, opened.error());
+  FrameSource& source = *opened->source;
+
+  std::unique_ptr<TrajectoryFileSink> file;
+  if (!options->out_path.empty()) {
+    auto sink = TrajectoryFileSink::open(options->out_path, options->format);
+    if (!sink) return fail(err, sink.error());
+    file = std::move(*sink);
+  }
+  auto odometry = Odometry::create(source.camera(), options->config);
+  if (!odometry) return fail(err, odometry.error());
+
+  const std::optional<std::uint64_t> total = options->max_frames ? std::min(*options->max_frames, source.frame_count().value_or(*options->max_frames)) : source.frame_count();
+  RunSink sink(std::move(file), total.value_or(0));
+  const bool progress = !options->quiet && isatty(fileno(err));
+  if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
+
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Error> input_failure;
+  std::uint64_t frames = 0;
+  while (!total || frames < *total) {
+    auto frame = source.next();
+    if (!frame) {
+      input_failure = frame.error();
+      break;
+    }
+    if (!frame->has_value()) break;
+    if (Status s = (*odometry)->process(**frame, sink); !s) return fail(err, s.error());
+    ++frames;
+    if (progress) print_progress(err, frames, total, (*odometry)->stats());
+  }
+  if (Status s = (*odometry)->finish(sink); !s) return fail(err, s.error());
+  if (Status s = sink.flush(); !s) return fail(err, s.error());
+  const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (progress) std::fprintf(err, "\n");
+
+  const OdometryStats& stats = (*odometry)->stats();
+  std::fprintf(out, "frames %llu  with pose %llu  without pose %llu  keyframes %llu  re-initialisations %llu  %.2f ms/frame\n",
+               static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.with_pose),
+               static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
+               static_cast<unsigned long long>(stats.reinitialisations), frames > 0 ? elapsed_ms / static_cast<double>(frames) : 0.0);
+  if (!options->quiet) std::fprintf(out, "%s\n", (*odometry)->summary().c_str());
+  if (opened->groundtruth && !sink.trajectory().empty()) print_evaluation(out, sink.trajectory(), *opened->groundtruth);
+  if (input_failure) return fail(err, *input_failure);
+  return 0;
+}
+
+}  // namespace uno::cli

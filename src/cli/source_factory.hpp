@@ -1,0 +1,28 @@
+// Turns the SOURCE argument of `uno run` into a FrameSource:
+//   (none)                the embedded default: a built-in synthetic sequence
+//   synthetic:PROFILE     a synthetic sequence (car | drone | handheld)
+//   DIR                   a dataset folder (shared, TUM, EuRoC or KITTI layout)
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "uno/frame_source.hpp"
+#include "uno/result.hpp"
+#include "uno/trajectory.hpp"
+
+namespace uno::cli {
+
+struct SourceOptions {
+  std::string calib_path;
+};
+
+struct OpenedSource {
+  std::unique_ptr<FrameSource> source;
+  std::optional<Trajectory> groundtruth;
+};
+
+Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& options);
+
+}  // namespace uno::cli

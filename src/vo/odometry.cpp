@@ -1,0 +1,27 @@
+#include "uno/odometry.hpp"
+
+#include "vo/visual_odometry.hpp"
+
+namespace uno {
+
+class Odometry::Impl {
+ public:
+  explicit Impl(const Camera& camera) : vo(camera) {}
+  VisualOdometry vo;
+};
+
+Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config) {
+  auto impl = std::make_unique<Impl>(camera);
+  if (Status s = impl->vo.configure(config); !s) return s.error();
+  return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));
+}
+
+Odometry::Odometry(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Odometry::~Odometry() = default;
+
+Status Odometry::process(const Frame& frame, PoseSink& sink) { return impl_->vo.process(frame, sink); }
+Status Odometry::finish(PoseSink& sink) { return impl_->vo.finish(sink); }
+const OdometryStats& Odometry::stats() const { return impl_->vo.stats(); }
+std::string Odometry::summary() const { return impl_->vo.summary(); }
+
+}  // namespace uno

@@ -1,0 +1,394 @@
+#include "vo/visual_odometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/prng.hpp"
+#include "pose/triangulation.hpp"
+#include "vo/vo_params.hpp"
+
+namespace uno {
+namespace {
+
+constexpr int kDetectorBorderPx = 8;
+
+}  // namespace
+
+Status VisualOdometry::configure(const OdometryConfig& config) {
+  config_ = config;
+  const int w = camera_.width();
+  const int h = camera_.height();
+  const int n = config.max_features;
+  for (auto& pyramid : pyramids_) UNO_TRY(pyramid.configure(w, h, config.pyramid_levels));
+  UNO_TRY(detector_.configure(w, h, config.grid_cell_px, kDetectorBorderPx));
+  UNO_TRY(klt_.configure(n, KltParams{}));
+
+  RelativePoseParams rel;
+  rel.inlier_threshold_norm = px_to_norm(vo_params::kRelativePoseThresholdPx);
+  rel.min_inliers = vo_params::kInitMinInliers;
+  rel.min_parallax_deg = vo_params::kInitMinParallaxDeg;
+  UNO_TRY(expert_.configure(n, rel));
+
+  PnpParams pnp;
+  pnp.inlier_threshold_norm = px_to_norm(vo_params::kPnpThresholdPx);
+  pnp.min_inliers = vo_params::kPnpMinInliers;
+  UNO_TRY(pnp_.configure(n, pnp));
+
+  tracks_.configure(n);
+  pending_.configure(n);
+  guess_uv_.resize(n);
+  klt_status_.resize(n);
+  keep_.resize(n);
+  inlier_mask_.resize(n);
+  // A detector returns at most one corner per grid cell.
+  const int cells = ((w + config.grid_cell_px - 1) / config.grid_cell_px) * ((h + config.grid_cell_px - 1) / config.grid_cell_px);
+  corners_.resize(cells);
+  existing_uv_.resize(n);
+  ref_xy_.resize(n);
+  pnp_points_.resize(n);
+  pnp_xy_.resize(n);
+  pnp_track_.resize(n);
+  ids_.resize(n);
+  return ok_status();
+}
+
+std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const { return Prng::mix(config_.ransac_seed, frame_index); }
+
+Status VisualOdometry::emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
+                            PoseSink& sink) {
+  PoseEstimate estimate;
+  estimate.index = index;
+  estimate.t_ns = t_ns;
+  estimate.state = state;
+  estimate.T_world_cam = T_world_cam;
+  estimate.keyframe = keyframe;
+  next_emit_index_ = index + 1;
+  if (estimate.has_pose()) {
+    ++stats_.with_pose;
+  } else {
+    ++stats_.without_pose;
+  }
+  if (keyframe) ++stats_.keyframes;
+  return sink.write(estimate);
+}
+
+Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
+  if (frame.image.width != camera_.width() || frame.image.height != camera_.height()) {
+    return input_error("frame " + std::to_string(frame.index) + ": image is " + std::to_string(frame.image.width) + "x" +
+                       std::to_string(frame.image.height) + ", the camera is calibrated for " +
+                       std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
+  }
+  ++stats_.frames;
+  current_pyramid_ ^= 1;
+  pyramids_[current_pyramid_].build(frame.image);
+  if (have_previous_) track_features();
+  have_previous_ = true;
+
+  switch (phase_) {
+    case Phase::kWaitingForReference: return start_reference(frame, SE3::identity(), sink);
+    case Phase::kInitialising: return initialise(frame, sink);
+    case Phase::kTracking: return track(frame, sink);
+  }
+  return ok_status();
+}
+
+void VisualOdometry::track_features() {
+  const int n = tracks_.size();
+  if (n == 0) return;
+  const std::span<Vec2f> uv = tracks_.uv_px();
+  // Tracks with a landmark start where the predicted pose projects it;
+  // that lets KLT converge under fast forward motion.
+  const SE3 T_cam_world_pred = (T_world_prev_ * (have_velocity_ ? T_prev_prevprev_.inverse() : SE3())).inverse();
+  for (int i = 0; i < n; ++i) {
+    guess_uv_[i] = uv[i];
+    if (phase_ != Phase::kTracking || !tracks_.has_point(i)) continue;
+    Vec2 predicted;
+    if (camera_.project(T_cam_world_pred * tracks_.p_world(i), &predicted) && camera_.in_image(predicted)) {
+      guess_uv_[i] = predicted.cast<float>();
+    }
+  }
+  const ImagePyramid& prev = pyramids_[current_pyramid_ ^ 1];
+  const ImagePyramid& cur = pyramids_[current_pyramid_];
+  klt_.track(prev, cur, uv, std::span<Vec2f>(guess_uv_.data(), n), std::span<TrackStatus>(klt_status_.data(), n));
+
+  const std::span<Vec2> xy = tracks_.xy_norm();
+  for (int i = 0; i < n; ++i) {
+    keep_[i] = 0;
+    if (klt_status_[i] != TrackStatus::kTracked) continue;
+    Vec2 xy_new;
+    if (!camera_.undistort(guess_uv_[i].cast<double>(), &xy_new)) continue;
+    uv[i] = guess_uv_[i];
+    xy[i] = xy_new;
+    keep_[i] = 1;
+  }
+  tracks_.compact(std::span<const std::uint8_t>(keep_.data(), n));
+}
+
+void VisualOdometry::detect_features(const TrackOrigin& origin) {
+  const int free_slots = tracks_.capacity() - tracks_.size();
+  if (free_slots <= 0) return;
+  const int n = tracks_.size();
+  std::copy(tracks_.uv_px().begin(), tracks_.uv_px().end(), existing_uv_.begin());
+  const int found = detector_.detect(pyramids_[current_pyramid_].level(0), std::span<const Vec2f>(existing_uv_.data(), n),
+                                     std::span<Corner>(corners_.data(), corners_.size()));
+  const int added = std::min(found, free_slots);
+  if (found > free_slots) ++stats_.degraded;
+  for (int k = 0; k < added; ++k) {
+    Vec2 xy;
+    if (!camera_.undistort(corners_[k].uv_px.cast<double>(), &xy)) continue;
+    TrackOrigin o = origin;
+    o.xy_norm = xy;
+    tracks_.add(next_track_id_++, corners_[k].uv_px, xy, o);
+  }
+}
+
+Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_cam, PoseSink& sink) {
+  const bool recovered = recovering_;
+  tracks_.clear();
+  pending_.clear();
+  ref_index_ = frame.index;
+  T_world_ref_ = T_world_cam;
+  TrackOrigin origin;
+  origin.frame_index = frame.index;
+  origin.T_world_cam = T_world_cam;
+  detect_features(origin);
+  ref_tracks_ = tracks_.size();
+  phase_ = Phase::kInitialising;
+  return emit(frame.index, frame.t_ns, recovered ? TrackingState::kRecovered : TrackingState::kInitialising, T_world_cam,
+              false, sink);
+}
+
+Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
+  const int n = tracks_.size();
+  if (n < vo_params::kInitMinTracks || n < vo_params::kInitMinSurvival * ref_tracks_) {
+    // The reference is fading out of view before giving parallax: what we
+    // know of the frames since is their rotation. Start over from here.
+    UNO_TRY(flush_pending(sink, 0));
+    ++rotation_only_frames_;
+    const SE3 T_world_cam(T_world_ref_.rotation() * last_R_ref_cam_, T_world_ref_.translation());
+    return start_reference(frame, T_world_cam, sink);
+  }
+  for (int i = 0; i < n; ++i) ref_xy_[i] = tracks_.origin(i).xy_norm;
+  const std::span<const Vec2> ref_xy(ref_xy_.data(), n);
+  const RelativePose rel = expert_.estimate(ref_xy, tracks_.xy_norm(), seed(frame.index),
+                                            std::span<std::uint8_t>(inlier_mask_.data(), n));
+  if (rel.model != RelativePoseModel::kFailed) last_R_ref_cam_ = rel.R_cur_ref.transpose();
+
+  const bool has_baseline = (rel.model == RelativePoseModel::kEssential || rel.model == RelativePoseModel::kHomography) &&
+                            rel.median_parallax_deg >= vo_params::kInitMinParallaxDeg;
+  if (has_baseline && try_initialise(frame, rel)) {
+    if (rel.model == RelativePoseModel::kHomography) ++homography_inits_;
+    UNO_TRY(pose_pending_frames(sink));
+    phase_ = Phase::kTracking;
+    const TrackingState state = recovering_ ? TrackingState::kRecovered : TrackingState::kTracking;
+    recovering_ = false;
+    last_keyframe_index_ = frame.index;
+    points_at_keyframe_ = tracks_.points();
+    return emit(frame.index, frame.t_ns, state, T_world_prev_, true, sink);
+  }
+
+  if (pending_.full()) UNO_TRY(flush_pending(sink, kMaxPendingFrames - 1));
+  for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
+  PendingFrame pending;
+  pending.index = frame.index;
+  pending.t_ns = frame.t_ns;
+  pending.R_ref_cam = last_R_ref_cam_;
+  pending_.push(pending, std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm());
+  return ok_status();
+}
+
+}  // namespace uno
+
+namespace uno {
+namespace {
+
+constexpr double kInitMinPointParallaxDeg = 0.5;
+
+}  // namespace
+
+bool VisualOdometry::try_initialise(const Frame& frame, const RelativePose& rel) {
+  const int n = tracks_.size();
+  const SE3 T_cur_ref_unit(rel.R_cur_ref, rel.t_cur_ref);
+  int good = 0;
+  for (int i = 0; i < n; ++i) {
+    keep_[i] = 0;
+    if (inlier_mask_[i] == 0) continue;
+    const Triangulated tri = triangulate_two_view(T_cur_ref_unit, ref_xy_[i], tracks_.xy_norm()[i]);
+    if (!tri.valid || tri.parallax_deg < kInitMinPointParallaxDeg) continue;
+    pnp_points_[i] = tri.p_ref;
+    keep_[i] = 1;
+    ++good;
+  }
+  if (good < vo_params::kInitMinPoints) return false;
+
+  // The first initialisation defines the map's unit: its baseline is 1.
+  // A recovery keeps the speed the camera had before it was lost, so the
+  // trajectory stays continuous in position and, roughly, in scale.
+  const double frames = static_cast<double>(frame.index - ref_index_);
+  const double scale = recovery_step_m_ > 0 ? recovery_step_m_ * frames : 1.0;
+  for (int i = 0; i < n; ++i) {
+    tracks_.clear_point(i);
+    TrackOrigin& origin = tracks_.origin(i);
+    origin.T_world_cam = T_world_ref_;
+    if (keep_[i] != 0) tracks_.set_point(i, T_world_ref_ * (scale * pnp_points_[i]));
+  }
+  const SE3 T_cur_ref(rel.R_cur_ref, scale * rel.t_cur_ref);
+  SE3 T_world_cur = T_world_ref_ * T_cur_ref.inverse();
+
+  // Refine against the fresh map so the first tracked pose is a PnP pose
+  // like every later one.
+  for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
+  const int m = gather_points(std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm());
+  const PnpResult refined = pnp_.refine(std::span<const Vec3>(pnp_points_.data(), m),
+                                        std::span<const Vec2>(pnp_xy_.data(), m), T_world_cur.inverse(),
+                                        std::span<std::uint8_t>(inlier_mask_.data(), m));
+  if (refined.ok) T_world_cur = refined.T_cam_world.inverse();
+  set_motion(T_world_ref_, T_world_cur, frame.index);
+  have_velocity_ = false;  // the pending frames, posed next, set it
+  return true;
+}
+
+// Collects (landmark, observation) pairs for the stored track ids that have
+// a landmark now. Both id lists ascend, so a merge finds the matches.
+int VisualOdometry::gather_points(std::span<const std::uint32_t> ids, std::span<const Vec2> xy) {
+  int m = 0;
+  int t = 0;
+  const int n = tracks_.size();
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    while (t < n && tracks_.id(t) < ids[k]) ++t;
+    if (t == n) break;
+    if (tracks_.id(t) != ids[k] || !tracks_.has_point(t)) continue;
+    pnp_points_[m] = tracks_.p_world(t);
+    pnp_xy_[m] = xy[k];
+    pnp_track_[m] = t;
+    ++m;
+  }
+  return m;
+}
+
+void VisualOdometry::set_motion(const SE3& T_world_prevprev, const SE3& T_world_prev, std::uint64_t prev_index) {
+  T_prev_prevprev_ = T_world_prev.inverse() * T_world_prevprev;
+  T_world_prev_ = T_world_prev;
+  prev_index_ = prev_index;
+  have_velocity_ = true;
+}
+
+Status VisualOdometry::pose_pending_frames(PoseSink& sink) {
+  SE3 T_world_last = T_world_ref_;
+  const SE3 T_world_init = T_world_prev_;
+  const std::uint64_t init_index = prev_index_;
+  for (int k = 0; k < pending_.size(); ++k) {
+    const PendingFrame& f = pending_.frame(k);
+    const int m = gather_points(pending_.ids(k), pending_.xy_norm(k));
+    const std::span<const Vec3> p(pnp_points_.data(), m);
+    const std::span<const Vec2> xy(pnp_xy_.data(), m);
+    const std::span<std::uint8_t> mask(inlier_mask_.data(), m);
+    PnpResult r = pnp_.refine(p, xy, T_world_last.inverse(), mask);
+    if (!r.ok) r = pnp_.solve(p, xy, seed(f.index), mask);
+    if (r.ok) {
+      const SE3 T_world_cam = r.T_cam_world.inverse();
+      UNO_TRY(emit(f.index, f.t_ns, TrackingState::kInitialising, T_world_cam, false, sink));
+      T_world_last = T_world_cam;
+    } else {
+      UNO_TRY(emit(f.index, f.t_ns, TrackingState::kNoEstimate, SE3(), false, sink));
+    }
+  }
+  pending_.clear();
+  set_motion(T_world_last, T_world_init, init_index);
+  return ok_status();
+}
+
+Status VisualOdometry::flush_pending(PoseSink& sink, int keep) {
+  while (pending_.size() > keep) {
+    const PendingFrame& f = pending_.frame(0);
+    ++rotation_only_frames_;
+    const SE3 T_world_cam(T_world_ref_.rotation() * f.R_ref_cam, T_world_ref_.translation());
+    UNO_TRY(emit(f.index, f.t_ns, TrackingState::kInitialising, T_world_cam, false, sink));
+    pending_.pop_front();
+  }
+  return ok_status();
+}
+
+Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
+  const int n = tracks_.size();
+  for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
+  const int m = gather_points(std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm());
+  const std::span<const Vec3> p(pnp_points_.data(), m);
+  const std::span<const Vec2> xy(pnp_xy_.data(), m);
+  const std::span<std::uint8_t> mask(inlier_mask_.data(), m);
+  const SE3 T_world_pred = T_world_prev_ * (have_velocity_ ? T_prev_prevprev_.inverse() : SE3());
+
+  PnpResult r = pnp_.refine(p, xy, T_world_pred.inverse(), mask);
+  if (!r.ok || 2 * r.inliers < m) r = pnp_.solve(p, xy, seed(frame.index), mask);
+  if (!r.ok) {
+    lose_tracking(frame);
+    return start_reference(frame, T_world_pred, sink);
+  }
+  // Landmarks PnP rejects are wrong matches or wrong depths: drop the tracks.
+  for (int i = 0; i < n; ++i) keep_[i] = 1;
+  for (int k = 0; k < m; ++k) {
+    if (mask[k] == 0) keep_[pnp_track_[k]] = 0;
+  }
+  tracks_.compact(std::span<const std::uint8_t>(keep_.data(), n));
+
+  const SE3 T_world_cam = r.T_cam_world.inverse();
+  set_motion(T_world_prev_, T_world_cam, frame.index);
+  triangulate_new_points(T_world_cam);
+
+  const bool keyframe = is_keyframe(frame.index);
+  if (keyframe || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity()) {
+    TrackOrigin origin;
+    origin.frame_index = frame.index;
+    origin.T_world_cam = T_world_cam;
+    detect_features(origin);
+  }
+  if (keyframe) {
+    last_keyframe_index_ = frame.index;
+    points_at_keyframe_ = tracks_.points();
+  }
+  return emit(frame.index, frame.t_ns, TrackingState::kTracking, T_world_cam, keyframe, sink);
+}
+
+void VisualOdometry::triangulate_new_points(const SE3& T_world_cam) {
+  const SE3 T_cam_world = T_world_cam.inverse();
+  const double max_err = px_to_norm(vo_params::kTriangulationMaxReprojPx);
+  for (int i = 0; i < tracks_.size(); ++i) {
+    if (tracks_.has_point(i)) continue;
+    const TrackOrigin& origin = tracks_.origin(i);
+    const SE3 T_cur_origin = T_cam_world * origin.T_world_cam;
+    const Triangulated tri = triangulate_two_view(T_cur_origin, origin.xy_norm, tracks_.xy_norm()[i]);
+    if (!tri.valid || tri.parallax_deg < vo_params::kTriangulationMinParallaxDeg) continue;
+    const Vec3 p_cur = T_cur_origin * tri.p_ref;
+    const Vec2 err_cur = p_cur.head<2>() / p_cur.z() - tracks_.xy_norm()[i];
+    const Vec2 err_ref = tri.p_ref.head<2>() / tri.p_ref.z() - origin.xy_norm;
+    if (err_cur.norm() > max_err || err_ref.norm() > max_err) continue;
+    tracks_.set_point(i, origin.T_world_cam * tri.p_ref);
+  }
+}
+
+bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
+  return tracks_.points() < vo_params::kKeyframePointRatio * points_at_keyframe_ ||
+         frame_index - last_keyframe_index_ >= static_cast<std::uint64_t>(vo_params::kKeyframeMaxGap);
+}
+
+void VisualOdometry::lose_tracking(const Frame& frame) {
+  ++stats_.reinitialisations;
+  recovering_ = true;
+  const std::uint64_t steps = std::max<std::uint64_t>(1, frame.index - prev_index_);
+  recovery_step_m_ = have_velocity_ ? T_prev_prevprev_.translation().norm() : 0.0;
+  (void)steps;
+}
+
+Status VisualOdometry::finish(PoseSink& sink) { return flush_pending(sink, 0); }
+
+std::string VisualOdometry::summary() const {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "tracking: %llu re-initialisation(s), %d frame(s) with rotation-only poses (no parallax), %d planar "
+                "(homography) initialisation(s)",
+                static_cast<unsigned long long>(stats_.reinitialisations), rotation_only_frames_, homography_inits_);
+  return line;
+}
+
+}  // namespace uno

@@ -1,0 +1,114 @@
+// VisualOdometry: the monocular front-end state machine behind the
+// Odometry facade.
+//
+//   initialising --(two views with parallax: geometric expert + triangulation)--> tracking
+//   tracking --(PnP on the tracked landmarks fails)--> initialising (recovery)
+//
+// Tracking is PnP against the landmarks the tracks carry, refined from a
+// constant-velocity prediction (RANSAC only when that refinement fails),
+// rather than chaining relative poses: PnP keeps one scale for the whole
+// map, where chained five-point poses would need their scale re-estimated
+// every frame. The geometric expert initialises, recovers, and gives the
+// rotation of frames that have no parallax.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "frontend/corner_detector.hpp"
+#include "frontend/image_pyramid.hpp"
+#include "frontend/klt_tracker.hpp"
+#include "geometry/geometric_expert.hpp"
+#include "pose/pnp.hpp"
+#include "uno/camera/camera.hpp"
+#include "uno/frame.hpp"
+#include "uno/odometry.hpp"
+#include "uno/pose_sink.hpp"
+#include "vo/pending_frames.hpp"
+#include "vo/track_set.hpp"
+
+namespace uno {
+
+class VisualOdometry {
+ public:
+  explicit VisualOdometry(const Camera& camera) : camera_(camera) {}
+  Status configure(const OdometryConfig& config);
+  Status process(const Frame& frame, PoseSink& sink);
+  Status finish(PoseSink& sink);
+
+  const OdometryStats& stats() const { return stats_; }
+  std::string summary() const;
+
+ private:
+  enum class Phase { kWaitingForReference, kInitialising, kTracking };
+
+  void track_features();
+  void detect_features(const TrackOrigin& origin);
+  Status start_reference(const Frame& frame, const SE3& T_world_cam, PoseSink& sink);
+  Status initialise(const Frame& frame, PoseSink& sink);
+  bool try_initialise(const Frame& frame, const RelativePose& rel);
+  int gather_points(std::span<const std::uint32_t> ids, std::span<const Vec2> xy);
+  void set_motion(const SE3& T_world_prevprev, const SE3& T_world_prev, std::uint64_t prev_index);
+  Status track(const Frame& frame, PoseSink& sink);
+  void triangulate_new_points(const SE3& T_world_cam);
+  bool is_keyframe(std::uint64_t frame_index) const;
+  Status pose_pending_frames(PoseSink& sink);
+  Status flush_pending(PoseSink& sink, int keep);
+  Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
+              PoseSink& sink);
+  void lose_tracking(const Frame& frame);
+  std::uint64_t seed(std::uint64_t frame_index) const;
+  double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
+
+  Camera camera_;
+  OdometryConfig config_;
+  Phase phase_ = Phase::kWaitingForReference;
+
+  ImagePyramid pyramids_[2];
+  int current_pyramid_ = 0;
+  bool have_previous_ = false;
+  CornerDetector detector_;
+  KltTracker klt_;
+  GeometricExpert expert_;
+  PnpSolver pnp_;
+  TrackSet tracks_;
+  PendingFrames pending_;
+  std::uint32_t next_track_id_ = 0;
+
+  // Scratch buffers, sized once in configure().
+  std::vector<Vec2f> guess_uv_;
+  std::vector<TrackStatus> klt_status_;
+  std::vector<std::uint8_t> keep_;
+  std::vector<std::uint8_t> inlier_mask_;
+  std::vector<Corner> corners_;
+  std::vector<Vec2f> existing_uv_;
+  std::vector<Vec2> ref_xy_;
+  std::vector<Vec3> pnp_points_;
+  std::vector<Vec2> pnp_xy_;
+  std::vector<int> pnp_track_;
+  std::vector<std::uint32_t> ids_;
+
+  // Reference frame of the current (re-)initialisation.
+  std::uint64_t ref_index_ = 0;
+  SE3 T_world_ref_;
+  int ref_tracks_ = 0;
+  Mat3 last_R_ref_cam_ = Mat3::Identity();  // latest rotation-only estimate against the reference
+  double recovery_step_m_ = 0;  // per-frame translation before tracking was lost (0: first init)
+  bool recovering_ = false;
+
+  // Motion model: the last two posed frames.
+  SE3 T_world_prev_;
+  SE3 T_prev_prevprev_;  // relative motion of the last step, for the constant-velocity prediction
+  std::uint64_t prev_index_ = 0;
+  bool have_velocity_ = false;
+
+  int points_at_keyframe_ = 0;
+  std::uint64_t last_keyframe_index_ = 0;
+  std::uint64_t next_emit_index_ = 0;
+  OdometryStats stats_;
+  int rotation_only_frames_ = 0;
+  int homography_inits_ = 0;
+};
+
+}  // namespace uno

@@ -1,0 +1,33 @@
+// Tuning constants of the monocular front-end, named and in one place.
+// Pixel thresholds are converted to normalised units with the focal length.
+#pragma once
+
+namespace uno::vo_params {
+
+// Initialisation: two views with enough parallax and enough inliers.
+constexpr double kInitMinParallaxDeg = 1.5;
+constexpr int kInitMinInliers = 40;
+constexpr int kInitMinPoints = 30;
+constexpr int kInitMinTracks = 50;
+// Tracks surviving from the reference below this fraction: restart from the current frame.
+constexpr double kInitMinSurvival = 0.4;
+
+// Geometric expert and PnP inlier thresholds.
+constexpr double kRelativePoseThresholdPx = 1.0;
+constexpr double kPnpThresholdPx = 2.0;
+constexpr int kPnpMinInliers = 12;
+
+// Landmarks are triangulated from a track's first sighting once the
+// ray angle exceeds this; smaller angles give depths too noisy for scale.
+constexpr double kTriangulationMinParallaxDeg = 2.0;
+constexpr double kTriangulationMaxReprojPx = 2.0;
+
+// Keyframes: when the tracked landmarks fall below this fraction of those
+// at the last keyframe, or after this many frames.
+constexpr double kKeyframePointRatio = 0.7;
+constexpr int kKeyframeMaxGap = 10;
+
+// Top up with new corners when tracks fall below this fraction of the capacity.
+constexpr double kRedetectRatio = 0.8;
+
+}  // namespace uno::vo_params

@@ -1,0 +1,134 @@
+// The CLI contract: exit codes and messages for bad input, and the shape
+// of `uno run` / `uno eval` output. Runs the built binary as users do.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/test_data.hpp"
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult run_uno(const std::string& args) {
+  const std::string command = std::string(UNO_CLI_PATH) + " " + args + " 2>&1";
+  CommandResult result;
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string last_line(const std::string& text) {
+  std::string trimmed = text;
+  while (!trimmed.empty() && trimmed.back() == '\n') trimmed.pop_back();
+  const auto pos = trimmed.rfind('\n');
+  return pos == std::string::npos ? trimmed : trimmed.substr(pos + 1);
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(run_uno("--version").exit_code, 0);
+  const auto help = run_uno("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("uno run"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_uno("").exit_code, 2);
+  EXPECT_EQ(run_uno("frobnicate").exit_code, 2);
+  const auto unknown = run_uno("run --no-such-option");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("--no-such-option"), std::string::npos);
+  const auto bad_count = run_uno("run --max-frames many");
+  EXPECT_EQ(bad_count.exit_code, 2);
+  EXPECT_NE(bad_count.output.find("--max-frames"), std::string::npos);
+  EXPECT_EQ(run_uno("run --format xml").exit_code, 2);
+  EXPECT_EQ(run_uno("run synthetic:submarine").exit_code, 2);
+  EXPECT_EQ(run_uno("eval only_one_file.txt").exit_code, 2);
+}
+
+TEST(Cli, MissingSourceExitsThree) {
+  const auto r = run_uno("run /no/such/folder");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("/no/such/folder"), std::string::npos);
+}
+
+TEST(Cli, BadConfigExitsTwoAndNamesTheKey) {
+  uno::test::ScratchDir dir("cli");
+  write_file(dir / "bad.yaml", "max_featurez: 100\n");
+  const auto r = run_uno("run --config " + (dir / "bad.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("max_featurez"), std::string::npos);
+  write_file(dir / "range.yaml", "max_features: 100000\n");
+  EXPECT_EQ(run_uno("run --config " + (dir / "range.yaml").string()).exit_code, 2);
+}
+
+TEST(Cli, MalformedDatasetExitsThreeNamingTheFile) {
+  uno::test::ScratchDir dir("cli");
+  std::filesystem::create_directories(dir / "seq" / "images");
+  write_file(dir / "seq" / "times.txt", "0.0\n");
+  write_file(dir / "seq" / "calib.txt", "500 500 319.5\n640 480\n");
+  write_file(dir / "seq" / "images" / "000000.png", "not a png");
+  const auto r = run_uno("run " + (dir / "seq").string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("calib.txt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EvalOfSim3TransformedGroundTruthIsZero) {
+  uno::test::ScratchDir dir("cli");
+  std::ofstream gt(dir / "gt.txt");
+  std::ofstream est(dir / "est.txt");
+  // A curved ground-truth path; the estimate is it under a known Sim(3).
+  const uno::Mat3 R = Eigen::AngleAxisd(0.7, uno::Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const uno::Vec3 t(4.0, -2.0, 1.5);
+  const double s = 0.37;
+  for (int i = 0; i < 40; ++i) {
+    const uno::Vec3 p(std::cos(0.1 * i) * 5, 0.05 * i, std::sin(0.1 * i) * 5);
+    const uno::Vec3 q = s * (R * p) + t;
+    char line[256];
+    std::snprintf(line, sizeof line, "%d.0 %.12f %.12f %.12f 0 0 0 1\n", i, p.x(), p.y(), p.z());
+    gt << line;
+    const uno::Quat qr(R);
+    std::snprintf(line, sizeof line, "%d.0 %.12f %.12f %.12f %.12f %.12f %.12f %.12f\n", i, q.x(), q.y(), q.z(), qr.x(),
+                  qr.y(), qr.z(), qr.w());
+    est << line;
+  }
+  gt.close();
+  est.close();
+  const auto r = run_uno("eval " + (dir / "est.txt").string() + " " + (dir / "gt.txt").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string line = last_line(r.output);
+  ASSERT_EQ(line.rfind("ATE ", 0), 0u) << line;
+  EXPECT_LT(std::stod(line.substr(4)), 1e-6) << line;
+}
+
+TEST(Cli, RunsEveryFrameOfKitti06) {
+  UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
+  uno::test::ScratchDir dir("cli");
+  const auto out = dir / "traj.txt";
+  const auto r = run_uno("run " + seq.string() + " --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames 51"), std::string::npos) << r.output;
+  EXPECT_EQ(last_line(r.output).rfind("ATE ", 0), 0u) << r.output;
+}
+
+TEST(Cli, MaxFramesLimitsTheRun) {
+  UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
+  const auto r = run_uno("run " + seq.string() + " --quiet --max-frames 5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames 5 "), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+uno_add_test(test_vo test_vo.cpp)

@@ -1,0 +1,94 @@
+// End-to-end accuracy of the monocular front-end: the project's synthetic
+// sequences (exact ground truth) and, when present, the shared real clips.
+#include <gtest/gtest.h>
+
+#include "support/test_data.hpp"
+#include "uno/dataset.hpp"
+#include "uno/synthetic.hpp"
+#include "vo_harness.hpp"
+
+namespace uno::test {
+namespace {
+
+// Issue target: ATE <= 0.5 % of the path length on every synthetic profile.
+constexpr double kSyntheticAteFractionOfPath = 0.005;
+
+void expect_synthetic_accuracy(MotionProfile profile) {
+  SyntheticConfig config;
+  config.profile = profile;
+  auto sequence = SyntheticSequence::create(config);
+  ASSERT_TRUE(sequence.ok()) << sequence.error().message;
+  auto run = run_vo(**sequence);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  const Trajectory& gt = (*sequence)->groundtruth();
+  const Trajectory est = run->sink.trajectory();
+  EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
+  EXPECT_EQ(est.size(), gt.size());
+  auto ate = ate_sim3(est, gt);
+  ASSERT_TRUE(ate.ok()) << ate.error().message;
+  const double path = path_length_m(gt);
+  RecordProperty("ate_m", std::to_string(ate->rmse_m));
+  std::printf("[ synthetic %s ] frames %zu  ATE %.5f m  path %.2f m  (%.3f %%)  %s\n", to_string(profile), est.size(),
+              ate->rmse_m, path, 100.0 * ate->rmse_m / path, run->summary.c_str());
+  EXPECT_LE(ate->rmse_m, kSyntheticAteFractionOfPath * path);
+}
+
+TEST(VoSynthetic, Car) { expect_synthetic_accuracy(MotionProfile::kCar); }
+TEST(VoSynthetic, Drone) { expect_synthetic_accuracy(MotionProfile::kDrone); }
+TEST(VoSynthetic, Handheld) { expect_synthetic_accuracy(MotionProfile::kHandheld); }
+
+TEST(VoSynthetic, SameInputGivesTheSameBits) {
+  SyntheticConfig config;
+  config.profile = MotionProfile::kDrone;
+  config.frames = 40;
+  std::vector<PoseEstimate> first;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto sequence = SyntheticSequence::create(config);
+    ASSERT_TRUE(sequence.ok());
+    auto run = run_vo(**sequence);
+    ASSERT_TRUE(run.ok());
+    if (attempt == 0) {
+      first = run->sink.estimates;
+      continue;
+    }
+    ASSERT_EQ(first.size(), run->sink.estimates.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(first[i].state, run->sink.estimates[i].state);
+      EXPECT_EQ(first[i].T_world_cam.matrix(), run->sink.estimates[i].T_world_cam.matrix()) << "frame " << i;
+    }
+  }
+}
+
+struct RealTarget {
+  const char* sequence;
+  double max_ate_m;
+};
+
+void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m) {
+  auto dataset = open_dataset(dir.string());
+  ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+  ASSERT_TRUE(dataset->groundtruth.has_value());
+  auto run = run_vo(*dataset->source);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  const Trajectory est = run->sink.trajectory();
+  EXPECT_EQ(run->stats.without_pose, 0u);
+  EXPECT_EQ(run->stats.reinitialisations, 0u) << run->summary;
+  auto ate = ate_sim3(est, *dataset->groundtruth);
+  ASSERT_TRUE(ate.ok()) << ate.error().message;
+  std::printf("[ %s ] frames %zu  ATE %.4f m  %s\n", dir.filename().c_str(), est.size(), ate->rmse_m,
+              run->summary.c_str());
+  EXPECT_LE(ate->rmse_m, max_ate_m);
+}
+
+TEST(VoReal, Kitti06) {
+  UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
+  expect_real_accuracy(seq, 0.05);
+}
+
+TEST(VoReal, Kitti01) {
+  UNO_REQUIRE_SEQUENCE(seq, "kitti01_0000_0050");
+  expect_real_accuracy(seq, 1.0);
+}
+
+}  // namespace
+}  // namespace uno::test
