@@ -40,8 +40,10 @@ struct Sim3 {
 };
 
 // Least-squares similarity (or rigid, with_scale = false) transform taking
-// src onto dst (Umeyama 1991). Needs >= 3 non-collinear points for a unique
-// rotation; fewer or degenerate input gives an error.
+// src onto dst (Umeyama 1991). Fewer than 3 points, or a set with fewer than
+// 2 distinct positions, gives an error. Collinear points (a straight drive)
+// leave the roll about the line unobservable: one of the equally good
+// rotations is returned, and positions (hence ATE) are still exact.
 Result<Sim3> umeyama_alignment(const std::vector<Vec3>& src, const std::vector<Vec3>& dst, bool with_scale);
 
 struct AteStats {
@@ -50,6 +52,11 @@ struct AteStats {
   Sim3 alignment;
 };
 Result<AteStats> compute_ate(const PosePairs& pairs, bool with_scale);
+
+// The one-line ATE summary that `uno eval` and `uno run` print last, e.g.
+//   "ATE 0.041234 m rmse (Sim3, scale 1.0234, 51 poses)"
+// Tools read this line: keep its format stable.
+std::string ate_summary_line(const AteStats& ate, bool with_scale);
 
 struct RpeStats {
   std::size_t pairs = 0;

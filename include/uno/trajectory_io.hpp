@@ -28,8 +28,16 @@ Result<TrajectoryFormat> detect_trajectory_format(const std::string& path);
 
 Status write_trajectory(const std::string& path, const Trajectory& trajectory, TrajectoryFormat format);
 
-// Formats one pose line (no newline) into buf; returns the length. Shared by
-// the file sink and write_trajectory so both produce identical bytes.
+// Line capacity of the sink and write_trajectory (plus one for the NUL):
+// any pose with coordinates below 1e9 m fits (KITTI: at most 12 x 21 chars);
+// lines that do not fit (absurd coordinates) are refused, never truncated.
+inline constexpr int kMaxPoseLineChars = 320;
+
+// Formats one pose line (no newline) into buf; returns the length, or -1 if
+// it does not fit in capacity (NUL included). Shared by the file sink and
+// write_trajectory so both produce identical bytes. TUM: the time is printed
+// exactly from the nanoseconds ("%.9f" seconds), positions and quaternion
+// with 9 decimals, qw >= 0. KITTI: 12 values with 9 decimals.
 int format_pose_line(char* buf, int capacity, const StampedPose& pose, TrajectoryFormat format);
 
 // A PoseSink that appends one line per estimate and flushes it at once, so a

@@ -1,0 +1,12 @@
+target_sources(uno PRIVATE
+  seconds_text.cpp
+  text_fields.cpp
+  trajectory_io.cpp
+  trajectory_file_sink.cpp
+  association.cpp
+  umeyama.cpp
+  ate.cpp
+  rpe.cpp
+  kitti_errors.cpp
+  trajectory_svg.cpp
+  eval_command.cpp)

@@ -1,0 +1,11 @@
+uno_add_test(test_eval
+  seconds_text_test.cpp
+  trajectory_io_test.cpp
+  trajectory_file_sink_test.cpp
+  association_test.cpp
+  alignment_test.cpp
+  rpe_test.cpp
+  kitti_errors_test.cpp
+  trajectory_svg_test.cpp
+  eval_command_test.cpp
+  allocation_counter.cpp)
