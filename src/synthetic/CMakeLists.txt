@@ -1,0 +1,13 @@
+target_sources(uno PRIVATE
+  scene.cpp
+  texture_synthesis.cpp
+  texture_atlas.cpp
+  renderer.cpp
+  motion.cpp
+  motion_profile.cpp
+  car_scene.cpp
+  room_scenes.cpp
+  scene_builders.cpp
+  synthetic_sequence.cpp
+  depth_png.cpp
+  dataset_writer.cpp)
