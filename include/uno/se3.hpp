@@ -75,7 +75,11 @@ class SE3 {
       c = 1.0 / 6.0 - theta2 / 120.0;
     } else {
       const double theta = std::sqrt(theta2);
-      b = (1.0 - std::cos(theta)) / theta2;
+      // (1 - cos) / theta^2 by the half-angle identity: 1 - cos(theta)
+      // cancels to a 1e-4 relative error near theta = 1e-6, and b scales
+      // the first-order term of V (the translation would be 1e-10 off).
+      const double sinc_half = std::sin(0.5 * theta) / (0.5 * theta);
+      b = 0.5 * sinc_half * sinc_half;
       c = (theta - std::sin(theta)) / (theta2 * theta);
     }
     const Mat3 V = Mat3::Identity() + b * K + c * K * K;
@@ -111,10 +115,13 @@ class SE3 {
   Vec3 t_;
 };
 
-// Angle of the relative rotation between two rotations, in radians.
+// Angle of a rotation (e.g. of the relative rotation R_a^T R_b), in [0, pi].
+// atan2 of the sine (from the skew part) and the cosine (from the trace):
+// acos of the cosine alone loses half the digits near 0 (1e-8 rad reads
+// as 0, 1e-7 rad is 1% off).
 inline double rotation_angle_rad(const Mat3& R) {
-  const double c = std::clamp((R.trace() - 1.0) * 0.5, -1.0, 1.0);
-  return std::acos(c);
+  const Vec3 two_sin_axis(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return std::atan2(0.5 * two_sin_axis.norm(), 0.5 * (R.trace() - 1.0));
 }
 
 }  // namespace uno

@@ -77,8 +77,13 @@ class Camera {
   std::string describe() const;
 
  private:
-  explicit Camera(const CameraIntrinsics& k) : k_(k) {}
+  Camera(const CameraIntrinsics& k, double max_valid_radius)
+      : k_(k), max_valid_radius_(max_valid_radius) {}
   CameraIntrinsics k_;
+  // Where the distortion stops being invertible (its radial profile folds
+  // back), found once in create(): the undistorted radius |xy| for radtan,
+  // the ray angle theta (rad) for Kannala-Brandt; infinite for pinhole.
+  double max_valid_radius_ = 0;
 };
 
 }  // namespace uno

@@ -1,0 +1,4 @@
+uno_add_test(test_core
+  se3_test.cpp
+  prng_test.cpp
+  result_test.cpp)
