@@ -11,6 +11,7 @@ void TrackSet::configure(int capacity) {
   origin_.resize(capacity);
   has_point_.resize(capacity);
   p_world_.resize(capacity);
+  parallax_deg_.resize(capacity);
 }
 
 void TrackSet::add(std::uint32_t id, const Vec2f& uv_px, const Vec2& xy_norm, const TrackOrigin& origin) {
@@ -33,6 +34,7 @@ void TrackSet::compact(std::span<const std::uint8_t> keep) {
       origin_[out] = origin_[i];
       has_point_[out] = has_point_[i];
       p_world_[out] = p_world_[i];
+      parallax_deg_[out] = parallax_deg_[i];
     }
     ++out;
   }

@@ -49,10 +49,14 @@ class TrackSet {
 
   bool has_point(int i) const { return has_point_[i] != 0; }
   const Vec3& p_world(int i) const { return p_world_[i]; }
-  void set_point(int i, const Vec3& p_world) {
+  // parallax_deg: ray angle of the triangulation, so that a later, wider
+  // baseline can replace the point with a better one.
+  void set_point(int i, const Vec3& p_world, double parallax_deg) {
     p_world_[i] = p_world;
+    parallax_deg_[i] = parallax_deg;
     has_point_[i] = 1;
   }
+  double point_parallax_deg(int i) const { return parallax_deg_[i]; }
   void clear_point(int i) { has_point_[i] = 0; }
   int points() const;
 
@@ -66,6 +70,7 @@ class TrackSet {
   std::vector<TrackOrigin> origin_;
   std::vector<std::uint8_t> has_point_;
   std::vector<Vec3> p_world_;
+  std::vector<double> parallax_deg_;
 };
 
 }  // namespace uno

@@ -231,7 +231,7 @@ bool VisualOdometry::try_initialise(const Frame& frame, const RelativePose& rel)
     tracks_.clear_point(i);
     TrackOrigin& origin = tracks_.origin(i);
     origin.T_world_cam = T_world_ref_;
-    if (keep_[i] != 0) tracks_.set_point(i, T_world_ref_ * (scale * pnp_points_[i]));
+    if (keep_[i] != 0) tracks_.set_point(i, T_world_ref_ * (scale * pnp_points_[i]), rel.median_parallax_deg);
   }
   const SE3 T_cur_ref(rel.R_cur_ref, scale * rel.t_cur_ref);
   SE3 T_world_cur = T_world_ref_ * T_cur_ref.inverse();
@@ -354,16 +354,18 @@ void VisualOdometry::triangulate_new_points(const SE3& T_world_cam) {
   const SE3 T_cam_world = T_world_cam.inverse();
   const double max_err = px_to_norm(vo_params::kTriangulationMaxReprojPx);
   for (int i = 0; i < tracks_.size(); ++i) {
-    if (tracks_.has_point(i)) continue;
     const TrackOrigin& origin = tracks_.origin(i);
     const SE3 T_cur_origin = T_cam_world * origin.T_world_cam;
     const Triangulated tri = triangulate_two_view(T_cur_origin, origin.xy_norm, tracks_.xy_norm()[i]);
     if (!tri.valid || tri.parallax_deg < vo_params::kTriangulationMinParallaxDeg) continue;
+    // A landmark is re-triangulated only once the baseline has grown enough
+    // to make its depth clearly better than the one it has.
+    if (tracks_.has_point(i) && tri.parallax_deg < vo_params::kRetriangulationGain * tracks_.point_parallax_deg(i)) continue;
     const Vec3 p_cur = T_cur_origin * tri.p_ref;
     const Vec2 err_cur = p_cur.head<2>() / p_cur.z() - tracks_.xy_norm()[i];
     const Vec2 err_ref = tri.p_ref.head<2>() / tri.p_ref.z() - origin.xy_norm;
     if (err_cur.norm() > max_err || err_ref.norm() > max_err) continue;
-    tracks_.set_point(i, origin.T_world_cam * tri.p_ref);
+    tracks_.set_point(i, origin.T_world_cam * tri.p_ref, tri.parallax_deg);
   }
 }
 

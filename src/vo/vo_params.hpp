@@ -10,7 +10,7 @@ constexpr int kInitMinInliers = 40;
 constexpr int kInitMinPoints = 30;
 constexpr int kInitMinTracks = 50;
 // Tracks surviving from the reference below this fraction: restart from the current frame.
-constexpr double kInitMinSurvival = 0.4;
+constexpr double kInitMinSurvival = 0.15;
 
 // Geometric expert and PnP inlier thresholds.
 constexpr double kRelativePoseThresholdPx = 1.0;
@@ -21,6 +21,7 @@ constexpr int kPnpMinInliers = 12;
 // ray angle exceeds this; smaller angles give depths too noisy for scale.
 constexpr double kTriangulationMinParallaxDeg = 2.0;
 constexpr double kTriangulationMaxReprojPx = 2.0;
+constexpr double kRetriangulationGain = 1.5;
 
 // Keyframes: when the tracked landmarks fall below this fraction of those
 // at the last keyframe, or after this many frames.

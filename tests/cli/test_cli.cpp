@@ -1,5 +1,6 @@
 // The CLI contract: exit codes and messages for bad input, and the shape
 // of `uno run` / `uno eval` output. Runs the built binary as users do.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "support/test_data.hpp"
+#include "uno/se3.hpp"
 
 namespace {
 
@@ -42,7 +44,7 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_uno("--version").exit_code, 0);
   const auto help = run_uno("--help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("uno run"), std::string::npos);
+  EXPECT_NE(help.output.find("run [SOURCE]"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
