@@ -1,0 +1,14 @@
+target_sources(uno PRIVATE
+  cheirality.cpp
+  essential.cpp
+  essential_ransac.cpp
+  essential_refinement.cpp
+  five_point.cpp
+  geometric_expert.cpp
+  homography.cpp
+  homography_decomposition.cpp
+  homography_ransac.cpp
+  homography_refinement.cpp
+  model_selection.cpp
+  planar_pose.cpp
+  rotation_fit.cpp)

@@ -1,0 +1,53 @@
+// Pieces shared by the RANSAC loops: sampling without replacement from the
+// portable PRNG, the adaptive iteration bound, and MSAC scoring.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/prng.hpp"
+
+namespace uno {
+
+struct RansacParams {
+  double threshold_sq = 0;  // squared inlier threshold on the model's error
+  int max_iterations = 500;
+  int min_iterations = 8;  // a few extra draws are cheap insurance against a lucky first model
+  double confidence = 0.999;
+};
+
+// k distinct indices in [0, n), in draw order (n >= k, k tiny: rejection is cheapest).
+template <int K>
+void draw_sample(Prng& prng, int n, int (&out)[K]) {
+  for (int k = 0; k < K; ++k) {
+    bool repeated = true;
+    while (repeated) {
+      out[k] = static_cast<int>(prng.uniform(static_cast<std::uint32_t>(n)));
+      repeated = std::find(out, out + k, out[k]) != out + k;
+    }
+  }
+}
+
+// Draws needed to see one all-inlier sample with probability `confidence`
+// when a fraction `inlier_ratio` of the data are inliers.
+inline int adaptive_iterations(double inlier_ratio, int sample_size, const RansacParams& params) {
+  const double p_good_sample = std::pow(std::clamp(inlier_ratio, 0.0, 1.0), sample_size);
+  int needed = params.max_iterations;
+  if (p_good_sample >= 1.0) {
+    needed = 1;
+  } else if (p_good_sample > 0.0) {
+    const double n = std::log(1.0 - params.confidence) / std::log1p(-p_good_sample);
+    if (n < static_cast<double>(params.max_iterations)) needed = static_cast<int>(std::ceil(n));
+  }
+  return std::clamp(needed, std::min(params.min_iterations, params.max_iterations), params.max_iterations);
+}
+
+// MSAC (Torr & Zisserman 2000): inliers cost their error, outliers the
+// threshold. Scores the fit quality, not just the count.
+struct MsacScore {
+  double cost = 0;
+  int inliers = 0;
+};
+
+}  // namespace uno
