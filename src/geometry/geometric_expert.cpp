@@ -5,7 +5,6 @@
 #include <cstdarg>
 #include <cstdio>
 #include <numbers>
-#include <optional>
 
 #include "core/prng.hpp"
 #include "geometry/cheirality.hpp"
@@ -56,7 +55,6 @@ constexpr double kRotationAgreementDeg = 0.1;
 // Confidence shaping (see RelativePose::confidence).
 constexpr double kFullTrustParallaxMultiple = 3.0;
 constexpr double kGricMarginForFullTrust = 1.0;  // GRIC units per scored point
-constexpr double kUndecidedTrust = 0.5;          // a fallback model after the preferred one failed
 
 }  // namespace
 
@@ -73,6 +71,13 @@ const char* to_string(RelativePoseModel model) {
   }
   return "unknown";
 }
+
+struct GeometricExpert::Fits {
+  PoseCandidate e_pose;
+  int e_inliers = 0;
+  Mat3 H = Mat3::Identity();
+  int h_inliers = 0;
+};
 
 Status GeometricExpert::configure(int max_points, const RelativePoseParams& params) {
   if (max_points < 1 || max_points > kMaxGeometryPoints) {
@@ -104,7 +109,7 @@ Status GeometricExpert::configure(int max_points, const RelativePoseParams& para
   x_cur_.assign(n, Vec3::Zero());
   mask_e_.assign(n, 0);
   mask_h_.assign(n, 0);
-  mask_work_.assign(n, 0);
+  mask_union_.assign(n, 0);
   err2_e_.assign(n, 0.0);
   err2_h_.assign(n, 0.0);
   err2_r_.assign(n, 0.0);
@@ -143,7 +148,7 @@ GeometricExpert::Fits GeometricExpert::fit_models(int n, std::uint64_t seed) {
   Prng prng_e(Prng::mix(seed, kEssentialStream));
   constexpr double gate2 = kRefineGate * kRefineGate;
   LocalOptimization lo;
-  lo.scratch_mask = std::span<std::uint8_t>(mask_work_.data(), n);
+  lo.scratch_mask = std::span<std::uint8_t>(mask_union_.data(), n);
   lo.gate_threshold_sq = thr2_e * gate2;
   lo.cauchy_scale = params_.inlier_threshold_norm;
   const EssentialHypothesis eh = ransac_essential(xr, xc, ransac, prng_e, &lo);
@@ -206,156 +211,6 @@ RelativePose GeometricExpert::failed(const char* reason) {
   return out;
 }
 
-double GeometricExpert::parallax_trust(double parallax_deg) const {
-  if (params_.min_parallax_deg <= 0) return 1.0;
-  return std::min(1.0, parallax_deg / (kFullTrustParallaxMultiple * params_.min_parallax_deg));
-}
-
-GeometricExpert::Selection GeometricExpert::select_model(const Call& call) {
-  const int n = call.n;
-  const std::span<const double> err2_e(err2_e_.data(), n);
-  const std::span<const double> err2_h(err2_h_.data(), n);
-  const std::span<std::uint8_t> work(mask_work_.data(), n);
-  const double thr2 = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
-  const double thr2_h = thr2 * (kChi2Dof2 / kChi2Dof1);
-  constexpr double gate2 = kRefineGate * kRefineGate;
-
-  Selection sel;
-  // GRIC needs the tracker's actual noise. It comes from the essential
-  // residuals (one constraint, least biased by the choice of model) within
-  // the refinement gate, clamped around the threshold's nominal sigma.
-  const double sigma_nominal = params_.inlier_threshold_norm / std::sqrt(kChi2Dof1);
-  sel.sigma = sigma_nominal;
-  if (call.e_ok) {
-    for (int i = 0; i < n; ++i) work[i] = err2_e[i] < gate2 * thr2 ? 1 : 0;
-    sel.sigma = std::clamp(robust_sigma(err2_e, work, 1, std::span<double>(scratch_.data(), n)),
-                           sigma_nominal / kSigmaRange, sigma_nominal * kSigmaRange);
-  }
-  sel.use_homography = !call.e_ok;
-  sel.planar_scene = !call.e_ok;
-  if (!call.e_ok || !call.h_ok) return sel;
-
-  // Scored on the points either model explains: points both reject say
-  // nothing about which is right, and would favour E by its lower cap.
-  for (int i = 0; i < n; ++i) work[i] = (mask_e_[i] | mask_h_[i]) != 0 ? 1 : 0;
-  const GricScore gric_e = compute_gric(kGricEssential, err2_e, work, sel.sigma);
-  const GricScore gric_h = compute_gric(kGricHomography, err2_h, work, sel.sigma);
-  // A homography that also covers nearly all of E's inliers means a (nearly)
-  // planar scene, where the five-point pose has a twin: the planar path,
-  // which can tell the two apart or refuse, takes it. Coverage is counted
-  // within the refinement gate, where noise above the nominal level does not
-  // yet thin out H's (two-constraint) inliers faster than E's.
-  int covered = 0;
-  for (int i = 0; i < n; ++i) covered += mask_e_[i] != 0 && err2_h[i] < gate2 * thr2_h ? 1 : 0;
-  sel.planar_scene = covered >= kPlanarCoverage * call.fits.e_inliers;
-  sel.use_homography = sel.planar_scene || gric_h.score < gric_e.score;
-  const double margin = std::abs(gric_h.score - gric_e.score) / std::max(gric_e.points, 1);
-  sel.trust = std::clamp(0.5 + 0.5 * margin / kGricMarginForFullTrust, 0.5, 1.0);
-  return sel;
-}
-
-bool GeometricExpert::rotation_explains(const Call& call, const Selection& sel, std::span<const std::uint8_t> support,
-                                        const Mat3& R_rot) {
-  const int n = call.n;
-  const std::span<double> err2_r(err2_r_.data(), n);
-  for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(R_rot, x_ref_[i], x_cur_[i]);
-  const GricScore gric_rot = compute_gric(kGricRotation, err2_r, support, sel.sigma);
-  const GricScore gric_won =
-      sel.use_homography ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n), support, sel.sigma)
-                         : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n), support, sel.sigma);
-  return gric_rot.score <= gric_won.score;
-}
-
-RelativePose GeometricExpert::rotation_only(const Call& call, std::span<const std::uint8_t> support, const Mat3& R,
-                                            double parallax_deg, const char* why) {
-  std::copy(support.begin(), support.end(), call.inlier_mask.begin());
-  RelativePose out;
-  out.model = RelativePoseModel::kRotationOnly;
-  out.R_cur_ref = R;
-  for (const std::uint8_t m : support) out.inliers += m;
-  out.confidence = static_cast<double>(out.inliers) / call.n;
-  out.median_parallax_deg = parallax_deg;
-  out.planar = call.h_ok;
-  out.low_parallax = true;
-  out.reason = why;
-  return out;
-}
-
-std::optional<RelativePose> GeometricExpert::planar_result(const Call& call, const Selection& sel, const Mat3& R_rot) {
-  const std::span<const Vec3> xr(x_ref_.data(), call.n);
-  const std::span<const Vec3> xc(x_cur_.data(), call.n);
-  const std::span<const std::uint8_t> mask_h(mask_h_.data(), call.n);
-  const std::span<std::uint8_t> work(mask_work_.data(), call.n);
-  PlanarPoseParams planar_params;
-  planar_params.essential_threshold_sq = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
-  const PlanarPose planar = choose_planar_pose(call.fits.H, xr, xc, mask_h, planar_params);
-  if (!planar.ok) {
-    if (sel.planar_scene) return failed("planar: no physically possible homography decomposition");
-    return std::nullopt;  // GRIC's preference was not decisive: the essential model takes over
-  }
-  const double tan_min_parallax = std::tan(params_.min_parallax_deg * kDegToRad);
-  if (planar.pure_rotation || planar.translation_over_depth < tan_min_parallax) {
-    return rotation_only(
-        call, mask_h, R_rot, median_parallax_deg(R_rot, mask_h),
-        format_reason("rotation only: homography translation %.4f of the plane depth", planar.translation_over_depth));
-  }
-  std::copy(mask_h.begin(), mask_h.end(), work.begin());
-  const int inliers = keep_in_front(planar.pose, xr, xc, work);
-  const double parallax = median_parallax_deg(planar.pose.R_cur_ref, work);
-  const bool low_parallax = parallax < params_.min_parallax_deg;
-  if (planar.ambiguous && !(low_parallax && planar.alternative_rotation_deg < kRotationAgreementDeg)) {
-    // Both decompositions reproduce every correspondence and keep every point
-    // visible; the five-point model has the same two-fold ambiguity on a
-    // plane. Picking one would be a coin toss.
-    return failed(format_reason("planar: two decompositions fit equally well (rotations %.1f deg apart)",
-                                planar.alternative_rotation_deg));
-  }
-  if (low_parallax) {
-    return rotation_only(call, mask_h, planar.pose.R_cur_ref, parallax,
-                         format_reason("rotation only: parallax %.3f deg", parallax));
-  }
-  std::copy(work.begin(), work.end(), call.inlier_mask.begin());
-  RelativePose out;
-  out.model = RelativePoseModel::kHomography;
-  out.R_cur_ref = planar.pose.R_cur_ref;
-  out.t_cur_ref = planar.pose.t_cur_ref;
-  out.inliers = inliers;
-  out.median_parallax_deg = parallax;
-  out.planar = true;
-  out.confidence = static_cast<double>(inliers) / call.n * parallax_trust(parallax) * sel.trust;
-  out.reason = "planar: the homography explains the inliers";
-  return out;
-}
-
-RelativePose GeometricExpert::essential_result(const Call& call, double trust, const char* reason) {
-  const std::span<const Vec3> xr(x_ref_.data(), call.n);
-  const std::span<const Vec3> xc(x_cur_.data(), call.n);
-  const std::span<const std::uint8_t> mask_e(mask_e_.data(), call.n);
-  const std::span<std::uint8_t> work(mask_work_.data(), call.n);
-  const PoseCandidate& pose = call.fits.e_pose;
-  std::copy(mask_e.begin(), mask_e.end(), work.begin());
-  const int inliers = keep_in_front(pose, xr, xc, work);
-  if (inliers < call.min_support) {
-    return failed(format_reason("cheirality: %d of %d inliers in front of both cameras, need %d", inliers,
-                                call.fits.e_inliers, call.min_support));
-  }
-  const double parallax = median_parallax_deg(pose.R_cur_ref, work);
-  if (parallax < params_.min_parallax_deg) {
-    return rotation_only(call, mask_e, pose.R_cur_ref, parallax,
-                         format_reason("rotation only: parallax %.3f deg", parallax));
-  }
-  std::copy(work.begin(), work.end(), call.inlier_mask.begin());
-  RelativePose out;
-  out.model = RelativePoseModel::kEssential;
-  out.R_cur_ref = pose.R_cur_ref;
-  out.t_cur_ref = pose.t_cur_ref;
-  out.inliers = inliers;
-  out.median_parallax_deg = parallax;
-  out.confidence = static_cast<double>(inliers) / call.n * parallax_trust(parallax) * trust;
-  out.reason = reason;
-  return out;
-}
-
 RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur, std::uint64_t seed,
                                        std::span<std::uint8_t> inlier_mask) {
   std::fill(inlier_mask.begin(), inlier_mask.end(), 0);
@@ -366,47 +221,164 @@ RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<c
   if (xy_ref.size() > static_cast<std::size_t>(capacity_)) {
     return failed(format_reason("bad input: %zu points exceed the configured %d", xy_ref.size(), capacity_));
   }
-  Call call;
-  call.n = static_cast<int>(xy_ref.size());
-  call.inlier_mask = inlier_mask;
-  if (call.n < params_.min_inliers) {
-    return failed(format_reason("too few points: %d, need %d", call.n, params_.min_inliers));
+  const int n = static_cast<int>(xy_ref.size());
+  const int min_support =
+      std::max(params_.min_inliers, static_cast<int>(std::ceil(params_.min_inlier_ratio * static_cast<double>(n))));
+  if (n < params_.min_inliers) {
+    return failed(format_reason("too few points: %d, need %d", n, params_.min_inliers));
   }
   if (!load(xy_ref, xy_cur)) return failed("bad input: non-finite coordinates");
 
-  call.min_support = std::max(params_.min_inliers,
-                              static_cast<int>(std::ceil(params_.min_inlier_ratio * static_cast<double>(call.n))));
-  call.fits = fit_models(call.n, seed);
-  call.e_ok = call.fits.e_inliers >= call.min_support;
-  call.h_ok = call.fits.h_inliers >= call.min_support;
-  if (!call.e_ok && !call.h_ok) {
-    return failed(format_reason("too few inliers: essential %d, homography %d of %d points, need %d",
-                                call.fits.e_inliers, call.fits.h_inliers, call.n, call.min_support));
+  const std::span<const Vec3> xr(x_ref_.data(), n);
+  const std::span<const Vec3> xc(x_cur_.data(), n);
+  const std::span<const std::uint8_t> mask_e(mask_e_.data(), n);
+  const std::span<const std::uint8_t> mask_h(mask_h_.data(), n);
+  const std::span<std::uint8_t> chosen(mask_union_.data(), n);
+  const Fits fits = fit_models(n, seed);
+  const bool e_ok = fits.e_inliers >= min_support;
+  const bool h_ok = fits.h_inliers >= min_support;
+  if (!e_ok && !h_ok) {
+    return failed(format_reason("too few inliers: essential %d, homography %d of %d points, need %d", fits.e_inliers,
+                                fits.h_inliers, n, min_support));
   }
-  const Selection sel = select_model(call);
+
+  // Model selection on the points either model explains: points both reject
+  // say nothing about which is right, and would favour E by their lower cap.
+  // sigma comes from the essential residuals (one constraint, least biased
+  // by the choice of model), within the refinement gate.
+  const std::span<const double> err2_e(err2_e_.data(), n);
+  const std::span<const double> err2_h(err2_h_.data(), n);
+  const double thr2 = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
+  const double thr2_h = thr2 * (kChi2Dof2 / kChi2Dof1);
+  const double sigma_nominal = params_.inlier_threshold_norm / std::sqrt(kChi2Dof1);
+  double sigma = sigma_nominal;
+  if (e_ok) {
+    for (int i = 0; i < n; ++i) chosen[i] = err2_e[i] < kRefineGate * kRefineGate * thr2 ? 1 : 0;
+    sigma = std::clamp(robust_sigma(err2_e, chosen, 1, std::span<double>(scratch_.data(), n)),
+                       sigma_nominal / kSigmaRange, sigma_nominal * kSigmaRange);
+  }
+  bool use_h = !e_ok;
+  bool planar_scene = !e_ok;
+  double selection_trust = 1.0;
+  if (e_ok && h_ok) {
+    for (int i = 0; i < n; ++i) chosen[i] = (mask_e[i] | mask_h[i]) != 0 ? 1 : 0;
+    const GricScore gric_e = compute_gric(kGricEssential, err2_e, chosen, sigma);
+    const GricScore gric_h = compute_gric(kGricHomography, err2_h, chosen, sigma);
+    // A homography that also covers nearly all of E's inliers means a
+    // (nearly) planar scene, where the five-point pose has a twin: the
+    // planar path, which knows how to tell them apart or refuse, takes it.
+    // Coverage is counted within the refinement gate, where noise above the
+    // nominal level does not yet thin out H's (two-constraint) inliers
+    // faster than E's.
+    int covered = 0;
+    for (int i = 0; i < n; ++i) covered += mask_e[i] != 0 && err2_h[i] < kRefineGate * kRefineGate * thr2_h ? 1 : 0;
+    planar_scene = covered >= kPlanarCoverage * fits.e_inliers;
+    use_h = planar_scene || gric_h.score < gric_e.score;
+    const double margin = std::abs(gric_h.score - gric_e.score) / std::max(gric_e.points, 1);
+    selection_trust = std::clamp(0.5 + 0.5 * margin / kGricMarginForFullTrust, 0.5, 1.0);
+  }
 
   // Pure rotation is a third model: if it explains the winner's support as
-  // well (GRIC, 3 parameters), no translation is observable at all and R is
-  // the Kabsch fit. (When a translation is detected but too small to
-  // triangulate with, the rotation-only answer keeps the model's own R,
-  // which accounts for the translation's flow instead of absorbing it.)
-  const std::span<const std::uint8_t> support(sel.use_homography ? mask_h_.data() : mask_e_.data(), call.n);
+  // well (GRIC, 3 parameters), no translation is observable at all.
+  const std::span<const std::uint8_t> support = use_h ? mask_h : mask_e;
   Mat3 R_rot;
-  if (!fit_rotation(std::span<const Vec3>(x_ref_.data(), call.n), std::span<const Vec3>(x_cur_.data(), call.n), support,
-                    R_rot)) {
-    return failed("degenerate: the inlier bearings do not fix a rotation");
-  }
-  if (rotation_explains(call, sel, support, R_rot)) {
+  if (!fit_rotation(xr, xc, support, R_rot)) return failed("degenerate: the inlier bearings do not fix a rotation");
+  const std::span<double> err2_r(err2_r_.data(), n);
+  for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(R_rot, xr[i], xc[i]);
+  const GricScore gric_rot = compute_gric(kGricRotation, err2_r, support, sigma);
+  const GricScore gric_won = use_h ? compute_gric(kGricHomography, err2_h, support, sigma)
+                                   : compute_gric(kGricEssential, err2_e, support, sigma);
+  // R is the Kabsch fit when no translation is detectable at all, and the
+  // accepted model's own R when a translation is detected but too small to
+  // triangulate with: there the model still accounts for the translation's
+  // flow, which a pure rotation would absorb into R.
+  auto rotation_only = [&](const Mat3& R, double parallax_deg, const char* why) {
+    std::copy(support.begin(), support.end(), inlier_mask.begin());
+    RelativePose out;
+    out.model = RelativePoseModel::kRotationOnly;
+    out.R_cur_ref = R;
+    out.inliers = use_h ? fits.h_inliers : fits.e_inliers;
+    out.confidence = static_cast<double>(out.inliers) / n;
+    out.median_parallax_deg = parallax_deg;
+    out.planar = h_ok;
+    out.low_parallax = true;
+    out.reason = why;
+    return out;
+  };
+  if (gric_rot.score <= gric_won.score) {
     const double parallax = median_parallax_deg(R_rot, support);
-    return rotation_only(call, support, R_rot, parallax,
+    return rotation_only(R_rot, parallax,
                          format_reason("rotation only: parallax %.3f deg, no translation detected", parallax));
   }
+  const double tan_min_parallax = std::tan(params_.min_parallax_deg * kDegToRad);
+  auto parallax_trust = [&](double parallax_deg) {
+    if (params_.min_parallax_deg <= 0) return 1.0;
+    return std::min(1.0, parallax_deg / (kFullTrustParallaxMultiple * params_.min_parallax_deg));
+  };
 
-  if (sel.use_homography) {
-    if (std::optional<RelativePose> planar = planar_result(call, sel, R_rot)) return *planar;
-    return essential_result(call, kUndecidedTrust, "planar decomposition failed: essential used");
+  const char* fallback = "";
+  if (use_h) {
+    PlanarPoseParams planar_params;
+    planar_params.essential_threshold_sq = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
+    const PlanarPose planar = choose_planar_pose(fits.H, xr, xc, mask_h, planar_params);
+    if (planar.ok && (planar.pure_rotation || planar.translation_over_depth < tan_min_parallax)) {
+      return rotation_only(R_rot, median_parallax_deg(R_rot, support),
+                           format_reason("rotation only: homography translation %.4f of the plane depth",
+                                         planar.translation_over_depth));
+    }
+    if (planar.ok) {
+      std::copy(mask_h.begin(), mask_h.end(), chosen.begin());
+      const int inliers = keep_in_front(planar.pose, xr, xc, chosen);
+      const double parallax = median_parallax_deg(planar.pose.R_cur_ref, chosen);
+      const bool low_parallax = parallax < params_.min_parallax_deg;
+      if (planar.ambiguous && !(low_parallax && planar.alternative_rotation_deg < kRotationAgreementDeg)) {
+        // Both decompositions reproduce every correspondence and keep every
+        // point visible; the five-point model has the same two-fold
+        // ambiguity on a plane. Picking one would be a coin toss.
+        return failed(format_reason("planar: two decompositions fit equally well (rotations %.1f deg apart)",
+                                    planar.alternative_rotation_deg));
+      }
+      if (low_parallax) {
+        return rotation_only(planar.pose.R_cur_ref, parallax,
+                             format_reason("rotation only: parallax %.3f deg", parallax));
+      }
+      std::copy(chosen.begin(), chosen.end(), inlier_mask.begin());
+      RelativePose out;
+      out.model = RelativePoseModel::kHomography;
+      out.R_cur_ref = planar.pose.R_cur_ref;
+      out.t_cur_ref = planar.pose.t_cur_ref;
+      out.inliers = inliers;
+      out.median_parallax_deg = parallax;
+      out.planar = true;
+      out.confidence = static_cast<double>(inliers) / n * parallax_trust(parallax) * selection_trust;
+      out.reason = "planar: the homography explains the inliers";
+      return out;
+    }
+    if (planar_scene) return failed("planar: no physically possible homography decomposition");
+    fallback = "planar decomposition failed: essential used";
+    selection_trust = 0.5;
   }
-  return essential_result(call, sel.trust, "");
+
+  std::copy(mask_e.begin(), mask_e.end(), chosen.begin());
+  const int inliers = keep_in_front(fits.e_pose, xr, xc, chosen);
+  if (inliers < min_support) {
+    return failed(format_reason("cheirality: %d of %d inliers in front of both cameras, need %d", inliers,
+                                fits.e_inliers, min_support));
+  }
+  const double parallax = median_parallax_deg(fits.e_pose.R_cur_ref, chosen);
+  if (parallax < params_.min_parallax_deg) {
+    return rotation_only(fits.e_pose.R_cur_ref, parallax, format_reason("rotation only: parallax %.3f deg", parallax));
+  }
+  std::copy(chosen.begin(), chosen.end(), inlier_mask.begin());
+  RelativePose out;
+  out.model = RelativePoseModel::kEssential;
+  out.R_cur_ref = fits.e_pose.R_cur_ref;
+  out.t_cur_ref = fits.e_pose.t_cur_ref;
+  out.inliers = inliers;
+  out.median_parallax_deg = parallax;
+  out.confidence = static_cast<double>(inliers) / n * parallax_trust(parallax) * selection_trust;
+  out.reason = fallback;
+  return out;
 }
 
 }  // namespace uno

@@ -10,12 +10,10 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
 #include "geometry/capacity.hpp"
-#include "geometry/essential.hpp"
 #include "geometry/relative_pose.hpp"
 #include "uno/result.hpp"
 #include "uno/se3.hpp"
@@ -38,48 +36,20 @@ class GeometricExpert {
   int capacity() const { return capacity_; }
 
  private:
-  struct Fits {
-    PoseCandidate e_pose;  // refined, unit t
-    int e_inliers = 0;
-    Mat3 H = Mat3::Identity();
-    int h_inliers = 0;
-  };
-  // One estimate() call: its size, fits and output.
-  struct Call {
-    int n = 0;
-    int min_support = 0;  // inliers a model needs to be considered
-    Fits fits;
-    bool e_ok = false, h_ok = false;
-    std::span<std::uint8_t> inlier_mask;
-  };
-  struct Selection {
-    bool use_homography = false;
-    bool planar_scene = false;  // H covers nearly all of E's inliers
-    double trust = 1.0;         // from the GRIC margin
-    double sigma = 0;           // noise used by GRIC, normalised units
-  };
-
+  struct Fits;
   bool load(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur);
   Fits fit_models(int n, std::uint64_t seed);
-  Selection select_model(const Call& call);
-  bool rotation_explains(const Call& call, const Selection& sel, std::span<const std::uint8_t> support,
-                         const Mat3& R_rot);
-  // nullopt: the planar path declines and the essential model should answer.
-  std::optional<RelativePose> planar_result(const Call& call, const Selection& sel, const Mat3& R_rot);
-  RelativePose essential_result(const Call& call, double trust, const char* reason);
-  RelativePose rotation_only(const Call& call, std::span<const std::uint8_t> support, const Mat3& R,
-                             double parallax_deg, const char* why);
-  RelativePose failed(const char* reason);
   double median_parallax_deg(const Mat3& R_cur_ref, std::span<const std::uint8_t> mask);
-  double parallax_trust(double parallax_deg) const;
+  RelativePose rotation_only(int n, std::span<const std::uint8_t> support, std::span<std::uint8_t> inlier_mask);
+  RelativePose failed(const char* reason);
   const char* format_reason(const char* format, ...) __attribute__((format(printf, 2, 3)));
 
   static constexpr int kReasonCapacity = 128;
 
   RelativePoseParams params_;
   int capacity_ = 0;
-  std::vector<Vec3> x_ref_, x_cur_;                         // homogeneous (x, y, 1)
-  std::vector<std::uint8_t> mask_e_, mask_h_, mask_work_;   // inliers of E, H; scratch
+  std::vector<Vec3> x_ref_, x_cur_;  // homogeneous (x, y, 1)
+  std::vector<std::uint8_t> mask_e_, mask_h_, mask_union_;
   std::vector<double> err2_e_, err2_h_, err2_r_, scratch_;  // squared Sampson errors of E, H, rotation
   char reason_[kReasonCapacity] = {};
 };

@@ -39,9 +39,8 @@ struct RelativePose {
   double median_parallax_deg = 0;  // median angle between the rays of the inliers
   bool planar = false;             // the homography explains the inliers (scene plane or rotation)
   bool low_parallax = false;
-  // Why kFailed, kRotationOnly or kHomography (or a fallback) was returned;
-  // "" for a plain essential result. May point into the expert: valid until
-  // its next estimate() or its destruction.
+  // Why kFailed, or why a fallback model was chosen; "" for a plain essential
+  // result. Points into the expert: valid until its next estimate().
   const char* reason = "";
 };
 
