@@ -1,1 +1,0 @@
-uno_add_bench(bench_geometry bench_geometry.cpp)
