@@ -5,10 +5,9 @@
 // Q formats:
 //   position   Q7  (1/128 px): a sub-pixel position is quantised once,
 //                              round-to-nearest, before any pixel is read;
-//   weights    Q7 fractions (128 - fx, fx) and (128 - fy, fy): horizontal
-//              blends are exact in 16 bits, the vertical blend takes the
-//              high half of 16 x 16-bit products (see the .cpp), so every
-//              lane is 16 bits wide;
+//   weights    Q14 (1/16384): w00 = (128 - fx) * (128 - fy), ... are exact
+//                             products of Q7 fractions and sum to exactly
+//                             2^14, so a flat region samples to itself;
 //   values     Q4  (1/16 grey level), in [0, 4080]: int16, with headroom
 //                  for differences and gradient products in int32.
 #pragma once
@@ -22,6 +21,7 @@ namespace uno {
 
 constexpr int kSubpixelBits = 7;
 constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;
+constexpr int kBilinearWeightBits = 2 * kSubpixelBits;
 constexpr int kPatchValueBits = 4;
 constexpr int kPatchValueOne = 1 << kPatchValueBits;  // one grey level in a patch value
 

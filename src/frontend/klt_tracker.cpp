@@ -20,26 +20,14 @@ constexpr double kGradientScaleSq = 1024.0;
 // d = -(sum g g^T / 1024)^-1 sum g (I - T) / 512 = -2 (sum g g^T)^-1 sum g (I - T).
 constexpr double kUpdateScale = 2.0;
 
-struct Dot3 {
-  std::int64_t a = 0, b = 0, c = 0;
-};
-
-// (a . s, b . s, c . s) in one pass over s. n is a multiple of kDotChunk
-// (the patch buffers are padded with zeros to one), so every chunk is a
-// fixed-length vector loop (16-bit multiply-adds into int32).
-Dot3 dot3(const std::int16_t* __restrict a, const std::int16_t* __restrict b, const std::int16_t* __restrict c,
-          const std::int16_t* __restrict s, int n) {
-  Dot3 total;
+// n is a multiple of kDotChunk (the patch buffers are padded with zeros
+// to one), so every chunk is a fixed-length vector loop.
+std::int64_t dot(const std::int16_t* a, const std::int16_t* b, int n) {
+  std::int64_t total = 0;
   for (int i = 0; i < n; i += kDotChunk) {
-    std::int32_t pa = 0, pb = 0, pc = 0;
-    for (int k = i; k < i + kDotChunk; ++k) {
-      pa += a[k] * s[k];
-      pb += b[k] * s[k];
-      pc += c[k] * s[k];
-    }
-    total.a += pa;
-    total.b += pb;
-    total.c += pc;
+    std::int32_t partial = 0;
+    for (int k = 0; k < kDotChunk; ++k) partial += a[i + k] * b[i + k];
+    total += partial;
   }
   return total;
 }
@@ -55,19 +43,6 @@ void template_row(const std::int16_t* __restrict up, const std::int16_t* __restr
     gx[col] = static_cast<std::int16_t>((mid[col + 1] - mid[col - 1]) & keep[col]);
     gy[col] = static_cast<std::int16_t>((down[col] - up[col]) & keep[col]);
   }
-}
-
-// A single level reliably pulls in a displacement of this many level
-// pixels (a fraction of the patch radius).
-constexpr float kLevelCapturePx = 2.0f;
-
-// The backward track must undo |forward - guess| (level-0 px); coarser
-// levels than needed for that only cost time. A wrong forward result still
-// fails: the backward search then does not return to prev_uv.
-int backward_top_level(float displacement_px, int levels) {
-  int top = 0;
-  while (top < levels - 1 && displacement_px > kLevelCapturePx * std::ldexp(1.0f, top)) ++top;
-  return top;
 }
 
 bool inside_image(const Vec2f& uv_px, const ImageView& image, float margin_px) {
@@ -136,7 +111,7 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
   const bool check_fb = params_.fb_threshold_px > 0.0f;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2f guess_uv = cur_uv[i];
-    const OneTrack forward = track_point(prev, cur, prev_uv[i], guess_uv, prev.levels() - 1);
+    const OneTrack forward = track_point(prev, cur, prev_uv[i], guess_uv);
     KltPointInfo& info = info_[i];
     info = KltPointInfo{0.0f, forward.min_eigen_grey2, forward.iterations, forward.converged};
     cur_uv[i] = forward.uv_px;
@@ -144,8 +119,7 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
     if (forward.status != TrackStatus::kTracked || !check_fb) continue;
 
     const Vec2f back_guess = forward.uv_px - (guess_uv - prev_uv[i]);
-    const int back_top = backward_top_level((forward.uv_px - guess_uv).norm(), prev.levels());
-    const OneTrack backward = track_point(cur, prev, forward.uv_px, back_guess, back_top);
+    const OneTrack backward = track_point(cur, prev, forward.uv_px, back_guess);
     info.fb_error_px = (backward.uv_px - prev_uv[i]).norm();
     if (backward.status != TrackStatus::kTracked || !(info.fb_error_px <= params_.fb_threshold_px)) {
       status[i] = TrackStatus::kFailedForwardBackward;
@@ -155,13 +129,14 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
 }
 
 KltTracker::OneTrack KltTracker::track_point(const ImagePyramid& from, const ImagePyramid& to, const Vec2f& from_uv,
-                                             const Vec2f& guess_uv, int top) {
+                                             const Vec2f& guess_uv) {
   OneTrack result{guess_uv, TrackStatus::kOutOfImage, 0.0f, 0, false};
   // On level 0 the whole patch must be inside the image: replicated border
   // pixels would bias the track (coarser levels tolerate them).
   const float patch_margin_px = -static_cast<float>(params_.window_half);
   if (!inside_image(from_uv, from.level(0), patch_margin_px)) return result;
 
+  const int top = from.levels() - 1;
   // Powers of two: the level scalings are exact in float.
   Vec2f d = (guess_uv - from_uv) * std::ldexp(1.0f, -top);
   for (int l = top; l >= 0; --l) {
@@ -169,8 +144,7 @@ KltTracker::OneTrack KltTracker::track_point(const ImagePyramid& from, const Ima
     // Coarse levels only feed the next level's initial guess: their
     // tolerance grows with the level, which saves iterations there.
     const float epsilon_px = params_.epsilon_px * std::ldexp(1.0f, l);
-    const LevelResult level =
-        refine_level(from.level(l), to.level(l), from_uv * std::ldexp(1.0f, -l), epsilon_px, l == 0, &d);
+    const LevelResult level = refine_level(from.level(l), to.level(l), from_uv * std::ldexp(1.0f, -l), epsilon_px, &d);
     result.iterations += level.iterations;
     if (level.left_image) {
       result.uv_px = from_uv + d * std::ldexp(1.0f, l);
@@ -179,10 +153,7 @@ KltTracker::OneTrack KltTracker::track_point(const ImagePyramid& from, const Ima
     if (l == 0) {
       result.min_eigen_grey2 = level.min_eigen_grey2;
       result.converged = level.converged;
-      // Textureless, or still moving after max_iterations (oscillating on
-      // a patch that does not fit the model: occlusion, strong scale
-      // change): not a measurement.
-      if (!level.textured || !level.converged) {
+      if (!level.textured) {
         result.uv_px = from_uv + d;
         result.status = TrackStatus::kLost;
         return result;
@@ -195,16 +166,8 @@ KltTracker::OneTrack KltTracker::track_point(const ImagePyramid& from, const Ima
   return result;
 }
 
-bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, bool subpixel,
-                                  float* min_eigen_grey2) {
-  // Coarse levels only hand an initial guess down, so their template may
-  // sit on the nearest pixel: sampling it is then a plain copy. Level 0
-  // keeps the exact sub-pixel template, which matters for accuracy (two
-  // interpolated patches share most of the interpolation error). Under the
-  // translation model from_uv moves with the displacement of either.
-  template_centre_ = subpixel ? quantize_uv(from_uv)
-                              : FixedPointUv{static_cast<std::int32_t>(std::floor(from_uv.x() + 0.5f)) * kSubpixelOne,
-                                             static_cast<std::int32_t>(std::floor(from_uv.y() + 0.5f)) * kSubpixelOne};
+bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, float* min_eigen_grey2) {
+  template_centre_ = quantize_uv(from_uv);
   // One extra row/column on each side for the central differences.
   const std::int32_t ext_half_q7 = (params_.window_half + 1) * kSubpixelOne;
   sample_patch(from, kPyramidBorderPx, {template_centre_.u_q7 - ext_half_q7, template_centre_.v_q7 - ext_half_q7},
@@ -221,17 +184,14 @@ bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, b
   const std::int16_t* gy = grad_y_.data();
   const std::int16_t* t = template_.data();
   const std::int16_t* ones = mask_.data();
-  const Dot3 with_t = dot3(gx, gy, ones, t, values_);
-  const Dot3 with_gx = dot3(gx, gy, ones, gx, values_);
-  const Dot3 with_gy = dot3(gy, ones, ones, gy, values_);
-  sum_t_ = with_t.c;
-  sum_gx_t_ = with_t.a;
-  sum_gy_t_ = with_t.b;
-  sum_gx_ = with_gx.c;
-  sum_gy_ = with_gy.b;
-  std::int64_t h_xx = with_gx.a;
-  std::int64_t h_xy = with_gx.b;
-  std::int64_t h_yy = with_gy.a;
+  sum_t_ = dot(ones, t, values_);
+  sum_gx_ = dot(ones, gx, values_);
+  sum_gy_ = dot(ones, gy, values_);
+  sum_gx_t_ = dot(gx, t, values_);
+  sum_gy_t_ = dot(gy, t, values_);
+  std::int64_t h_xx = dot(gx, gx, values_);
+  std::int64_t h_xy = dot(gx, gy, values_);
+  std::int64_t h_yy = dot(gy, gy, values_);
   double norm = kGradientScaleSq * pixels_;
   if (params_.compensate_offset) {
     // Schur complement of the offset: N^2 times the covariance of g.
@@ -258,9 +218,9 @@ bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, b
 }
 
 KltTracker::LevelResult KltTracker::refine_level(const ImageView& from, const ImageView& to, const Vec2f& from_uv,
-                                                 float epsilon_px, bool subpixel_template, Vec2f* d) {
+                                                 float epsilon_px, Vec2f* d) {
   LevelResult result;
-  result.textured = prepare_template(from, from_uv, subpixel_template, &result.min_eigen_grey2);
+  result.textured = prepare_template(from, from_uv, &result.min_eigen_grey2);
   if (!result.textured) return result;
   // Beyond this the patch holds only replicated border pixels.
   const auto far_margin_px = static_cast<float>(params_.window_half + 1);
@@ -276,11 +236,11 @@ KltTracker::LevelResult KltTracker::refine_level(const ImageView& from, const Im
     }
     const FixedPointUv at_q7 = quantize_uv(at);
     sample_patch(to, kPyramidBorderPx, {at_q7.u_q7 - half_q7, at_q7.v_q7 - half_q7}, stride_, side_, sample_.data());
-    const Dot3 with_sample = dot3(grad_x_.data(), grad_y_.data(), mask_.data(), sample_.data(), values_);
-    std::int64_t b_x = with_sample.a - sum_gx_t_;
-    std::int64_t b_y = with_sample.b - sum_gy_t_;
+    const std::int16_t* s = sample_.data();
+    std::int64_t b_x = dot(grad_x_.data(), s, values_) - sum_gx_t_;
+    std::int64_t b_y = dot(grad_y_.data(), s, values_) - sum_gy_t_;
     if (params_.compensate_offset) {
-      const std::int64_t offset_sum = with_sample.c - sum_t_;
+      const std::int64_t offset_sum = dot(mask_.data(), s, values_) - sum_t_;
       b_x = n * b_x - sum_gx_ * offset_sum;
       b_y = n * b_y - sum_gy_ * offset_sum;
     }

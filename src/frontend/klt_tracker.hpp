@@ -24,8 +24,7 @@
 //
 // Coarse to fine: the guess is scaled to the coarsest level, refined there,
 // doubled, refined on the next level, ... A level whose template is too
-// weakly textured keeps the current estimate; on level 0 that is kLost, as
-// is a level 0 that does not converge within max_iterations.
+// weakly textured keeps the current estimate; on level 0 that is kLost.
 //
 // Image border: a point is kOutOfImage unless its whole level-0 patch lies
 // inside the image, in prev and in cur (uv within [window_half,
@@ -35,9 +34,7 @@
 // starting from the result minus the guessed displacement (so the backward
 // search gets the same prior as the forward one, never the answer). A round
 // trip missing prev_uv by more than fb_threshold_px, or a backward track
-// that fails, gives kFailedForwardBackward. The backward track starts on the
-// coarsest level it needs for the displacement it has to undo
-// (|result - guess|), not necessarily on the top one.
+// that fails, gives kFailedForwardBackward.
 #pragma once
 
 #include <cstdint>
@@ -76,7 +73,7 @@ struct KltPointInfo {
   float fb_error_px = 0.0f;      // round-trip miss (0 when not checked)
   float min_eigen_grey2 = 0.0f;  // level-0 template, forward track
   std::int32_t iterations = 0;   // forward, summed over levels
-  bool converged = false;        // forward level 0 met epsilon_px within max_iterations (else kLost)
+  bool converged = false;        // forward level 0 met epsilon_px within max_iterations
 };
 
 class KltTracker {
@@ -114,16 +111,13 @@ class KltTracker {
     std::int32_t iterations = 0;
   };
 
-  // Coarse to fine from level `top` down to 0.
   OneTrack track_point(const ImagePyramid& from, const ImagePyramid& to, const Vec2f& from_uv,
-                       const Vec2f& guess_uv, int top);
+                       const Vec2f& guess_uv);
   // Refines the displacement d (level pixels) of the template at from_uv
   // (level pixels) on one level.
   LevelResult refine_level(const ImageView& from, const ImageView& to, const Vec2f& from_uv, float epsilon_px,
-                           bool subpixel_template, Vec2f* d);
-  // Samples the template around from_uv (level pixels) and its gradients,
-  // sums and inverse tensor; false when too weakly textured.
-  bool prepare_template(const ImageView& from, const Vec2f& from_uv, bool subpixel, float* min_eigen_grey2);
+                           Vec2f* d);
+  bool prepare_template(const ImageView& from, const Vec2f& from_uv, float* min_eigen_grey2);
 
   KltParams params_;
   int side_ = 0;    // 2 * window_half + 1

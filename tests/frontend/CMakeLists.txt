@@ -5,3 +5,5 @@ uno_add_test(test_frontend
   test_image_pyramid.cpp
   test_klt_tracker.cpp
   test_no_allocation.cpp)
+# The real-data tests decode PNG frames themselves (png_gray.hpp).
+target_link_libraries(test_frontend PRIVATE PNG::PNG)
