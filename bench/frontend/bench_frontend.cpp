@@ -4,11 +4,9 @@
 // is present ($UNO_DATA_DIR or ../shared/data), else a synthetic texture.
 #include <benchmark/benchmark.h>
 
-#include <png.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "uno/image.hpp"
+#include "uno/image_io.hpp"
 
 namespace uno {
 namespace {
@@ -30,18 +29,6 @@ constexpr int kKltPoints = 300;
 std::filesystem::path data_dir() {
   if (const char* env = std::getenv("UNO_DATA_DIR"); env != nullptr && *env != '\0') return env;
   return UNO_BENCH_DEFAULT_DATA_DIR;
-}
-
-bool read_png_gray(const std::filesystem::path& path, Image* out) {
-  png_image png;
-  std::memset(&png, 0, sizeof(png));
-  png.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) return false;
-  png.format = PNG_FORMAT_GRAY;
-  out->resize(static_cast<int>(png.width), static_cast<int>(png.height));
-  const bool ok = png_image_finish_read(&png, nullptr, out->data(), static_cast<png_int_32>(png.width), nullptr) != 0;
-  png_image_free(&png);
-  return ok;
 }
 
 // Sum of random sinusoids over several octaves, shifted by (dx, dy).
@@ -69,19 +56,26 @@ struct FramePair {
   std::string source;
 };
 
-// Two consecutive frames of a shared sequence with the requested size, or
-// a synthetic pair.
+// A pair of nearby frames of a shared sequence with the requested size, or
+// a synthetic pair. 640x480: TartanAir 50 -> 51 (low-texture corridor);
+// 1241x376: KITTI 01 0 -> 1 (real car on a highway ramp).
 FramePair frames(int width, int height) {
-  const char* sequence = width == 640 ? "tartanair_P000_189" : "dev_car";
-  const auto dir = data_dir() / sequence / "images";
+  struct Source {
+    const char* sequence;
+    std::size_t first;
+  };
+  const Source source = width == 640 ? Source{"tartanair_P000_189", 50} : Source{"kitti01_0000_0050", 0};
+  const auto dir = data_dir() / source.sequence / "images";
   FramePair pair;
   if (std::filesystem::is_directory(dir)) {
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    if (files.size() >= 2 && read_png_gray(files[0], &pair.a) && read_png_gray(files[1], &pair.b) &&
-        pair.a.width() == width && pair.a.height() == height) {
-      pair.source = sequence;
+    if (files.size() > source.first + 1 && read_gray_image(files[source.first].string(), &pair.a).ok() &&
+        read_gray_image(files[source.first + 1].string(), &pair.b).ok() && pair.a.width() == width &&
+        pair.a.height() == height) {
+      pair.source = std::string(source.sequence) + " " + std::to_string(source.first) + "->" +
+                    std::to_string(source.first + 1);
       return pair;
     }
   }

@@ -1,11 +1,12 @@
 #include "frontend/corner_detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <tuple>
+#include <limits>
 
 #include "frontend/gradient.hpp"
 #include "frontend/integer_math.hpp"
@@ -16,6 +17,88 @@ namespace {
 constexpr int kWindowRows = 2 * kCornerWindowRadius + 1;
 // Largest floor whose score still fits int32: lambda_min <= 255^2 anyway.
 constexpr float kMaxScoreFloorGrey2 = 255.0f * 255.0f;
+
+using WindowRows = std::array<const std::int32_t*, kWindowRows>;
+
+using OlderRows = std::array<const std::int32_t*, kWindowRows - 1>;
+
+// Scharr products of one image row, shifted so that window sums fit int32.
+struct Products {
+  std::int32_t xx, xy, yy;
+};
+inline Products products_at(const std::uint8_t* above, const std::uint8_t* row, const std::uint8_t* below, int x) {
+  const ScharrGradient g = scharr_at(above, row, below, x);
+  return {(g.gx * g.gx) >> kCornerProductShift, (g.gx * g.gy) >> kCornerProductShift,
+          (g.gy * g.gy) >> kCornerProductShift};
+}
+
+// __restrict on every pointer parameter (and kept out of line, where the
+// qualifiers survive): u8 rows may alias anything, and without it the
+// compiler gives up on the alias checks instead of vectorising these loops.
+[[gnu::noinline]] void gradient_products(const std::uint8_t* __restrict above, const std::uint8_t* __restrict row,
+                       const std::uint8_t* __restrict below, int begin, int end, std::int32_t* __restrict xx,
+                       std::int32_t* __restrict xy, std::int32_t* __restrict yy) {
+  for (int x = begin; x < end; ++x) {
+    const Products p = products_at(above, row, below, x);
+    xx[x] = p.xx;
+    xy[x] = p.xy;
+    yy[x] = p.yy;
+  }
+}
+
+// The same products, plus the vertical [1 4 6 4 1] sums of xx and yy over
+// the four older rows (oldest first) and this one: one pass over the row
+// instead of a pass per stage.
+[[gnu::noinline]] void gradient_products_and_vertical(const std::uint8_t* __restrict above, const std::uint8_t* __restrict row,
+                                    const std::uint8_t* __restrict below, int begin, int end,
+                                    std::int32_t* __restrict xx, std::int32_t* __restrict xy,
+                                    std::int32_t* __restrict yy, const std::int32_t* __restrict xx0,
+                                    const std::int32_t* __restrict xx1, const std::int32_t* __restrict xx2,
+                                    const std::int32_t* __restrict xx3, const std::int32_t* __restrict yy0,
+                                    const std::int32_t* __restrict yy1, const std::int32_t* __restrict yy2,
+                                    const std::int32_t* __restrict yy3, std::int32_t* __restrict col_xx,
+                                    std::int32_t* __restrict col_yy) {
+  for (int x = begin; x < end; ++x) {
+    const Products p = products_at(above, row, below, x);
+    xx[x] = p.xx;
+    xy[x] = p.xy;
+    yy[x] = p.yy;
+    col_xx[x] = xx0[x] + 4 * (xx1[x] + xx3[x]) + 6 * xx2[x] + p.xx;
+    col_yy[x] = yy0[x] + 4 * (yy1[x] + yy3[x]) + 6 * yy2[x] + p.yy;
+  }
+}
+
+// [1 4 6 4 1] along the row for xx and yy, and their minimum, for columns
+// [begin, end).
+void binomial_horizontal(const std::int32_t* __restrict cxx, const std::int32_t* __restrict cyy, int begin, int end,
+                         std::int32_t* __restrict sxx, std::int32_t* __restrict syy,
+                         std::int32_t* __restrict bound) {
+  for (int x = begin; x < end; ++x) {
+    const std::int32_t a = cxx[x - 2] + 4 * (cxx[x - 1] + cxx[x + 1]) + 6 * cxx[x] + cxx[x + 2];
+    const std::int32_t c = cyy[x - 2] + 4 * (cyy[x - 1] + cyy[x + 1]) + 6 * cyy[x] + cyy[x + 2];
+    sxx[x] = a;
+    syy[x] = c;
+    bound[x] = std::min(a, c);
+  }
+}
+
+// The 5x5 binomial sum at one column.
+std::int32_t binomial_at(const WindowRows& r, int x) {
+  constexpr std::array<std::int32_t, kWindowRows> kTaps = {1, 4, 6, 4, 1};
+  std::int32_t total = 0;
+  for (int k = 0; k < kWindowRows; ++k) {
+    const std::int32_t* row = r[static_cast<std::size_t>(k)] + x - kCornerWindowRadius;
+    total += kTaps[static_cast<std::size_t>(k)] *
+             (row[0] + 4 * (row[1] + row[3]) + 6 * row[2] + row[4]);
+  }
+  return total;
+}
+
+std::int32_t segment_max(const std::int32_t* __restrict v, int begin, int end) {
+  std::int32_t m = std::numeric_limits<std::int32_t>::min();
+  for (int x = begin; x < end; ++x) m = std::max(m, v[x]);
+  return m;
+}
 
 std::size_t pixel_index(int x, int y, int width) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
@@ -54,10 +137,8 @@ Status CornerDetector::configure(int width, int height, int cell_px, int border_
       1, static_cast<std::int32_t>(std::lround(params.min_score_grey2 * static_cast<float>(kCornerScorePerGrey2))));
 
   const auto row = static_cast<std::size_t>(width);
-  gx_.assign(row, 0);
-  gy_.assign(row, 0);
   for (auto* ring : {&ring_xx_, &ring_xy_, &ring_yy_}) ring->assign(row * kWindowRows, 0);
-  for (auto* v : {&col_xx_, &col_xy_, &col_yy_, &sum_xx_, &sum_xy_, &sum_yy_}) v->assign(row, 0);
+  for (auto* v : {&col_xx_, &col_yy_, &sum_xx_, &sum_yy_, &bound_}) v->assign(row, 0);
   const auto cells = static_cast<std::size_t>(cells_x_) * static_cast<std::size_t>(cells_y_);
   cells_.assign(cells, CellBest{0, -1, -1});
   cell_blocked_.assign(cells, 0);
@@ -76,8 +157,9 @@ int CornerDetector::detect(const ImageView& image, std::span<const Vec2f> existi
   const int last_row = height_ - 1 - border_px_ + kCornerWindowRadius;
   for (int g = first_row; g <= last_row; ++g) {
     const int pushed = g - first_row;
-    push_gradient_row(image, g, pushed % kWindowRows);
-    if (pushed >= kWindowRows - 1) scan_row(g - kCornerWindowRadius, (pushed + 1) % kWindowRows);
+    const bool window_full = pushed >= kWindowRows - 1;
+    push_gradient_row(image, g, pushed % kWindowRows, window_full);
+    if (window_full) scan_row(g - kCornerWindowRadius, (pushed + 1) % kWindowRows);
   }
   return select(out);
 }
@@ -120,41 +202,49 @@ void CornerDetector::stamp_disk(const Vec2f& uv_px) {
   }
 }
 
-void CornerDetector::push_gradient_row(const ImageView& image, int y, int slot) {
-  scharr_row(image.row(y - 1), image.row(y), image.row(y + 1), width_, gx_.data(), gy_.data());
-  const auto offset = static_cast<std::size_t>(slot) * static_cast<std::size_t>(width_);
-  std::int32_t* rxx = ring_xx_.data() + offset;
-  std::int32_t* rxy = ring_xy_.data() + offset;
-  std::int32_t* ryy = ring_yy_.data() + offset;
-  const std::int16_t* gx = gx_.data();
-  const std::int16_t* gy = gy_.data();
-  for (int x = 0; x < width_; ++x) {
-    rxx[x] = (gx[x] * gx[x]) >> kCornerProductShift;
-    rxy[x] = (gx[x] * gy[x]) >> kCornerProductShift;
-    ryy[x] = (gy[x] * gy[x]) >> kCornerProductShift;
+void CornerDetector::push_gradient_row(const ImageView& image, int y, int slot, bool window_full) {
+  // Products are needed where the structure windows of the scored columns
+  // reach: [border - 2, width - border + 2).
+  const int begin = border_px_ - kCornerWindowRadius;
+  const int end = width_ - border_px_ + kCornerWindowRadius;
+  const auto row = static_cast<std::size_t>(width_);
+  const auto ring_row = [&](std::vector<std::int32_t>& ring, int age) {
+    return ring.data() + static_cast<std::size_t>((slot + kWindowRows - age) % kWindowRows) * row;
+  };
+  const std::uint8_t* above = image.row(y - 1);
+  const std::uint8_t* centre = image.row(y);
+  const std::uint8_t* below = image.row(y + 1);
+  std::int32_t* xx = ring_row(ring_xx_, 0);
+  std::int32_t* xy = ring_row(ring_xy_, 0);
+  std::int32_t* yy = ring_row(ring_yy_, 0);
+  if (!window_full) {
+    gradient_products(above, centre, below, begin, end, xx, xy, yy);
+    return;
   }
+  // The four older rows, oldest first: with this one they make the window
+  // of row y - 2, whose vertical sums come out of the same pass.
+  gradient_products_and_vertical(above, centre, below, begin, end, xx, xy, yy, ring_row(ring_xx_, 4),
+                                 ring_row(ring_xx_, 3), ring_row(ring_xx_, 2), ring_row(ring_xx_, 1),
+                                 ring_row(ring_yy_, 4), ring_row(ring_yy_, 3), ring_row(ring_yy_, 2),
+                                 ring_row(ring_yy_, 1), col_xx_.data(), col_yy_.data());
 }
 
 void CornerDetector::scan_row(int y, int oldest_slot) {
   const int x_begin = border_px_;
   const int x_end = width_ - border_px_;
-  const auto row = static_cast<std::size_t>(width_);
-  for (auto [ring, col, sum] : {std::tuple{&ring_xx_, &col_xx_, &sum_xx_}, std::tuple{&ring_xy_, &col_xy_, &sum_xy_},
-                                std::tuple{&ring_yy_, &col_yy_, &sum_yy_}}) {
-    const std::int32_t* r[kWindowRows];
-    for (int k = 0; k < kWindowRows; ++k)
-      r[k] = ring->data() + static_cast<std::size_t>((oldest_slot + k) % kWindowRows) * row;
-    std::int32_t* c = col->data();
-    // The vertical pass covers the horizontal pass's reach of 2 columns.
-    for (int x = x_begin - kCornerWindowRadius; x < x_end + kCornerWindowRadius; ++x) {
-      c[x] = r[0][x] + 4 * (r[1][x] + r[3][x]) + 6 * r[2][x] + r[4][x];
-    }
-    std::int32_t* s = sum->data();
-    for (int x = x_begin; x < x_end; ++x) s[x] = c[x - 2] + 4 * (c[x - 1] + c[x + 1]) + 6 * c[x] + c[x + 2];
+  WindowRows xy;
+  for (int k = 0; k < kWindowRows; ++k) {
+    xy[static_cast<std::size_t>(k)] =
+        ring_xy_.data() + static_cast<std::size_t>((oldest_slot + k) % kWindowRows) * static_cast<std::size_t>(width_);
   }
+  // The vertical sums came with the newest products (push_gradient_row).
+  // lambda_min <= min(a, c): a bound computed for the whole row in vector
+  // code, so that most of a cell is rejected without the square root.
+  binomial_horizontal(col_xx_.data(), col_yy_.data(), x_begin, x_end, sum_xx_.data(), sum_yy_.data(), bound_.data());
   const std::int32_t* sxx = sum_xx_.data();
-  const std::int32_t* sxy = sum_xy_.data();
   const std::int32_t* syy = sum_yy_.data();
+  const std::int32_t* bound = bound_.data();
+
   const std::uint8_t* near_row = near_point_.data() + pixel_index(0, y, width_);
   const int cy = y / cell_px_;
   for (int cx = x_begin / cell_px_; cx <= (x_end - 1) / cell_px_; ++cx) {
@@ -163,12 +253,19 @@ void CornerDetector::scan_row(int y, int oldest_slot) {
     CellBest& best = cells_[cell];
     const int x0 = std::max(cx * cell_px_, x_begin);
     const int x1 = std::min((cx + 1) * cell_px_, x_end);
+    if (segment_max(bound, x0, x1) <= best.score) continue;
     for (int x = x0; x < x1; ++x) {
-      // lambda_min <= min(a, c): most pixels are rejected without the
-      // square root.
-      if (std::min(sxx[x], syy[x]) <= best.score) continue;
-      const auto score = static_cast<std::int32_t>(min_eigenvalue_2x2(sxx[x], sxy[x], syy[x]));
-      if (score <= best.score || near_row[x] != 0) continue;
+      if (bound[x] <= best.score) continue;
+      // The off-diagonal sum is needed only here, so it is never formed
+      // for the whole row.
+      const std::int64_t sxy = binomial_at(xy, x);
+      // lambda_min > s  <=>  (a - s)(c - s) > b^2 given a, c > s: exact and
+      // without the square root, which only a new record needs. A score
+      // above s implies lambda_min > s, so no record is lost.
+      const std::int64_t s_best = best.score;
+      if ((sxx[x] - s_best) * (syy[x] - s_best) <= sxy * sxy || near_row[x] != 0) continue;
+      const auto score = static_cast<std::int32_t>(min_eigenvalue_2x2(sxx[x], sxy, syy[x]));
+      if (score <= best.score) continue;
       best = CellBest{score, x, y};
     }
   }

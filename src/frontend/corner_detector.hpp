@@ -96,7 +96,9 @@ class CornerDetector {
 
   void reset_cells(std::span<const Vec2f> existing_uv_px);
   void stamp_disk(const Vec2f& uv_px);
-  void push_gradient_row(const ImageView& image, int y, int slot);
+  // Gradient products of image row y into ring slot `slot`; once the ring
+  // is full, also the vertical window sums of row y - 2.
+  void push_gradient_row(const ImageView& image, int y, int slot, bool window_full);
   // Scores row y; oldest_slot holds the gradient products of row y - 2.
   void scan_row(int y, int oldest_slot);
   int select(std::span<Corner> out);
@@ -110,13 +112,13 @@ class CornerDetector {
   CornerParams params_;
   std::int32_t min_score_ = 0;
 
-  std::vector<std::int16_t> gx_;  // one row of gradients
-  std::vector<std::int16_t> gy_;
-  // Ring of the last 5 rows of gradient products, their vertically
-  // weighted sums, and those summed horizontally: the tensor of one row.
+  // Ring of the last 5 rows of gradient products; the diagonal ones
+  // weighted vertically, then horizontally (the tensor of one row), and
+  // min of the two: an upper bound of lambda_min.
   std::vector<std::int32_t> ring_xx_, ring_xy_, ring_yy_;
-  std::vector<std::int32_t> col_xx_, col_xy_, col_yy_;
-  std::vector<std::int32_t> sum_xx_, sum_xy_, sum_yy_;
+  std::vector<std::int32_t> col_xx_, col_yy_;
+  std::vector<std::int32_t> sum_xx_, sum_yy_;
+  std::vector<std::int32_t> bound_;
   std::vector<CellBest> cells_;
   std::vector<std::uint8_t> cell_blocked_;
   // Pixels within min_distance_px of an existing or accepted point.

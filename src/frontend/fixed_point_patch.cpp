@@ -61,6 +61,17 @@ void sample_inside(const ImageView& image, int x0, int y0, const BilinearWeights
   }
 }
 
+// Integer position: the bilinear weights are (1, 0, 0, 0), so the sample
+// is the pixel itself in Q4, the same value as the general path
+// ((16384 p + 512) >> 10 = 16 p) without the arithmetic.
+void copy_inside(const ImageView& image, int x0, int y0, int cols, int rows, std::int16_t* __restrict out) {
+  for (int row = 0; row < rows; ++row) {
+    const std::uint8_t* __restrict src = image.row(y0 + row) + x0;
+    std::int16_t* __restrict dst = out + row * cols;
+    for (int col = 0; col < cols; ++col) dst[col] = static_cast<std::int16_t>(src[col] << kPatchValueBits);
+  }
+}
+
 void sample_clamped(const ImageView& image, int x0, int y0, const BilinearWeights& w, int cols, int rows,
                     std::int16_t* out) {
   const int max_x = image.width - 1;
@@ -104,6 +115,10 @@ void sample_patch(const ImageView& image, int border_px, const FixedPointUv& top
                       y0 + rows < image.height + border_px;
   if (!inside) {
     sample_clamped(image, x0, y0, w, cols, rows, out);
+    return;
+  }
+  if (w.fx == 0 && w.fy == 0) {
+    copy_inside(image, x0, y0, cols, rows, out);
     return;
   }
   switch (cols / kPatchLanes) {

@@ -1,4 +1,4 @@
-// Bilinear sampling of square patches in fixed point, the per-pixel core
+// Bilinear sampling of image patches in fixed point, the per-pixel core
 // of the KLT tracker. Every operation here is integer, so a patch is the
 // same bits on every architecture.
 //
@@ -23,7 +23,6 @@ constexpr int kSubpixelBits = 7;
 constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;
 constexpr int kBilinearWeightBits = 2 * kSubpixelBits;
 constexpr int kPatchValueBits = 4;
-constexpr int kPatchValueOne = 1 << kPatchValueBits;  // one grey level in a patch value
 
 // A position quantised to Q7.
 struct FixedPointUv {

@@ -9,10 +9,6 @@
 namespace uno {
 namespace {
 
-// Scharr weights: outer rows/columns 3, centre 10 (sum 16, times the
-// two-pixel baseline of the difference = kScharrGain).
-constexpr int kScharrOuter = 3;
-constexpr int kScharrCentre = 10;
 // The operator needs a 3x3 neighbourhood.
 constexpr int kMinGradientSidePx = 3;
 
@@ -21,14 +17,9 @@ constexpr int kMinGradientSidePx = 3;
 void scharr_row(const std::uint8_t* above, const std::uint8_t* row, const std::uint8_t* below, int width,
                 std::int16_t* gx, std::int16_t* gy) {
   for (int x = 1; x + 1 < width; ++x) {
-    const int dx_above = above[x + 1] - above[x - 1];
-    const int dx_row = row[x + 1] - row[x - 1];
-    const int dx_below = below[x + 1] - below[x - 1];
-    const int dy_left = below[x - 1] - above[x - 1];
-    const int dy_centre = below[x] - above[x];
-    const int dy_right = below[x + 1] - above[x + 1];
-    gx[x] = static_cast<std::int16_t>(kScharrOuter * (dx_above + dx_below) + kScharrCentre * dx_row);
-    gy[x] = static_cast<std::int16_t>(kScharrOuter * (dy_left + dy_right) + kScharrCentre * dy_centre);
+    const ScharrGradient g = scharr_at(above, row, below, x);
+    gx[x] = g.gx;
+    gy[x] = g.gy;
   }
   gx[0] = gy[0] = 0;
   if (width > 1) gx[width - 1] = gy[width - 1] = 0;

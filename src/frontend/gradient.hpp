@@ -23,6 +23,22 @@ namespace uno {
 
 constexpr int kScharrGain = 32;
 
+// The Scharr operator at column x of `row` (the one definition shared by
+// every caller; inline so that row loops vectorise).
+struct ScharrGradient {
+  std::int16_t gx, gy;
+};
+inline ScharrGradient scharr_at(const std::uint8_t* above, const std::uint8_t* row, const std::uint8_t* below,
+                                int x) {
+  constexpr int kOuter = 3;   // weights 3 10 3: sum 16, times the two-pixel
+  constexpr int kCentre = 10;  // baseline of the difference = kScharrGain
+  const int dx = kOuter * ((above[x + 1] - above[x - 1]) + (below[x + 1] - below[x - 1])) +
+                 kCentre * (row[x + 1] - row[x - 1]);
+  const int dy = kOuter * ((below[x - 1] - above[x - 1]) + (below[x + 1] - above[x + 1])) +
+                 kCentre * (below[x] - above[x]);
+  return {static_cast<std::int16_t>(dx), static_cast<std::int16_t>(dy)};
+}
+
 // Gradients of one row from the rows above and below it, for x in
 // [1, width - 2]; gx[0], gx[width-1] (and gy) are set to 0 because the
 // operator needs both neighbours.

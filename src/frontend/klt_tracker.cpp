@@ -20,14 +20,26 @@ constexpr double kGradientScaleSq = 1024.0;
 // d = -(sum g g^T / 1024)^-1 sum g (I - T) / 512 = -2 (sum g g^T)^-1 sum g (I - T).
 constexpr double kUpdateScale = 2.0;
 
-// n is a multiple of kDotChunk (the patch buffers are padded with zeros
-// to one), so every chunk is a fixed-length vector loop.
-std::int64_t dot(const std::int16_t* a, const std::int16_t* b, int n) {
-  std::int64_t total = 0;
+struct Dot3 {
+  std::int64_t a = 0, b = 0, c = 0;
+};
+
+// (a . s, b . s, c . s) in one pass over s. n is a multiple of kDotChunk
+// (the patch buffers are padded with zeros to one), so every chunk is a
+// fixed-length vector loop (16-bit multiply-adds into int32).
+Dot3 dot3(const std::int16_t* __restrict a, const std::int16_t* __restrict b, const std::int16_t* __restrict c,
+          const std::int16_t* __restrict s, int n) {
+  Dot3 total;
   for (int i = 0; i < n; i += kDotChunk) {
-    std::int32_t partial = 0;
-    for (int k = 0; k < kDotChunk; ++k) partial += a[i + k] * b[i + k];
-    total += partial;
+    std::int32_t pa = 0, pb = 0, pc = 0;
+    for (int k = i; k < i + kDotChunk; ++k) {
+      pa += a[k] * s[k];
+      pb += b[k] * s[k];
+      pc += c[k] * s[k];
+    }
+    total.a += pa;
+    total.b += pb;
+    total.c += pc;
   }
   return total;
 }
@@ -111,7 +123,7 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
   const bool check_fb = params_.fb_threshold_px > 0.0f;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2f guess_uv = cur_uv[i];
-    const OneTrack forward = track_point(prev, cur, prev_uv[i], guess_uv);
+    const OneTrack forward = track_point(prev, cur, prev_uv[i], guess_uv, prev.levels() - 1);
     KltPointInfo& info = info_[i];
     info = KltPointInfo{0.0f, forward.min_eigen_grey2, forward.iterations, forward.converged};
     cur_uv[i] = forward.uv_px;
@@ -119,7 +131,7 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
     if (forward.status != TrackStatus::kTracked || !check_fb) continue;
 
     const Vec2f back_guess = forward.uv_px - (guess_uv - prev_uv[i]);
-    const OneTrack backward = track_point(cur, prev, forward.uv_px, back_guess);
+    const OneTrack backward = track_point(cur, prev, forward.uv_px, back_guess, prev.levels() - 1);
     info.fb_error_px = (backward.uv_px - prev_uv[i]).norm();
     if (backward.status != TrackStatus::kTracked || !(info.fb_error_px <= params_.fb_threshold_px)) {
       status[i] = TrackStatus::kFailedForwardBackward;
@@ -129,14 +141,13 @@ void KltTracker::track(const ImagePyramid& prev, const ImagePyramid& cur, std::s
 }
 
 KltTracker::OneTrack KltTracker::track_point(const ImagePyramid& from, const ImagePyramid& to, const Vec2f& from_uv,
-                                             const Vec2f& guess_uv) {
+                                             const Vec2f& guess_uv, int top) {
   OneTrack result{guess_uv, TrackStatus::kOutOfImage, 0.0f, 0, false};
   // On level 0 the whole patch must be inside the image: replicated border
   // pixels would bias the track (coarser levels tolerate them).
   const float patch_margin_px = -static_cast<float>(params_.window_half);
   if (!inside_image(from_uv, from.level(0), patch_margin_px)) return result;
 
-  const int top = from.levels() - 1;
   // Powers of two: the level scalings are exact in float.
   Vec2f d = (guess_uv - from_uv) * std::ldexp(1.0f, -top);
   for (int l = top; l >= 0; --l) {
@@ -184,14 +195,17 @@ bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, f
   const std::int16_t* gy = grad_y_.data();
   const std::int16_t* t = template_.data();
   const std::int16_t* ones = mask_.data();
-  sum_t_ = dot(ones, t, values_);
-  sum_gx_ = dot(ones, gx, values_);
-  sum_gy_ = dot(ones, gy, values_);
-  sum_gx_t_ = dot(gx, t, values_);
-  sum_gy_t_ = dot(gy, t, values_);
-  std::int64_t h_xx = dot(gx, gx, values_);
-  std::int64_t h_xy = dot(gx, gy, values_);
-  std::int64_t h_yy = dot(gy, gy, values_);
+  const Dot3 with_t = dot3(gx, gy, ones, t, values_);
+  const Dot3 with_gx = dot3(gx, gy, ones, gx, values_);
+  const Dot3 with_gy = dot3(gy, ones, ones, gy, values_);
+  sum_t_ = with_t.c;
+  sum_gx_t_ = with_t.a;
+  sum_gy_t_ = with_t.b;
+  sum_gx_ = with_gx.c;
+  sum_gy_ = with_gy.b;
+  std::int64_t h_xx = with_gx.a;
+  std::int64_t h_xy = with_gx.b;
+  std::int64_t h_yy = with_gy.a;
   double norm = kGradientScaleSq * pixels_;
   if (params_.compensate_offset) {
     // Schur complement of the offset: N^2 times the covariance of g.
@@ -236,11 +250,11 @@ KltTracker::LevelResult KltTracker::refine_level(const ImageView& from, const Im
     }
     const FixedPointUv at_q7 = quantize_uv(at);
     sample_patch(to, kPyramidBorderPx, {at_q7.u_q7 - half_q7, at_q7.v_q7 - half_q7}, stride_, side_, sample_.data());
-    const std::int16_t* s = sample_.data();
-    std::int64_t b_x = dot(grad_x_.data(), s, values_) - sum_gx_t_;
-    std::int64_t b_y = dot(grad_y_.data(), s, values_) - sum_gy_t_;
+    const Dot3 with_sample = dot3(grad_x_.data(), grad_y_.data(), mask_.data(), sample_.data(), values_);
+    std::int64_t b_x = with_sample.a - sum_gx_t_;
+    std::int64_t b_y = with_sample.b - sum_gy_t_;
     if (params_.compensate_offset) {
-      const std::int64_t offset_sum = dot(mask_.data(), s, values_) - sum_t_;
+      const std::int64_t offset_sum = with_sample.c - sum_t_;
       b_x = n * b_x - sum_gx_ * offset_sum;
       b_y = n * b_y - sum_gy_ * offset_sum;
     }

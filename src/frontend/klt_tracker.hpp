@@ -10,6 +10,8 @@
 // frames does not bias the track.
 //
 // Arithmetic (see fixed_point_patch.hpp for the Q formats):
+//   position              Q7 (1/128 px) when pixels are read; float between
+//                         iterations (per point, not per pixel);
 //   template T, sample I  Q4 values, int16, bilinear with Q14 weights;
 //   gradients g           central differences of the interpolated template,
 //                         g = T(x+1) - T(x-1) = 32 * dI/dx, int16;
@@ -20,7 +22,8 @@
 //                         is bit-identical on every target too.
 // Central differences rather than Scharr on the patch: the template is
 // already smoothed by bilinear interpolation and by the pyramid, and a
-// two-tap difference keeps the patch border at one pixel.
+// two-tap difference keeps the patch border at one pixel. Patch rows are
+// padded to 16 values (zeros in the sums) so every loop runs whole vectors.
 //
 // Coarse to fine: the guess is scaled to the coarsest level, refined there,
 // doubled, refined on the next level, ... A level whose template is too
@@ -111,12 +114,15 @@ class KltTracker {
     std::int32_t iterations = 0;
   };
 
+  // Coarse to fine from level `top` down to 0.
   OneTrack track_point(const ImagePyramid& from, const ImagePyramid& to, const Vec2f& from_uv,
-                       const Vec2f& guess_uv);
+                       const Vec2f& guess_uv, int top);
   // Refines the displacement d (level pixels) of the template at from_uv
   // (level pixels) on one level.
   LevelResult refine_level(const ImageView& from, const ImageView& to, const Vec2f& from_uv, float epsilon_px,
                            Vec2f* d);
+  // Samples the template around from_uv (level pixels) and its gradients,
+  // sums and inverse tensor; false when too weakly textured.
   bool prepare_template(const ImageView& from, const Vec2f& from_uv, float* min_eigen_grey2);
 
   KltParams params_;

@@ -1,9 +1,8 @@
 uno_add_test(test_frontend
   test_corner_detector.cpp
+  test_fixed_point_patch.cpp
   test_frontend_real_data.cpp
   test_gradient.cpp
   test_image_pyramid.cpp
   test_klt_tracker.cpp
   test_no_allocation.cpp)
-# The real-data tests decode PNG frames themselves (png_gray.hpp).
-target_link_libraries(test_frontend PRIVATE PNG::PNG)

@@ -9,8 +9,8 @@
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
-#include "png_gray.hpp"
 #include "support/test_data.hpp"
+#include "uno/image_io.hpp"
 
 namespace uno {
 namespace {
@@ -31,8 +31,10 @@ std::vector<std::filesystem::path> sorted_images(const std::filesystem::path& se
 struct FrontendRun {
   int cells = 0;
   int corners = 0;
-  int tracked = 0;
+  int tracked = 0;       // kTracked: forward-backward consistent
+  int left_view = 0;     // kOutOfImage: moved out of the frame, nothing to track
   float median_motion_px = 0.0f;
+  int in_view() const { return corners - left_view; }
 };
 
 // Detects on frame `first` and tracks into frame `first + step`.
@@ -43,8 +45,8 @@ FrontendRun detect_and_track(const std::filesystem::path& sequence, std::size_t 
   if (files.size() <= first + step) return run;
   Image frame0;
   Image frame1;
-  EXPECT_TRUE(test::read_png_gray(files[first].string(), &frame0)) << files[first];
-  EXPECT_TRUE(test::read_png_gray(files[first + step].string(), &frame1)) << files[first + step];
+  EXPECT_TRUE(read_gray_image(files[first].string(), &frame0).ok()) << files[first];
+  EXPECT_TRUE(read_gray_image(files[first + step].string(), &frame1).ok()) << files[first + step];
   ImagePyramid prev;
   ImagePyramid cur;
   CornerDetector detector;
@@ -66,6 +68,7 @@ FrontendRun detect_and_track(const std::filesystem::path& sequence, std::size_t 
   klt.track(prev, cur, prev_uv, cur_uv, status);
   std::vector<float> motion;
   for (std::size_t i = 0; i < status.size(); ++i) {
+    if (status[i] == TrackStatus::kOutOfImage) ++run.left_view;
     if (status[i] != TrackStatus::kTracked) continue;
     ++run.tracked;
     motion.push_back((cur_uv[i] - prev_uv[i]).norm());
@@ -74,8 +77,9 @@ FrontendRun detect_and_track(const std::filesystem::path& sequence, std::size_t 
     std::nth_element(motion.begin(), motion.begin() + static_cast<std::ptrdiff_t>(motion.size() / 2), motion.end());
     run.median_motion_px = motion[motion.size() / 2];
   }
-  std::printf("[frontend] %s %zu->%zu: %d cells, %d corners, %d tracked with FB ok, median motion %.2f px\n",
-              sequence.filename().c_str(), first, first + step, run.cells, run.corners, run.tracked,
+  std::printf("[frontend] %s %zu->%zu: %d cells, %d corners, %d left the view, %d tracked with FB ok, "
+              "median motion %.2f px\n",
+              sequence.filename().c_str(), first, first + step, run.cells, run.corners, run.left_view, run.tracked,
               static_cast<double>(run.median_motion_px));
   return run;
 }
@@ -83,10 +87,14 @@ FrontendRun detect_and_track(const std::filesystem::path& sequence, std::size_t 
 TEST(FrontendRealData, Kitti06FirstPairTracksAMajority) {
   UNO_REQUIRE_SEQUENCE(sequence, "kitti06_0000_0050");
   const FrontendRun run = detect_and_track(sequence, 0, 1);
-  // Most of the 1226x370 image is textured road, buildings and trees.
+  // Most of the 1226x370 image is textured road, buildings and trees. The
+  // car drives forward ~1 m per frame: points near the edges flow out of
+  // the view (kOutOfImage) and the near road changes scale, which a
+  // translation-only tracker without a motion prior cannot follow. A
+  // majority of the corners that stay in view must track.
   EXPECT_GT(run.corners, run.cells / 2);
-  EXPECT_GT(run.tracked, run.corners / 2);
-  EXPECT_GT(run.median_motion_px, 0.2f);  // the car moves
+  EXPECT_GT(run.tracked, run.in_view() / 2);
+  EXPECT_GT(run.median_motion_px, 5.0f);  // the car moves
 }
 
 TEST(FrontendRealData, TartanAirLowTextureStillYieldsTrackableCorners) {
@@ -96,14 +104,15 @@ TEST(FrontendRealData, TartanAirLowTextureStillYieldsTrackableCorners) {
   UNO_REQUIRE_SEQUENCE(sequence, "tartanair_P000_189");
   const FrontendRun run = detect_and_track(sequence, 50, 1);
   EXPECT_GT(run.corners, run.cells / 2);
-  EXPECT_GT(run.tracked, run.corners / 2);
+  EXPECT_GT(run.tracked, run.in_view() / 2);
 }
 
 TEST(FrontendRealData, EurocTracksAMajority) {
   UNO_REQUIRE_SEQUENCE(sequence, "euroc_v101_first95");
   const FrontendRun run = detect_and_track(sequence, 0, 2);
-  EXPECT_GT(run.corners, run.cells / 4);
-  EXPECT_GT(run.tracked, run.corners / 2);
+  // The drone hovers: nearly every corner must track.
+  EXPECT_GT(run.corners, run.cells / 2);
+  EXPECT_GT(run.tracked, run.corners * 9 / 10);
 }
 
 }  // namespace
