@@ -10,6 +10,10 @@ target_compile_definitions(uno_test_support INTERFACE
   UNO_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   UNO_CLI_PATH="$<TARGET_FILE:uno_cli>")
 
+# The counting global operator new, for tests of no-allocation paths.
+add_library(uno_allocation_counter OBJECT support/allocation_counter.cpp)
+target_link_libraries(uno_allocation_counter PRIVATE uno_build_flags)
+
 # uno_add_test(NAME source... [LABELS label...])
 function(uno_add_test name)
   cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
@@ -18,7 +22,7 @@ function(uno_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(area core camera io dataset eval frontend geometry pose synthetic vo pipeline cli)
+foreach(area core camera io dataset eval frontend geometry pose backend synthetic vo pipeline cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "counting_allocator.hpp"
+#include "allocation_counter.hpp"
 #include "test_cameras.hpp"
 #include "uno/camera/camera.hpp"
 
@@ -17,7 +17,7 @@ TEST(CameraAllocation, HotPathsDoNotAllocate) {
     const Camera camera = test::make_camera(named.intrinsics);
     const std::vector<Vec2> pixels = test::pixel_grid(camera, 32);
     double sink = 0.0;
-    const long before = test::heap_allocation_count();
+    const std::size_t before = test::allocation_count();
     for (const Vec2& uv : pixels) {
       Vec3 bearing;
       Vec2 xy;
@@ -27,16 +27,16 @@ TEST(CameraAllocation, HotPathsDoNotAllocate) {
       if (camera.unproject(uv, &bearing) && camera.project(bearing, &uv_back, &J_uv_p)) sink += uv_back.x();
       if (camera.undistort(uv, &xy) && camera.distort(xy, &uv_back, &J_uv_xy)) sink += J_uv_xy(0, 0);
     }
-    EXPECT_EQ(test::heap_allocation_count() - before, 0) << named.name;
+    EXPECT_EQ(test::allocation_count() - before, 0u) << named.name;
     EXPECT_TRUE(std::isfinite(sink));
   }
 }
 
 TEST(CameraAllocation, CountingAllocatorSeesAllocations) {
-  const long before = test::heap_allocation_count();
+  const std::size_t before = test::allocation_count();
   // Through a volatile pointer so that the new/delete pair is not elided.
   int* volatile value = new int(7);
-  EXPECT_EQ(test::heap_allocation_count() - before, 1);
+  EXPECT_EQ(test::allocation_count() - before, 1u);
   delete value;
 }
 

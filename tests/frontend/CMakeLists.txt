@@ -6,3 +6,4 @@ uno_add_test(test_frontend
   test_image_pyramid.cpp
   test_klt_tracker.cpp
   test_no_allocation.cpp)
+target_link_libraries(test_frontend PRIVATE uno_allocation_counter)

@@ -1,32 +1,15 @@
 // The front-end's per-frame calls must not touch the heap once configured.
-// This binary replaces the global operator new to count allocations.
+// test_frontend links the counting operator new (tests/support).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/gradient.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "synthetic_images.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace uno {
 namespace {
@@ -53,7 +36,7 @@ TEST(FrontendAllocation, BuildDetectTrackDoNotAllocate) {
   std::vector<Vec2f> cur_uv(512);
   std::vector<TrackStatus> status(512);
 
-  const long before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   int tracked = 0;
   for (int repeat = 0; repeat < 2; ++repeat) {
     prev.build(frame0.view());
@@ -66,8 +49,8 @@ TEST(FrontendAllocation, BuildDetectTrackDoNotAllocate) {
               std::span<TrackStatus>(status.data(), count));
     for (std::size_t i = 0; i < count; ++i) tracked += status[i] == TrackStatus::kTracked ? 1 : 0;
   }
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0);
+  const std::size_t after = test::allocation_count();
+  EXPECT_EQ(after - before, 0u);
   EXPECT_GT(tracked, 400);  // the calls did real work
 }
 

@@ -1,24 +1,9 @@
 // After the first frame, rendering a synthetic frame touches no heap. This
-// binary's global operator new counts allocations to check it.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+// binary links the counting operator new (tests/support) to check it.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "uno/synthetic.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace uno {
 namespace {
@@ -35,13 +20,13 @@ TEST(SyntheticAllocation, NextAndRenderFrameDoNotAllocate) {
     ASSERT_TRUE(created.ok());
     SyntheticSequence& seq = **created;
     ASSERT_TRUE(seq.next().ok());  // warm-up
-    const long before = g_allocations.load();
+    const std::size_t before = test::allocation_count();
     for (int i = 1; i < 6; ++i) {
       auto f = seq.next();
       ASSERT_TRUE(f.ok() && f->has_value());
     }
     ASSERT_TRUE(seq.render_frame(2).ok());
-    EXPECT_EQ(g_allocations.load() - before, 0) << to_string(profile);
+    EXPECT_EQ(test::allocation_count() - before, 0u) << to_string(profile);
   }
 }
 

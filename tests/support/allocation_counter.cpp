@@ -1,3 +1,6 @@
+// The replacement lives in its own translation unit: inlined next to a
+// new-expression, GCC would flag free() on operator new's pointer
+// (-Wmismatched-new-delete) although both come from malloc here.
 #include "allocation_counter.hpp"
 
 #include <atomic>
@@ -8,13 +11,13 @@ namespace {
 std::atomic<std::size_t> g_allocations{0};  // test instrumentation only
 
 void* counted_malloc(std::size_t size) {
-  g_allocations.fetch_add(1);
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
   return std::malloc(size == 0 ? 1 : size);
 }
 }  // namespace
 
 namespace uno::test {
-std::size_t allocation_count() { return g_allocations.load(); }
+std::size_t allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
 }  // namespace uno::test
 
 // Every plain and nothrow form, so that all of them pair malloc with free
