@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "bench_data.hpp"
 #include "core/prng.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
@@ -25,11 +25,6 @@ constexpr int kLevels = 4;
 constexpr int kCellPx = 32;
 constexpr int kBorderPx = 8;
 constexpr int kKltPoints = 300;
-
-std::filesystem::path data_dir() {
-  if (const char* env = std::getenv("UNO_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return UNO_BENCH_DEFAULT_DATA_DIR;
-}
 
 // Sum of random sinusoids over several octaves, shifted by (dx, dy).
 Image synthetic(int width, int height, double dx, double dy) {
@@ -65,7 +60,7 @@ FramePair frames(int width, int height) {
     std::size_t first;
   };
   const Source source = width == 640 ? Source{"tartanair_P000_189", 50} : Source{"kitti01_0000_0050", 0};
-  const auto dir = data_dir() / source.sequence / "images";
+  const auto dir = bench::data_dir() / source.sequence / "images";
   FramePair pair;
   if (std::filesystem::is_directory(dir)) {
     std::vector<std::filesystem::path> files;

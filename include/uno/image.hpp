@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "uno/image_view.hpp"
@@ -23,6 +24,13 @@ class Image {
     width_ = width;
     height_ = height;
     pixels_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  }
+
+  // Deep copy of a view (e.g. to keep a frame past its source's next()).
+  // Allocates only when the size grows.
+  void assign(const ImageView& view) {
+    resize(view.width, view.height);
+    for (int y = 0; y < view.height; ++y) std::memcpy(row(y), view.row(y), static_cast<std::size_t>(view.width));
   }
 
   int width() const { return width_; }

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "test_cameras.hpp"
 #include "uno/camera/camera.hpp"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "eval_test_util.hpp"
 #include "support/test_data.hpp"
 #include "uno/trajectory_io.hpp"

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/gradient.hpp"
 #include "frontend/image_pyramid.hpp"

@@ -2,7 +2,7 @@
 // binary links the counting operator new (tests/support) to check it.
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "uno/synthetic.hpp"
 
 namespace uno {

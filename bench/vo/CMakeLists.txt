@@ -1,0 +1,1 @@
+uno_add_bench(bench_vo bench_vo.cpp)
