@@ -1,0 +1,1 @@
+uno_add_bench(bench_geometry bench_geometry.cpp)

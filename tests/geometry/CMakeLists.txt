@@ -1,0 +1,6 @@
+uno_add_test(test_geometry
+  test_essential.cpp
+  test_five_point.cpp
+  test_geometric_expert.cpp
+  test_geometry_allocation.cpp
+  test_homography.cpp)
