@@ -1,0 +1,3 @@
+target_sources(uno PRIVATE
+  bundle_adjuster.cpp
+  bundle_problem.cpp)

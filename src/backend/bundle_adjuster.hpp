@@ -1,0 +1,158 @@
+// Sliding-window bundle adjustment: Gauss-Newton with Levenberg-Marquardt
+// damping over the keyframe poses, the per-keyframe affine depth maps
+// (A, B) and the landmarks' inverse depths of a BundleProblem.
+//
+// Cost (all terms summed, no 1/2):
+//   sum_obs   huber(|pi(q) - xy|^2)                    normalised units
+//   sum_prior prior_weight * (inv_depth - 1 / (A d^ + B))^2
+//   sum_edge  r^T Info r,  r = log(T_j T_i^-1 T_j_i^-1)  (rho, phi)
+//   gauge     scale_gauge_weight * (|c_b - c_a| - distance_m)^2
+//
+// Unknowns: per keyframe the left perturbation xi = (rho, phi) of
+// T_cam_world (T' = exp(xi) T) unless the pose is fixed, plus (A, B) when it
+// has_affine; per landmark its inverse depth, which is eliminated by the
+// Schur complement (one 1x1 block per landmark). The reduced camera system
+// (<= 8 unknowns per keyframe, <= kMaxReducedDof) is solved densely by
+// Cholesky.
+//
+// Gauge (a monocular window has 7 free dof: pose and scale):
+//   - pose: keyframe 0 (the oldest) is always held fixed, whatever its
+//     pose_fixed flag; pose_fixed can fix further keyframes.
+//   - scale: the problem's ScaleGauge softly holds the distance between the
+//     centres of keyframes a and b (default 0 and 1) at distance_m, by the
+//     quadratic term above. The weight is moderate on purpose: scale is a
+//     pure gauge freedom, so any weight pins it, while a stiff penalty on
+//     the curved |c_b - c_a| = d surface slowed Gauss-Newton to a crawl
+//     (measured: 1e6 needed ~16 iterations from the truth, 1e2 needs 5). distance_m <= 0 means "keep
+//     the distance the poses have when the solve starts", which makes the
+//     solve scale-neutral; a metric source (e.g. the depth prior's fit or an
+//     odometer) can set it instead. The term is skipped when both keyframes'
+//     poses are fixed (the scale is then fixed already) or the window has
+//     fewer than two keyframes.
+//   (A, B) bring no gauge of their own once the scale is fixed.
+//
+// configure-free: all scratch lives in the object (fixed capacities), so
+// solve() never touches the heap. Deterministic: same input -> same bits.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "backend/bundle_problem.hpp"
+#include "backend/window_capacity.hpp"
+
+namespace uno {
+
+struct BundleAdjusterOptions {
+  int max_iterations = 10;  // linear solves (accepted or rejected LM steps)
+  // Huber threshold on |r| (normalised units); 0.004 is 2 px at f = 500 px.
+  double huber_delta_norm = 0.004;
+  double initial_lambda = 1e-4;  // Marquardt damping, relative to the diagonal
+  // Converged when an accepted step lowers the cost by less than this share...
+  double function_tolerance = 1e-8;
+  // ... or the largest step component is below this ...
+  double step_tolerance = 1e-10;
+  // ... or the largest gradient component is below this.
+  double gradient_tolerance = 1e-14;
+  // 1 / m^2; see "Gauge" above for why it is not large.
+  double scale_gauge_weight = 1e2;
+};
+
+struct BundleReport {
+  bool ok = false;  // false: invalid problem (reason says why); problem untouched
+  const char* reason = "";
+  int iterations = 0;      // linear solves
+  int accepted_steps = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  bool converged = false;  // a tolerance fired (not just the iteration cap)
+  int valid_observations = 0;    // in front of both cameras at the start (used)
+  int inlier_observations = 0;   // of those, |r| <= huber_delta_norm at the end
+};
+
+class BundleAdjuster {
+ public:
+  explicit BundleAdjuster(const BundleAdjusterOptions& options = {}) : options_(options) {}
+
+  // Refines problem's poses, affine parameters and inverse depths in place.
+  BundleReport solve(BundleProblem& problem);
+
+  const BundleAdjusterOptions& options() const { return options_; }
+  void set_options(const BundleAdjusterOptions& options) { options_ = options; }
+
+  // Total cost of the problem as it stands (same terms and validity rules
+  // as solve; observations behind a camera are left out). For tests.
+  double cost(const BundleProblem& problem);
+
+ private:
+  using ReducedMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxReducedDof, kMaxReducedDof>;
+  using ReducedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxReducedDof, 1>;
+
+  struct WindowState {
+    std::array<SE3, kMaxWindowKeyframes> T_cam_world{};
+    std::array<double, kMaxWindowKeyframes> affine_scale{};
+    std::array<double, kMaxWindowKeyframes> affine_shift_m{};
+    std::array<double, kMaxWindowLandmarks> inv_depth_per_m{};
+  };
+
+  // The coupling of one landmark's inverse depth with the reduced unknowns.
+  struct LandmarkBlock {
+    double H_ll = 0.0;
+    double g_l = 0.0;
+    std::array<double, kMaxReducedDof> W{};  // d^2 cost / d inv_depth d x_reduced (dense)
+    std::array<bool, kMaxWindowKeyframes> touches_pose{};
+    std::array<bool, kMaxWindowKeyframes> touches_affine{};
+  };
+
+  const char* prepare(const BundleProblem& problem);
+  void load_state(const BundleProblem& problem, WindowState* state) const;
+  // +inf when a used residual becomes invalid (point behind a camera,
+  // negative inverse depth, non-positive prior depth A d^ + B).
+  double evaluate_cost(const WindowState& state) const;
+  // Linearises landmark l; with accumulate, adds its camera-camera blocks to H_cc_ / g_c_.
+  void linearize_landmark(int l, const WindowState& state, bool accumulate, LandmarkBlock* block);
+  void build_system(const WindowState& state, double lambda);
+  void compute_trial(const WindowState& state);
+  double predicted_reduction() const;
+  int count_inliers(const WindowState& state) const;
+
+  BundleAdjusterOptions options_;
+  const BundleProblem* problem_ = nullptr;
+
+  // Layout of the reduced system: offsets of each keyframe's pose and
+  // affine unknowns, -1 when held fixed.
+  std::array<int, kMaxWindowKeyframes> pose_offset_{};
+  std::array<int, kMaxWindowKeyframes> affine_offset_{};
+  int num_reduced_ = 0;
+
+  // Observations grouped by landmark (counting sort, stable).
+  std::array<int, kMaxWindowLandmarks + 1> landmark_obs_begin_{};
+  std::array<int, kMaxWindowObservations> obs_by_landmark_{};
+  std::array<int, kMaxWindowLandmarks> obs_cursor_{};  // scratch of the sort
+  std::array<std::uint8_t, kMaxWindowObservations> obs_used_{};
+  std::array<std::uint8_t, kMaxWindowLandmarks> prior_used_{};
+  int gauge_a_ = -1, gauge_b_ = -1;  // -1: no scale gauge term
+  double gauge_distance_m_ = 0.0;
+
+  WindowState state_{};
+  WindowState trial_{};
+  LandmarkBlock block_{};
+
+  ReducedMatrix H_cc_;    // camera-camera Hessian (upper triangle)
+  ReducedMatrix schur_;   // sum of W W^T / H_ll (upper triangle)
+  ReducedMatrix S_;       // damped Schur complement (full)
+  ReducedVector g_c_;     // camera gradient J^T r
+  ReducedVector g_red_;   // reduced gradient g_c - sum W g_l / H_ll
+  ReducedVector damp_c_;  // lambda * diag of the camera damping
+  ReducedVector dx_c_;
+  std::array<double, kMaxWindowLandmarks> g_l_{};
+  std::array<double, kMaxWindowLandmarks> H_ll_damped_{};
+  std::array<double, kMaxWindowLandmarks> damp_l_{};
+  std::array<double, kMaxWindowLandmarks> dx_l_{};
+  Eigen::LLT<ReducedMatrix> llt_{kMaxReducedDof};
+};
+
+}  // namespace uno

@@ -1,0 +1,113 @@
+// The data of one sliding-window bundle adjustment, in fixed-capacity
+// storage (window_capacity.hpp): keyframes, inverse-depth landmarks hosted
+// by a keyframe, their observations in the other keyframes, and
+// relative-pose edges. The BundleAdjuster refines the keyframe poses,
+// affine depth parameters and inverse depths in place.
+//
+// Landmark l with host keyframe h lives at
+//   p_world = T_world_host * (xy_host, 1) / inv_depth_per_m.
+// Its optional depth prior is an affine-invariant depth d^ in the host (e.g.
+// a monocular depth network's output); metric depth = A_h * d^ + B_h with
+// the host's (affine_scale, affine_shift_m).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <span>
+
+#include "backend/se3_tangent.hpp"
+#include "backend/window_capacity.hpp"
+#include "uno/result.hpp"
+#include "uno/se3.hpp"
+
+namespace uno {
+
+struct BundleKeyframe {
+  SE3 T_cam_world;
+  bool pose_fixed = false;  // keyframe 0 is always held fixed (gauge), see bundle_adjuster.hpp
+  // Depth-prior affine map of this keyframe (metric = A * prior + B). With
+  // has_affine the adjuster estimates (A, B); without, they are constants.
+  bool has_affine = false;
+  double affine_scale = 1.0;    // A, metres per prior unit
+  double affine_shift_m = 0.0;  // B
+};
+
+struct BundleLandmark {
+  int host_keyframe = -1;
+  Vec2 xy_host = Vec2::Zero();  // normalised bearing in the host, held fixed
+  double inv_depth_per_m = 0.0;
+  double prior_depth = std::numeric_limits<double>::quiet_NaN();  // affine-invariant units; NaN: none
+  // Weight of the prior residual (inv_depth - 1 / (A d^ + B))^2 in the cost,
+  // i.e. 1 / sigma^2 with sigma in 1/m, against reprojection residuals in
+  // normalised units.
+  double prior_weight = 0.0;
+
+  bool has_prior() const { return !std::isnan(prior_depth) && prior_weight > 0.0; }
+};
+
+struct BundleObservation {
+  int landmark = -1;
+  int keyframe = -1;  // never the landmark's host (the host bearing is the anchor)
+  Vec2 xy = Vec2::Zero();  // normalised image point
+};
+
+// Pose-graph edge: a measured T_j_i = T_cam_j_world * T_cam_i_world^-1 (maps
+// points of camera i into camera j) with a 6x6 information matrix on the
+// residual r = log(T_j * T_i^-1 * T_j_i_measured^-1), ordered (rho, phi).
+struct RelativePoseEdge {
+  int keyframe_i = -1;
+  int keyframe_j = -1;
+  SE3 T_j_i;
+  Mat6 information = Mat6::Identity();
+};
+
+// Monocular scale gauge: the distance between the centres of two keyframes
+// is softly held at distance_m (see bundle_adjuster.hpp).
+struct ScaleGauge {
+  int keyframe_a = 0;
+  int keyframe_b = 1;
+  double distance_m = 0.0;  // <= 0: taken from the poses when the solve starts
+};
+
+class BundleProblem {
+ public:
+  // Each returns the new element's index, or a kRuntime error when its
+  // capacity is full or a kUsage error when an index or value is invalid.
+  Result<int> add_keyframe(const BundleKeyframe& keyframe);
+  Result<int> add_landmark(const BundleLandmark& landmark);
+  Result<int> add_observation(int landmark, int keyframe, const Vec2& xy);
+  Result<int> add_relative_pose_edge(const RelativePoseEdge& edge);
+  void set_scale_gauge(const ScaleGauge& gauge) { scale_gauge_ = gauge; }
+  void clear();
+
+  int num_keyframes() const { return num_keyframes_; }
+  int num_landmarks() const { return num_landmarks_; }
+  int num_observations() const { return num_observations_; }
+  int num_edges() const { return num_edges_; }
+
+  BundleKeyframe& keyframe(int k) { return keyframes_[static_cast<std::size_t>(k)]; }
+  const BundleKeyframe& keyframe(int k) const { return keyframes_[static_cast<std::size_t>(k)]; }
+  BundleLandmark& landmark(int l) { return landmarks_[static_cast<std::size_t>(l)]; }
+  const BundleLandmark& landmark(int l) const { return landmarks_[static_cast<std::size_t>(l)]; }
+  const BundleObservation& observation(int o) const { return observations_[static_cast<std::size_t>(o)]; }
+  const RelativePoseEdge& edge(int e) const { return edges_[static_cast<std::size_t>(e)]; }
+  const ScaleGauge& scale_gauge() const { return scale_gauge_; }
+  ScaleGauge& scale_gauge() { return scale_gauge_; }
+
+  // p_world of landmark l from its host pose and inverse depth (inf when inv_depth == 0).
+  Vec3 landmark_point_world(int l) const;
+
+ private:
+  std::array<BundleKeyframe, kMaxWindowKeyframes> keyframes_{};
+  std::array<BundleLandmark, kMaxWindowLandmarks> landmarks_{};
+  std::array<BundleObservation, kMaxWindowObservations> observations_{};
+  std::array<RelativePoseEdge, kMaxRelativePoseEdges> edges_{};
+  ScaleGauge scale_gauge_{};
+  int num_keyframes_ = 0;
+  int num_landmarks_ = 0;
+  int num_observations_ = 0;
+  int num_edges_ = 0;
+};
+
+}  // namespace uno

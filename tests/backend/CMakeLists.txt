@@ -1,0 +1,5 @@
+uno_add_test(test_backend
+  test_backend_jacobians.cpp
+  test_bundle_adjuster.cpp
+  test_bundle_problem.cpp)
+target_link_libraries(test_backend PRIVATE uno_allocation_counter)

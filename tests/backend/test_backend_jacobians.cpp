@@ -1,0 +1,89 @@
+// The back-end's analytic Jacobians against central differences of the
+// residuals, perturbing poses on the left (T' = exp(xi) T) as uno does.
+#include <gtest/gtest.h>
+
+#include "backend/depth_prior_residual.hpp"
+#include "backend/inverse_depth_reprojection.hpp"
+#include "bundle_scene.hpp"
+
+namespace uno {
+namespace {
+
+constexpr double kStep = 1e-6;
+constexpr double kRelTolerance = 1e-6;
+
+// |a - b| <= tol * max(1, |b|_max), entry-wise.
+template <typename A, typename B>
+void expect_near_rel(const A& analytic, const B& numeric, const char* what) {
+  const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
+  EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(), kRelTolerance * scale)
+      << what << "\nanalytic\n" << analytic << "\nnumeric\n" << numeric;
+}
+
+TEST(BackendJacobians, InverseDepthReprojectionMatchesNumeric) {
+  Prng prng(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    Vec6 xi_w;
+    xi_w.head<3>() = 0.5 * test::unit_vector(prng);
+    xi_w.tail<3>() = 0.2 * test::unit_vector(prng);
+    const SE3 T_host_world = SE3::exp(xi_w);
+    Vec6 xi_rel;
+    xi_rel.head<3>() = Vec3(test::uniform_in(prng, -0.4, 0.4), test::uniform_in(prng, -0.2, 0.2), test::uniform_in(prng, -0.3, 0.3));
+    xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
+    const SE3 T_target_world = SE3::exp(xi_rel) * T_host_world;
+    const Vec2 xy_host(test::uniform_in(prng, -0.5, 0.5), test::uniform_in(prng, -0.5, 0.5));
+    const double inv_depth = test::uniform_in(prng, 0.1, 0.5);
+    const Vec2 xy_obs(test::uniform_in(prng, -0.5, 0.5), test::uniform_in(prng, -0.5, 0.5));
+
+    auto residual = [&](const SE3& T_tw, const SE3& T_hw, double rho) {
+      Vec2 r;
+      EXPECT_TRUE(inverse_depth_residual(T_tw * T_hw.inverse(), xy_host, rho, xy_obs, &r));
+      return r;
+    };
+    InverseDepthLinearization lin;
+    ASSERT_TRUE(linearize_inverse_depth(T_target_world * T_host_world.inverse(), xy_host, inv_depth, xy_obs, &lin));
+    EXPECT_LE((lin.residual - residual(T_target_world, T_host_world, inv_depth)).norm(), 1e-14);
+
+    Mat26 J_target_num, J_host_num;
+    for (int d = 0; d < 6; ++d) {
+      const Vec6 e = kStep * Vec6::Unit(d);
+      J_target_num.col(d) = (residual(SE3::exp(e) * T_target_world, T_host_world, inv_depth) -
+                             residual(SE3::exp(-e) * T_target_world, T_host_world, inv_depth)) / (2 * kStep);
+      J_host_num.col(d) = (residual(T_target_world, SE3::exp(e) * T_host_world, inv_depth) -
+                           residual(T_target_world, SE3::exp(-e) * T_host_world, inv_depth)) / (2 * kStep);
+    }
+    const Vec2 J_rho_num = (residual(T_target_world, T_host_world, inv_depth + kStep) -
+                            residual(T_target_world, T_host_world, inv_depth - kStep)) / (2 * kStep);
+    expect_near_rel(lin.J_target, J_target_num, "target pose");
+    expect_near_rel(lin.J_host, J_host_num, "host pose");
+    expect_near_rel(lin.J_inv_depth, J_rho_num, "inverse depth");
+  }
+}
+
+TEST(BackendJacobians, DepthPriorMatchesNumeric) {
+  Prng prng(12);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double prior = test::uniform_in(prng, 0.5, 20.0);
+    const double A = test::uniform_in(prng, 0.3, 3.0);
+    const double B = test::uniform_in(prng, -1.0, 1.0);
+    const double rho = test::uniform_in(prng, 0.05, 1.0);
+    const double weight = test::uniform_in(prng, 0.1, 10.0);
+    auto r = [&](double inv_depth, double a, double b) {
+      DepthPriorLinearization lin;
+      EXPECT_TRUE(linearize_depth_prior(inv_depth, prior, a, b, weight, &lin));
+      return lin.residual;
+    };
+    DepthPriorLinearization lin;
+    if (!linearize_depth_prior(rho, prior, A, B, weight, &lin)) continue;  // A d^ + B <= 0 drawn
+    const Eigen::Vector3d analytic(lin.J_inv_depth, lin.J_affine.x(), lin.J_affine.y());
+    const Eigen::Vector3d numeric((r(rho + kStep, A, B) - r(rho - kStep, A, B)) / (2 * kStep),
+                                  (r(rho, A + kStep, B) - r(rho, A - kStep, B)) / (2 * kStep),
+                                  (r(rho, A, B + kStep) - r(rho, A, B - kStep)) / (2 * kStep));
+    expect_near_rel(analytic, numeric, "depth prior");
+  }
+  DepthPriorLinearization lin;
+  EXPECT_FALSE(linearize_depth_prior(0.2, 1.0, 0.5, -0.6, 1.0, &lin));  // m = -0.1 m
+}
+
+}  // namespace
+}  // namespace uno
