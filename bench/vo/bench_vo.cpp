@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -84,7 +85,8 @@ class CountingSink final : public PoseSink {
 void run_recording(benchmark::State& state, const Recording& recording) {
   if (!recording.camera || recording.frames.empty()) return state.SkipWithError("sequence not available");
   const OdometryConfig config;  // defaults, threads = 1
-  double processing_s = 0.0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
   std::uint64_t frames = 0;
   std::uint64_t with_pose = 0;
   for (auto _ : state) {
@@ -93,17 +95,22 @@ void run_recording(benchmark::State& state, const Recording& recording) {
     if (!odometry.ok()) return state.SkipWithError("Odometry::create failed");
     CountingSink sink;
     state.ResumeTiming();
-    const auto start = std::chrono::steady_clock::now();
+    const auto wall_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     for (std::size_t i = 0; i < recording.frames.size(); ++i) {
       const Frame frame{i, recording.frames[i].t_ns, recording.frames[i].image.view()};
       if (!(*odometry)->process(frame, sink).ok()) return state.SkipWithError("process failed");
     }
     (void)(*odometry)->finish(sink);
-    processing_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_s += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     frames += recording.frames.size();
     with_pose += sink.with_pose;
   }
-  state.counters["ms_per_frame"] = 1e3 * processing_s / static_cast<double>(frames);
+  // CPU time is what a loaded CI machine cannot inflate; the process is
+  // single-threaded, so it is also the time a dedicated core would take.
+  state.counters["cpu_ms_per_frame"] = 1e3 * cpu_s / static_cast<double>(frames);
+  state.counters["wall_ms_per_frame"] = 1e3 * wall_s / static_cast<double>(frames);
   state.counters["posed_fraction"] = static_cast<double>(with_pose) / static_cast<double>(frames);
   state.SetLabel(recording.label + " " + std::to_string(recording.camera->width()) + "x" +
                  std::to_string(recording.camera->height()));

@@ -214,11 +214,14 @@ int solve_five_point(const Vec3 (&x_ref)[kFivePointSampleSize], const Vec3 (&x_c
 
   const Eigen::EigenSolver<Eigen::Matrix<double, kNumBasis, kNumBasis>> eig(action, true);
   if (eig.info() != Eigen::Success) return 0;
+  // eigenvectors() returns a matrix by value: keep it, a column view of
+  // the temporary would dangle.
+  const Eigen::Matrix<std::complex<double>, kNumBasis, kNumBasis> vectors = eig.eigenvectors();
   int count = 0;
   for (int s = 0; s < kNumBasis; ++s) {
     const std::complex<double> lambda = eig.eigenvalues()(s);
     if (std::abs(lambda.imag()) > kImaginaryTolerance * std::max(1.0, std::abs(lambda.real()))) continue;
-    const auto v = eig.eigenvectors().col(s);
+    const auto v = vectors.col(s);
     const std::complex<double> w = v(kMonomialOne - kFirstQuadratic);
     if (std::abs(w) < kMinHomogeneousScale * v.norm()) continue;  // solution at infinity
     Vec3 xyz((v(kMonomialX - kFirstQuadratic) / w).real(), (v(kMonomialY - kFirstQuadratic) / w).real(),
