@@ -16,6 +16,7 @@ struct OdometryConfig {
   int grid_cell_px = 32;          // corner detection grid cell size
   std::uint64_t ransac_seed = 0x5eed;  // every RANSAC draws from a PRNG seeded by this and the frame index
   int threads = 1;                // pipeline worker threads (results do not depend on it)
+  bool bundle_adjustment = true;  // sliding-window BA over the keyframes (false: front-end poses only)
 };
 
 Result<OdometryConfig> load_odometry_config(const std::string& path);

@@ -35,6 +35,18 @@ Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfi
     config->ransac_seed = static_cast<std::uint64_t>(static_cast<double>(node));
     return ok_status();
   }
+  if (key == "bundle_adjustment") {
+    // FileStorage hands YAML's true/false over as strings.
+    const std::string text = node.isString() ? static_cast<std::string>(node) : std::string();
+    if (node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1)) {
+      config->bundle_adjustment = static_cast<int>(node) == 1;
+    } else if (text == "true" || text == "false") {
+      config->bundle_adjustment = text == "true";
+    } else {
+      return usage_error(path + ": 'bundle_adjustment' must be true or false");
+    }
+    return ok_status();
+  }
   for (const IntKey& k : kIntKeys) {
     if (key != k.name) continue;
     if (!node.isInt()) return usage_error(path + ": '" + key + "' must be an integer");

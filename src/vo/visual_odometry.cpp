@@ -37,6 +37,10 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
 
   tracks_.configure(n);
   pending_.configure(n);
+  window_.configure(n);
+  BundleAdjusterOptions ba;
+  ba.huber_delta_norm = px_to_norm(vo_params::kBundleHuberPx);
+  bundle_.configure(n, ba);
   guess_uv_.resize(n);
   klt_status_.resize(n);
   keep_.resize(n);
@@ -146,6 +150,7 @@ void VisualOdometry::detect_features(const TrackOrigin& origin) {
 Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_cam, PoseSink& sink) {
   const bool recovered = recovering_;
   tracks_.clear();
+  window_.clear();
   pending_.clear();
   ref_index_ = frame.index;
   T_world_ref_ = T_world_cam;
@@ -179,13 +184,14 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
                             rel.median_parallax_deg >= vo_params::kInitMinParallaxDeg;
   if (has_baseline && try_initialise(frame, rel)) {
     if (rel.model == RelativePoseModel::kHomography) ++homography_inits_;
+    start_window();
     UNO_TRY(pose_pending_frames(sink));
     phase_ = Phase::kTracking;
     const TrackingState state = recovering_ ? TrackingState::kRecovered : TrackingState::kTracking;
     recovering_ = false;
     last_keyframe_index_ = frame.index;
     points_at_keyframe_ = tracks_.points();
-    return emit(frame.index, frame.t_ns, state, T_world_prev_, true, sink);
+    return emit(frame.index, frame.t_ns, state, add_keyframe(frame, T_world_prev_), true, sink);
   }
 
   if (pending_.full()) UNO_TRY(flush_pending(sink, kMaxPendingFrames - 1));
@@ -279,7 +285,7 @@ Status VisualOdometry::pose_pending_frames(PoseSink& sink) {
   const SE3 T_world_init = T_world_prev_;
   const std::uint64_t init_index = prev_index_;
   for (int k = 0; k < pending_.size(); ++k) {
-    const PendingFrame& f = pending_.frame(k);
+    const PendingFrame& f = pending_.record(k);
     const int m = gather_points(pending_.ids(k), pending_.xy_norm(k));
     const std::span<const Vec3> p(pnp_points_.data(), m);
     const std::span<const Vec2> xy(pnp_xy_.data(), m);
@@ -301,7 +307,7 @@ Status VisualOdometry::pose_pending_frames(PoseSink& sink) {
 
 Status VisualOdometry::flush_pending(PoseSink& sink, int keep) {
   while (pending_.size() > keep) {
-    const PendingFrame& f = pending_.frame(0);
+    const PendingFrame& f = pending_.record(0);
     ++rotation_only_frames_;
     const SE3 T_world_cam(T_world_ref_.rotation() * f.R_ref_cam, T_world_ref_.translation());
     UNO_TRY(emit(f.index, f.t_ns, TrackingState::kInitialising, T_world_cam, false, sink));
@@ -332,12 +338,15 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
   }
   tracks_.compact(std::span<const std::uint8_t>(keep_.data(), n));
 
-  const SE3 T_world_cam = r.T_cam_world.inverse();
+  SE3 T_world_cam = r.T_cam_world.inverse();
   set_motion(T_world_prev_, T_world_cam, frame.index);
   triangulate_new_points(T_world_cam);
 
-  const bool keyframe = is_keyframe(frame.index);
-  if (keyframe || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity()) {
+  // New tracks start only at keyframes, so that every track's origin is a
+  // window keyframe whose pose the bundle adjustment keeps up to date.
+  const bool keyframe = is_keyframe(frame.index) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
+  if (keyframe) T_world_cam = add_keyframe(frame, T_world_cam);
+  if (keyframe) {
     TrackOrigin origin;
     origin.frame_index = frame.index;
     origin.T_world_cam = T_world_cam;
@@ -369,6 +378,39 @@ void VisualOdometry::triangulate_new_points(const SE3& T_world_cam) {
   }
 }
 
+// The window starts with the reference frame (every track began there) and
+// grows with each keyframe from the initialisation frame on.
+void VisualOdometry::start_window() {
+  window_.clear();
+  const int n = tracks_.size();
+  for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
+  WindowKeyframe reference;
+  reference.frame_index = ref_index_;
+  reference.T_world_cam = T_world_ref_;
+  window_.push(reference, std::span<const std::uint32_t>(ids_.data(), n), std::span<const Vec2>(ref_xy_.data(), n));
+}
+
+// Adds the frame to the window (the oldest keyframe leaves when it is full),
+// runs the bundle adjustment and returns the frame's refined pose.
+SE3 VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
+  if (window_.full()) window_.pop_front();
+  const int n = tracks_.size();
+  for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
+  WindowKeyframe keyframe;
+  keyframe.frame_index = frame.index;
+  keyframe.t_ns = frame.t_ns;
+  keyframe.T_world_cam = T_world_cam;
+  window_.push(keyframe, std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm());
+  if (!config_.bundle_adjustment || window_.size() < 3) return T_world_cam;
+  const WindowBundleReport report = bundle_.optimise(window_, tracks_);
+  if (!report.solved) return T_world_cam;
+  ++bundle_solves_;
+  const SE3 T_world_refined = window_.record(window_.size() - 1).T_world_cam;
+  // The motion model continues from the refined pose with the same velocity.
+  T_world_prev_ = T_world_refined;
+  return T_world_refined;
+}
+
 bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
   return tracks_.points() < vo_params::kKeyframePointRatio * points_at_keyframe_ ||
          frame_index - last_keyframe_index_ >= static_cast<std::uint64_t>(vo_params::kKeyframeMaxGap);
@@ -388,8 +430,9 @@ std::string VisualOdometry::summary() const {
   char line[256];
   std::snprintf(line, sizeof line,
                 "tracking: %llu re-initialisation(s), %d frame(s) with rotation-only poses (no parallax), %d planar "
-                "(homography) initialisation(s)",
-                static_cast<unsigned long long>(stats_.reinitialisations), rotation_only_frames_, homography_inits_);
+                "(homography) initialisation(s), %d window bundle adjustment(s)",
+                static_cast<unsigned long long>(stats_.reinitialisations), rotation_only_frames_, homography_inits_,
+                bundle_solves_);
   return line;
 }
 

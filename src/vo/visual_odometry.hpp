@@ -26,7 +26,9 @@
 #include "uno/odometry.hpp"
 #include "uno/pose_sink.hpp"
 #include "vo/pending_frames.hpp"
+#include "vo/keyframe_window.hpp"
 #include "vo/track_set.hpp"
+#include "vo/window_bundle.hpp"
 
 namespace uno {
 
@@ -53,6 +55,8 @@ class VisualOdometry {
   Status track(const Frame& frame, PoseSink& sink);
   void triangulate_new_points(const SE3& T_world_cam);
   bool is_keyframe(std::uint64_t frame_index) const;
+  void start_window();
+  SE3 add_keyframe(const Frame& frame, const SE3& T_world_cam);
   Status pose_pending_frames(PoseSink& sink);
   Status flush_pending(PoseSink& sink, int keep);
   Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
@@ -74,6 +78,8 @@ class VisualOdometry {
   PnpSolver pnp_;
   TrackSet tracks_;
   PendingFrames pending_;
+  KeyframeWindow window_;
+  WindowBundle bundle_;
   std::uint32_t next_track_id_ = 0;
 
   // Scratch buffers, sized once in configure().
@@ -109,6 +115,7 @@ class VisualOdometry {
   OdometryStats stats_;
   int rotation_only_frames_ = 0;
   int homography_inits_ = 0;
+  int bundle_solves_ = 0;
 };
 
 }  // namespace uno

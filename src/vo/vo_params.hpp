@@ -28,6 +28,9 @@ constexpr double kRetriangulationGain = 1.5;
 constexpr double kKeyframePointRatio = 0.7;
 constexpr int kKeyframeMaxGap = 10;
 
+// Bundle adjustment: Huber threshold on the reprojection error.
+constexpr double kBundleHuberPx = 1.0;
+
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;
 

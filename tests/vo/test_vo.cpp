@@ -36,6 +36,33 @@ TEST(VoSynthetic, Car) { expect_synthetic_accuracy(MotionProfile::kCar); }
 TEST(VoSynthetic, Drone) { expect_synthetic_accuracy(MotionProfile::kDrone); }
 TEST(VoSynthetic, Handheld) { expect_synthetic_accuracy(MotionProfile::kHandheld); }
 
+// The back-end's purpose: the window bundle adjustment must lower the ATE
+// of the front-end alone where the motion gives it parallax to work with.
+double synthetic_ate(MotionProfile profile, bool bundle_adjustment) {
+  SyntheticConfig sequence_config;
+  sequence_config.profile = profile;
+  auto sequence = SyntheticSequence::create(sequence_config);
+  if (!sequence.ok()) return -1.0;
+  OdometryConfig config;
+  config.bundle_adjustment = bundle_adjustment;
+  auto run = run_vo(**sequence, config);
+  if (!run.ok()) return -1.0;
+  auto ate = ate_sim3(run->sink.trajectory(), (*sequence)->groundtruth());
+  return ate.ok() ? ate->rmse_m : -1.0;
+}
+
+TEST(VoSynthetic, BundleAdjustmentLowersAteOnCarAndDrone) {
+  for (MotionProfile profile : {MotionProfile::kCar, MotionProfile::kDrone}) {
+    const double front_end = synthetic_ate(profile, false);
+    const double with_ba = synthetic_ate(profile, true);
+    std::printf("[ synthetic %s ] ATE front-end only %.5f m, with window BA %.5f m\n", to_string(profile), front_end,
+                with_ba);
+    ASSERT_GT(front_end, 0.0);
+    ASSERT_GT(with_ba, 0.0);
+    EXPECT_LT(with_ba, 0.5 * front_end) << to_string(profile);
+  }
+}
+
 TEST(VoSynthetic, SameInputGivesTheSameBits) {
   SyntheticConfig config;
   config.profile = MotionProfile::kDrone;

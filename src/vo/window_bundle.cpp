@@ -1,0 +1,109 @@
+#include "vo/window_bundle.hpp"
+
+#include <array>
+
+namespace uno {
+
+void WindowBundle::configure(int max_tracks, const BundleAdjusterOptions& options) {
+  max_tracks_ = max_tracks;
+  problem_ = std::make_unique<BundleProblem>();
+  adjuster_ = std::make_unique<BundleAdjuster>(options);
+  landmark_track_ = std::make_unique<int[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
+}
+
+WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& tracks) {
+  WindowBundleReport report;
+  if (window.size() < 2) return report;
+  BundleProblem& problem = *problem_;
+  problem.clear();
+  for (int k = 0; k < window.size(); ++k) {
+    BundleKeyframe keyframe;
+    keyframe.T_cam_world = window.record(k).T_world_cam.inverse();
+    if (!problem.add_keyframe(keyframe).ok()) return report;
+  }
+  // Gauge: the oldest keyframe is fixed by the adjuster; the monocular scale
+  // is fixed by also holding the older keyframe farthest from it (never the
+  // newest, whose pose is what the solve is for). The widest baseline makes
+  // the gauge well-conditioned; a soft distance prior was measured to let
+  // the scale creep by a fraction of a percent per solve.
+  int widest = -1;
+  double widest_m = 0.0;
+  for (int k = 1; k + 1 < window.size(); ++k) {
+    const double d = (window.record(k).T_world_cam.translation() - window.record(0).T_world_cam.translation()).norm();
+    if (d > widest_m) {
+      widest_m = d;
+      widest = k;
+    }
+  }
+  if (widest < 0) return report;  // all older keyframes share one centre: no scale to hold
+  problem.keyframe(widest).pose_fixed = true;
+  ScaleGauge gauge;  // both ends fixed: the adjuster's soft distance term stays off
+  gauge.keyframe_a = 0;
+  gauge.keyframe_b = widest;
+  problem.set_scale_gauge(gauge);
+  report.landmarks = add_landmarks(window, tracks);
+  report.observations = problem.num_observations();
+  if (report.landmarks == 0) return report;
+  const BundleReport solved = adjuster_->solve(problem);
+  report.iterations = solved.iterations;
+  report.initial_cost = solved.initial_cost;
+  report.final_cost = solved.final_cost;
+  report.solved = solved.ok && solved.final_cost <= solved.initial_cost;
+  if (report.solved) write_back(window, tracks);
+  return report;
+}
+
+// One pass over the tracks (ascending ids) with a cursor into each
+// keyframe's ascending id list: a merge, O(keyframes * tracks).
+int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tracks) {
+  BundleProblem& problem = *problem_;
+  std::array<std::size_t, kWindowKeyframes> cursor{};
+  std::array<int, kWindowKeyframes> seen_at{};  // index into the keyframe's list, -1: not seen
+  for (int t = 0; t < tracks.size(); ++t) {
+    const std::uint32_t id = tracks.id(t);
+    int host = -1;
+    int sightings = 0;
+    for (int k = 0; k < window.size(); ++k) {
+      const auto ids = window.ids(k);
+      while (cursor[k] < ids.size() && ids[cursor[k]] < id) ++cursor[k];
+      seen_at[k] = cursor[k] < ids.size() && ids[cursor[k]] == id ? static_cast<int>(cursor[k]) : -1;
+      if (seen_at[k] < 0) continue;
+      if (host < 0) host = k;
+      ++sightings;
+    }
+    if (!tracks.has_point(t) || sightings < 2) continue;
+    if (problem.num_observations() + sightings - 1 > kMaxWindowObservations) break;  // capacity: keep the rest as is
+    const SE3& T_cam_host_world = problem.keyframe(host).T_cam_world;
+    const double depth_m = (T_cam_host_world * tracks.p_world(t)).z();
+    if (!(depth_m > 0.0)) continue;
+    BundleLandmark landmark;
+    landmark.host_keyframe = host;
+    landmark.xy_host = window.xy_norm(host)[static_cast<std::size_t>(seen_at[host])];
+    landmark.inv_depth_per_m = 1.0 / depth_m;
+    const Result<int> l = problem.add_landmark(landmark);
+    if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
+    landmark_track_[static_cast<std::size_t>(*l)] = t;
+    for (int k = host + 1; k < window.size(); ++k) {
+      if (seen_at[k] < 0) continue;
+      (void)problem.add_observation(*l, k, window.xy_norm(k)[static_cast<std::size_t>(seen_at[k])]);
+    }
+  }
+  return problem.num_landmarks();
+}
+
+void WindowBundle::write_back(KeyframeWindow& window, TrackSet& tracks) const {
+  const BundleProblem& problem = *problem_;
+  for (int k = 0; k < window.size(); ++k) window.record(k).T_world_cam = problem.keyframe(k).T_cam_world.inverse();
+  for (int l = 0; l < problem.num_landmarks(); ++l) {
+    const int t = landmark_track_[static_cast<std::size_t>(l)];
+    tracks.set_point(t, problem.landmark_point_world(l), tracks.point_parallax_deg(t));
+  }
+  for (int t = 0; t < tracks.size(); ++t) {
+    TrackOrigin& origin = tracks.origin(t);
+    for (int k = 0; k < window.size(); ++k) {
+      if (window.record(k).frame_index == origin.frame_index) origin.T_world_cam = window.record(k).T_world_cam;
+    }
+  }
+}
+
+}  // namespace uno
