@@ -27,7 +27,7 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
   RelativePoseParams rel;
   rel.inlier_threshold_norm = px_to_norm(vo_params::kRelativePoseThresholdPx);
   rel.min_inliers = vo_params::kInitMinInliers;
-  rel.min_parallax_deg = vo_params::kInitMinParallaxDeg;
+  rel.min_parallax_deg = vo_params::kInitMinParallaxFadingDeg;
   UNO_TRY(expert_.configure(n, rel));
 
   PnpParams pnp;
@@ -180,8 +180,10 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
                                             std::span<std::uint8_t>(inlier_mask_.data(), n));
   if (rel.model != RelativePoseModel::kFailed) last_R_ref_cam_ = rel.R_cur_ref.transpose();
 
+  const double min_parallax_deg = n < vo_params::kInitFadingSurvival * ref_tracks_ ? vo_params::kInitMinParallaxFadingDeg
+                                                                                  : vo_params::kInitMinParallaxDeg;
   const bool has_baseline = (rel.model == RelativePoseModel::kEssential || rel.model == RelativePoseModel::kHomography) &&
-                            rel.median_parallax_deg >= vo_params::kInitMinParallaxDeg;
+                            rel.median_parallax_deg >= min_parallax_deg;
   if (has_baseline && try_initialise(frame, rel)) {
     if (rel.model == RelativePoseModel::kHomography) ++homography_inits_;
     start_window();

@@ -6,6 +6,12 @@ namespace uno::vo_params {
 
 // Initialisation: two views with enough parallax and enough inliers.
 constexpr double kInitMinParallaxDeg = 1.5;
+// ... or this much once fewer than kInitFadingSurvival of the reference's
+// tracks are left: under fast forward motion (a highway) the reference
+// leaves the view before it gives 1.5 deg, and the best baseline it will
+// ever give is the one it has now.
+constexpr double kInitMinParallaxFadingDeg = 0.8;
+constexpr double kInitFadingSurvival = 0.5;
 constexpr int kInitMinInliers = 40;
 constexpr int kInitMinPoints = 30;
 constexpr int kInitMinTracks = 50;
