@@ -110,8 +110,17 @@ void BundleAdjuster::load_state(const BundleProblem& problem, WindowState* state
   for (int l = 0; l < problem.num_landmarks(); ++l) state->inv_depth_per_m[at(l)] = problem.landmark(l).inv_depth_per_m;
 }
 
-double BundleAdjuster::evaluate_cost(const WindowState& state) const {
+void BundleAdjuster::compute_relative_poses(const WindowState& state) {
+  const int K = problem_->num_keyframes();
+  for (int h = 0; h < K; ++h) {
+    const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
+    for (int t = 0; t < K; ++t) T_target_host_[at(t * kMaxWindowKeyframes + h)] = state.T_cam_world[at(t)] * T_world_host;
+  }
+}
+
+double BundleAdjuster::evaluate_cost(const WindowState& state) {
   const BundleProblem& p = *problem_;
+  compute_relative_poses(state);
   const HuberLoss huber(options_.huber_delta_norm);
   double cost = 0.0;
   for (int l = 0; l < p.num_landmarks(); ++l) {
@@ -119,13 +128,12 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) const {
     const double inv_depth = state.inv_depth_per_m[at(l)];
     if (inv_depth < 0.0) return kInfinity;
     const int h = lm.host_keyframe;
-    const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
     for (int i = landmark_obs_begin_[at(l)]; i < landmark_obs_begin_[at(l + 1)]; ++i) {
       const int o = obs_by_landmark_[at(i)];
       if (!obs_used_[at(o)]) continue;
       const BundleObservation& ob = p.observation(o);
       Vec2 r;
-      if (!inverse_depth_residual(state.T_cam_world[at(ob.keyframe)] * T_world_host, lm.xy_host, inv_depth, ob.xy, &r))
+      if (!inverse_depth_residual(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &r))
         return kInfinity;
       cost += huber.cost(r.squaredNorm());
     }
@@ -144,14 +152,13 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) const {
   return cost;
 }
 
-void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool accumulate, LandmarkBlock* block) {
+void BundleAdjuster::linearize_landmark(int l, const WindowState& state, LandmarkBlock* block) {
   const BundleProblem& p = *problem_;
   const BundleLandmark& lm = p.landmark(l);
   const HuberLoss huber(options_.huber_delta_norm);
   const int h = lm.host_keyframe;
   const int ph = pose_offset_[at(h)];
   const double inv_depth = state.inv_depth_per_m[at(l)];
-  const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
 
   block->H_ll = 0.0;
   block->g_l = 0.0;
@@ -165,7 +172,7 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
     const BundleObservation& ob = p.observation(o);
     InverseDepthLinearization lin;
     // A used observation stays projectable: steps that break that are rejected.
-    if (!linearize_inverse_depth(state.T_cam_world[at(ob.keyframe)] * T_world_host, lm.xy_host, inv_depth, ob.xy, &lin))
+    if (!linearize_inverse_depth(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &lin))
       continue;
     const double w = huber.weight(lin.residual.squaredNorm());
     const int pt = pose_offset_[at(ob.keyframe)];
@@ -179,7 +186,6 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
       Eigen::Map<Vec6>(block->W.data() + pt) += w * (lin.J_target.transpose() * lin.J_inv_depth);
       block->touches_pose[at(ob.keyframe)] = true;
     }
-    if (!accumulate) continue;
     if (ph >= 0) {
       H_cc_.block<6, 6>(ph, ph) += w * (lin.J_host.transpose() * lin.J_host);
       g_c_.segment<6>(ph) += w * (lin.J_host.transpose() * lin.residual);
@@ -203,10 +209,8 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
     if (pa >= 0) {
       Eigen::Map<Vec2>(block->W.data() + pa) += prior.J_affine * prior.J_inv_depth;
       block->touches_affine[at(h)] = true;
-      if (accumulate) {
-        H_cc_.block<2, 2>(pa, pa) += prior.J_affine * prior.J_affine.transpose();
-        g_c_.segment<2>(pa) += prior.J_affine * prior.residual;
-      }
+      H_cc_.block<2, 2>(pa, pa) += prior.J_affine * prior.J_affine.transpose();
+      g_c_.segment<2>(pa) += prior.J_affine * prior.residual;
     }
   }
 }
@@ -219,35 +223,39 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
   g_c_.setZero(n);
   g_red_.setZero(n);
 
+  compute_relative_poses(state);
   std::array<int, kMaxReducedDof> touched{};
   for (int l = 0; l < p.num_landmarks(); ++l) {
-    linearize_landmark(l, state, true, &block_);
-    g_l_[at(l)] = block_.g_l;
-    if (!(block_.H_ll > 0.0)) {  // unconstrained landmark: left as it is
+    LandmarkBlock& block = landmark_blocks_[at(l)];
+    linearize_landmark(l, state, &block);
+    g_l_[at(l)] = block.g_l;
+    if (!(block.H_ll > 0.0)) {  // unconstrained landmark: left as it is
       H_ll_damped_[at(l)] = 0.0;
       damp_l_[at(l)] = 0.0;
       continue;
     }
-    damp_l_[at(l)] = lambda * std::max(block_.H_ll, kMinDampingDiagonal);
-    const double H_ll = block_.H_ll + damp_l_[at(l)];
+    damp_l_[at(l)] = lambda * std::max(block.H_ll, kMinDampingDiagonal);
+    const double H_ll = block.H_ll + damp_l_[at(l)];
     H_ll_damped_[at(l)] = H_ll;
     // The touched reduced unknowns in increasing order: the outer product
     // then only writes the upper triangle.
     int m = 0;
     for (int k = 0; k < p.num_keyframes(); ++k) {
-      if (block_.touches_pose[at(k)])
+      if (block.touches_pose[at(k)])
         for (int d = 0; d < kPoseDof; ++d) touched[at(m++)] = pose_offset_[at(k)] + d;
-      if (block_.touches_affine[at(k)])
+      if (block.touches_affine[at(k)])
         for (int d = 0; d < kAffineDof; ++d) touched[at(m++)] = affine_offset_[at(k)] + d;
     }
     const double inv_H_ll = 1.0 / H_ll;
-    for (int a = 0; a < m; ++a) {
-      const int ia = touched[at(a)];
-      const double wa = block_.W[at(ia)] * inv_H_ll;
-      g_red_[ia] -= wa * block_.g_l;
-      for (int b = a; b < m; ++b) {
-        const int ib = touched[at(b)];
-        schur_(ia, ib) += wa * block_.W[at(ib)];
+    // Column by column (column-major storage), rows up to the diagonal.
+    for (int b = 0; b < m; ++b) {
+      const int ib = touched[at(b)];
+      const double wb = block.W[at(ib)] * inv_H_ll;
+      g_red_[ib] -= wb * block.g_l;
+      double* column = schur_.col(ib).data();
+      for (int a = 0; a <= b; ++a) {
+        const int ia = touched[at(a)];
+        column[ia] += block.W[at(ia)] * wb;
       }
     }
   }
@@ -298,14 +306,14 @@ void BundleAdjuster::compute_trial(const WindowState& state) {
       dx_l_[at(l)] = 0.0;
       continue;
     }
-    linearize_landmark(l, state, false, &block_);
+    const LandmarkBlock& block = landmark_blocks_[at(l)];  // W from build_system at this state
     double coupling = 0.0;  // W^T dx_c over the touched unknowns
     for (int k = 0; k < p.num_keyframes(); ++k) {
-      if (block_.touches_pose[at(k)])
-        coupling += Eigen::Map<const Vec6>(block_.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
-      if (block_.touches_affine[at(k)]) {
+      if (block.touches_pose[at(k)])
+        coupling += Eigen::Map<const Vec6>(block.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
+      if (block.touches_affine[at(k)]) {
         const int pa = affine_offset_[at(k)];
-        coupling += block_.W[at(pa)] * dx_c_[pa] + block_.W[at(pa + 1)] * dx_c_[pa + 1];
+        coupling += block.W[at(pa)] * dx_c_[pa] + block.W[at(pa + 1)] * dx_c_[pa + 1];
       }
     }
     dx_l_[at(l)] = -(g_l_[at(l)] + coupling) / H_ll_damped_[at(l)];
@@ -337,17 +345,17 @@ double BundleAdjuster::predicted_reduction() const {
   return -g_dx + dx_D_dx;
 }
 
-int BundleAdjuster::count_inliers(const WindowState& state) const {
+int BundleAdjuster::count_inliers(const WindowState& state) {
   const BundleProblem& p = *problem_;
+  compute_relative_poses(state);
   const double delta2 = options_.huber_delta_norm * options_.huber_delta_norm;
   int inliers = 0;
   for (int o = 0; o < p.num_observations(); ++o) {
     if (!obs_used_[at(o)]) continue;
     const BundleObservation& ob = p.observation(o);
     const BundleLandmark& lm = p.landmark(ob.landmark);
-    const SE3 T_target_host = state.T_cam_world[at(ob.keyframe)] * state.T_cam_world[at(lm.host_keyframe)].inverse();
     Vec2 r;
-    if (inverse_depth_residual(T_target_host, lm.xy_host, state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
+    if (inverse_depth_residual(relative_pose(ob.keyframe, lm.host_keyframe), lm.xy_host, state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
         r.squaredNorm() <= delta2)
       ++inliers;
   }

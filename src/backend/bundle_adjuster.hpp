@@ -111,13 +111,19 @@ class BundleAdjuster {
   void load_state(const BundleProblem& problem, WindowState* state) const;
   // +inf when a used residual becomes invalid (point behind a camera,
   // negative inverse depth, non-positive prior depth A d^ + B).
-  double evaluate_cost(const WindowState& state) const;
-  // Linearises landmark l; with accumulate, adds its camera-camera blocks to H_cc_ / g_c_.
-  void linearize_landmark(int l, const WindowState& state, bool accumulate, LandmarkBlock* block);
+  double evaluate_cost(const WindowState& state);
+  // T_target_host for every keyframe pair at state (compositions once per pass, not per observation).
+  void compute_relative_poses(const WindowState& state);
+  const SE3& relative_pose(int target, int host) const {
+    return T_target_host_[static_cast<std::size_t>(target * kMaxWindowKeyframes + host)];
+  }
+  // Linearises landmark l at state (relative poses computed) into block and
+  // adds its camera-camera blocks to H_cc_ / g_c_.
+  void linearize_landmark(int l, const WindowState& state, LandmarkBlock* block);
   void build_system(const WindowState& state, double lambda);
   void compute_trial(const WindowState& state);
   double predicted_reduction() const;
-  int count_inliers(const WindowState& state) const;
+  int count_inliers(const WindowState& state);
 
   BundleAdjusterOptions options_;
   const BundleProblem* problem_ = nullptr;
@@ -139,7 +145,11 @@ class BundleAdjuster {
 
   WindowState state_{};
   WindowState trial_{};
-  LandmarkBlock block_{};
+  std::array<SE3, kMaxWindowKeyframes * kMaxWindowKeyframes> T_target_host_{};
+  // Per-landmark couplings of the last build_system, reused by the
+  // back-substitution (K * 8 doubles each: ~230 kB in all, traded for not
+  // linearising every observation twice per iteration).
+  std::array<LandmarkBlock, kMaxWindowLandmarks> landmark_blocks_{};
 
   ReducedMatrix H_cc_;    // camera-camera Hessian (upper triangle)
   ReducedMatrix schur_;   // sum of W W^T / H_ll (upper triangle)
