@@ -1,3 +1,4 @@
 target_sources(uno PRIVATE
+  affine_depth_fit.cpp
   bundle_adjuster.cpp
   bundle_problem.cpp)

@@ -38,9 +38,10 @@ struct BundleLandmark {
   Vec2 xy_host = Vec2::Zero();  // normalised bearing in the host, held fixed
   double inv_depth_per_m = 0.0;
   double prior_depth = std::numeric_limits<double>::quiet_NaN();  // affine-invariant units; NaN: none
-  // Weight of the prior residual (inv_depth - 1 / (A d^ + B))^2 in the cost,
-  // i.e. 1 / sigma^2 with sigma in 1/m, against reprojection residuals in
-  // normalised units.
+  // Weight of the prior residual (inv_depth - 1 / (A d^ + B))^2 in the cost.
+  // Reprojection residuals (normalised units) enter with unit weight, so
+  // for a prior with inverse-depth sigma s (1/m) and image noise sigma_n
+  // (normalised) the balanced weight is (sigma_n / s)^2.
   double prior_weight = 0.0;
 
   bool has_prior() const { return !std::isnan(prior_depth) && prior_weight > 0.0; }

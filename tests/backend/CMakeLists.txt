@@ -1,4 +1,5 @@
 uno_add_test(test_backend
+  test_affine_depth.cpp
   test_backend_jacobians.cpp
   test_bundle_adjuster.cpp
   test_bundle_problem.cpp)
