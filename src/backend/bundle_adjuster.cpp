@@ -6,6 +6,7 @@
 
 #include "backend/depth_prior_residual.hpp"
 #include "backend/inverse_depth_reprojection.hpp"
+#include "backend/relative_pose_residual.hpp"
 #include "pose/robust_loss.hpp"
 
 namespace uno {
@@ -145,6 +146,12 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
       cost += prior.residual * prior.residual;
     }
   }
+  for (int e = 0; e < p.num_edges(); ++e) {
+    const RelativePoseEdge& edge = p.edge(e);
+    const Vec6 r = relative_pose_residual(state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)],
+                                          edge.T_j_i);
+    cost += r.dot(edge.information * r);
+  }
   if (gauge_a_ >= 0) {
     const double d = (camera_centre(state.T_cam_world[at(gauge_b_)]) - camera_centre(state.T_cam_world[at(gauge_a_)])).norm();
     cost += options_.scale_gauge_weight * (d - gauge_distance_m_) * (d - gauge_distance_m_);
@@ -258,6 +265,25 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
         column[ia] += block.W[at(ia)] * wb;
       }
     }
+  }
+
+  for (int e = 0; e < p.num_edges(); ++e) {
+    const RelativePoseEdge& edge = p.edge(e);
+    const RelativePoseLinearization lin = linearize_relative_pose(
+        state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)], edge.T_j_i);
+    const int pi = pose_offset_[at(edge.keyframe_i)];
+    const int pj = pose_offset_[at(edge.keyframe_j)];
+    const Mat6 info_J_i = edge.information * lin.J_i;
+    const Mat6 info_J_j = edge.information * lin.J_j;
+    if (pi >= 0) {
+      H_cc_.block<6, 6>(pi, pi) += lin.J_i.transpose() * info_J_i;
+      g_c_.segment<6>(pi) += info_J_i.transpose() * lin.residual;
+    }
+    if (pj >= 0) {
+      H_cc_.block<6, 6>(pj, pj) += lin.J_j.transpose() * info_J_j;
+      g_c_.segment<6>(pj) += info_J_j.transpose() * lin.residual;
+    }
+    if (pi >= 0 && pj >= 0) add_upper(H_cc_, pi, pj, lin.J_i.transpose() * info_J_j);
   }
 
   if (gauge_a_ >= 0) {

@@ -28,7 +28,8 @@
 //     solve scale-neutral; a metric source (e.g. the depth prior's fit or an
 //     odometer) can set it instead. The term is skipped when both keyframes'
 //     poses are fixed (the scale is then fixed already) or the window has
-//     fewer than two keyframes.
+//     fewer than two keyframes, or switched off (ScaleGauge::keyframe_a =
+//     -1) when relative-pose edges with metric translation fix the scale.
 //   (A, B) bring no gauge of their own once the scale is fixed.
 //
 // configure-free: all scratch lives in the object (fixed capacities), so

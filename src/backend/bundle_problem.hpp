@@ -55,7 +55,8 @@ struct BundleObservation {
 
 // Pose-graph edge: a measured T_j_i = T_cam_j_world * T_cam_i_world^-1 (maps
 // points of camera i into camera j) with a 6x6 information matrix on the
-// residual r = log(T_j * T_i^-1 * T_j_i_measured^-1), ordered (rho, phi).
+// residual r = log(T_j * T_i^-1 * T_j_i_measured^-1), ordered (rho, phi);
+// information is symmetric positive semi-definite (inverse covariance of r).
 struct RelativePoseEdge {
   int keyframe_i = -1;
   int keyframe_j = -1;
@@ -64,7 +65,9 @@ struct RelativePoseEdge {
 };
 
 // Monocular scale gauge: the distance between the centres of two keyframes
-// is softly held at distance_m (see bundle_adjuster.hpp).
+// is softly held at distance_m (see bundle_adjuster.hpp). keyframe_a = -1
+// switches it off, for windows whose scale other terms fix (relative-pose
+// edges with metric translation, or fixed poses).
 struct ScaleGauge {
   int keyframe_a = 0;
   int keyframe_b = 1;

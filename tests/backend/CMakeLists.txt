@@ -2,5 +2,6 @@ uno_add_test(test_backend
   test_affine_depth.cpp
   test_backend_jacobians.cpp
   test_bundle_adjuster.cpp
-  test_bundle_problem.cpp)
+  test_bundle_problem.cpp
+  test_relative_pose.cpp)
 target_link_libraries(test_backend PRIVATE uno_allocation_counter)
