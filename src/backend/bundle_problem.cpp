@@ -1,6 +1,10 @@
 #include "backend/bundle_problem.hpp"
 
+#include <array>
+#include <cstdint>
 #include <string>
+
+#include "backend/inverse_depth_reprojection.hpp"
 
 namespace uno {
 
@@ -58,6 +62,95 @@ Vec3 BundleProblem::landmark_point_world(int l) const {
   const BundleLandmark& lm = landmark(l);
   const Vec3 p_host = Vec3(lm.xy_host.x(), lm.xy_host.y(), 1.0) / lm.inv_depth_per_m;
   return keyframe(lm.host_keyframe).T_cam_world.inverse() * p_host;
+}
+
+void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
+  if (num_keyframes_ == 0) return;
+  auto at = [](int i) { return static_cast<std::size_t>(i); };
+  constexpr int kDropped = -1;
+
+  // First observation of each landmark outside keyframe 0: the new anchor
+  // of the landmarks keyframe 0 hosts.
+  std::array<int, kMaxWindowLandmarks> first_obs;
+  first_obs.fill(kDropped);
+  for (int o = 0; o < num_observations_; ++o) {
+    const BundleObservation& ob = observations_[at(o)];
+    if (ob.keyframe != 0 && first_obs[at(ob.landmark)] == kDropped) first_obs[at(ob.landmark)] = o;
+  }
+  std::array<std::uint8_t, kMaxWindowObservations> remove_obs{};
+  std::array<std::uint8_t, kMaxWindowLandmarks> keep_landmark{};
+  for (int l = 0; l < num_landmarks_; ++l) {
+    BundleLandmark& lm = landmarks_[at(l)];
+    keep_landmark[at(l)] = 1;
+    if (lm.host_keyframe != 0) continue;
+    const int o = first_obs[at(l)];
+    if (o == kDropped) {
+      keep_landmark[at(l)] = 0;
+      continue;
+    }
+    // Same point, new anchor: q = inv_depth * p_new_host (homogeneous, finite at infinity).
+    const int new_host = observations_[at(o)].keyframe;
+    const SE3 T_new_old = keyframes_[at(new_host)].T_cam_world * keyframes_[0].T_cam_world.inverse();
+    const Vec3 q = inverse_depth_point_in_target(T_new_old, lm.xy_host, lm.inv_depth_per_m);
+    if (!is_projectable(q)) {
+      keep_landmark[at(l)] = 0;
+      continue;
+    }
+    lm.host_keyframe = new_host;
+    lm.xy_host = q.head<2>() / q.z();
+    lm.inv_depth_per_m /= q.z();
+    lm.prior_depth = std::numeric_limits<double>::quiet_NaN();
+    lm.prior_weight = 0.0;
+    remove_obs[at(o)] = 1;
+  }
+
+  // Observations that stay: not in keyframe 0, not an anchor, of a kept landmark.
+  std::array<int, kMaxWindowLandmarks> remaining{};
+  for (int o = 0; o < num_observations_; ++o) {
+    const BundleObservation& ob = observations_[at(o)];
+    if (ob.keyframe == 0 || !keep_landmark[at(ob.landmark)]) remove_obs[at(o)] = 1;
+    if (!remove_obs[at(o)]) ++remaining[at(ob.landmark)];
+  }
+
+  std::array<int, kMaxWindowLandmarks> remap{};
+  int n_landmarks = 0;
+  for (int l = 0; l < num_landmarks_; ++l) {
+    if (!keep_landmark[at(l)] || remaining[at(l)] == 0) {
+      remap[at(l)] = kDropped;
+      continue;
+    }
+    remap[at(l)] = n_landmarks;
+    BundleLandmark lm = landmarks_[at(l)];
+    lm.host_keyframe -= 1;
+    landmarks_[at(n_landmarks++)] = lm;
+  }
+  for (int l = 0; l < num_landmarks_ && l < static_cast<int>(landmark_remap.size()); ++l)
+    landmark_remap[at(l)] = remap[at(l)];
+
+  int n_obs = 0;
+  for (int o = 0; o < num_observations_; ++o) {
+    if (remove_obs[at(o)] || remap[at(observations_[at(o)].landmark)] == kDropped) continue;
+    BundleObservation ob = observations_[at(o)];
+    ob.landmark = remap[at(ob.landmark)];
+    ob.keyframe -= 1;
+    observations_[at(n_obs++)] = ob;
+  }
+
+  int n_edges = 0;
+  for (int e = 0; e < num_edges_; ++e) {
+    RelativePoseEdge edge = edges_[at(e)];
+    if (edge.keyframe_i == 0 || edge.keyframe_j == 0) continue;
+    edge.keyframe_i -= 1;
+    edge.keyframe_j -= 1;
+    edges_[at(n_edges++)] = edge;
+  }
+
+  for (int k = 1; k < num_keyframes_; ++k) keyframes_[at(k - 1)] = keyframes_[at(k)];
+  num_keyframes_ -= 1;
+  num_landmarks_ = n_landmarks;
+  num_observations_ = n_obs;
+  num_edges_ = n_edges;
+  scale_gauge_ = ScaleGauge{};
 }
 
 }  // namespace uno

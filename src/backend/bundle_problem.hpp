@@ -102,6 +102,17 @@ class BundleProblem {
   // p_world of landmark l from its host pose and inverse depth (inf when inv_depth == 0).
   Vec3 landmark_point_world(int l) const;
 
+  // Sliding: removes keyframe 0 and renumbers the rest (k -> k - 1). Its
+  // information is dropped, not marginalised: its observations and edges go,
+  // and each landmark it hosted is re-anchored in the keyframe of its first
+  // remaining observation (bearing and inverse depth from the current
+  // estimate; that observation becomes the anchor; the depth prior, which
+  // belonged to the old host's depth map, is dropped). Landmarks left with no
+  // observation are removed. The scale gauge resets to keyframes 0 and 1 at
+  // their current distance, so the window keeps its scale. landmark_remap (length >= num_landmarks() before
+  // the call, may be empty) receives each old landmark's new index or -1.
+  void drop_oldest_keyframe(std::span<int> landmark_remap);
+
  private:
   std::array<BundleKeyframe, kMaxWindowKeyframes> keyframes_{};
   std::array<BundleLandmark, kMaxWindowLandmarks> landmarks_{};

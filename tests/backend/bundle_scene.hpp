@@ -165,6 +165,17 @@ inline PoseError max_pose_error(const BundleProblem& problem, const std::vector<
   return e;
 }
 
+inline PoseError max_pose_error_of(const std::vector<SE3>& a_poses, const std::vector<SE3>& b_poses) {
+  PoseError e;
+  for (std::size_t k = 0; k < a_poses.size(); ++k) {
+    const SE3& a = a_poses[k];
+    const SE3& b = b_poses[k];
+    e.translation_m = std::max(e.translation_m, (a.inverse().translation() - b.inverse().translation()).norm());
+    e.rotation_rad = std::max(e.rotation_rad, rotation_angle_rad(a.rotation().transpose() * b.rotation()));
+  }
+  return e;
+}
+
 inline std::vector<SE3> poses_of(const BundleProblem& problem) {
   std::vector<SE3> v;
   for (int k = 0; k < problem.num_keyframes(); ++k) v.push_back(problem.keyframe(k).T_cam_world);
