@@ -147,6 +147,37 @@ TEST(BundleAdjuster, SolveDoesNotAllocate) {
   EXPECT_GT(test::allocation_count(), after);
 }
 
+// Every residual type and the slide: affine priors, pose edges, the
+// scale gauge, dropping a keyframe, solving again.
+TEST(BundleAdjuster, AllResidualTypesAndSlidingDoNotAllocate) {
+  const BundleScene scene = test::make_bundle_scene(33);
+  auto problem = std::make_unique<BundleProblem>();
+  test::fill_perturbed_problem(scene, 34, {}, problem.get());
+  for (int k = 0; k < problem->num_keyframes(); ++k) {
+    problem->keyframe(k).has_affine = true;
+    problem->keyframe(k).affine_scale = 0.9;
+  }
+  for (int l = 0; l < problem->num_landmarks(); ++l) {
+    problem->landmark(l).prior_depth = scene.landmarks[static_cast<std::size_t>(l)].depth_m;
+    problem->landmark(l).prior_weight = 0.1;
+  }
+  for (int i = 0; i + 1 < problem->num_keyframes(); ++i)
+    ASSERT_TRUE(problem->add_relative_pose_edge({.keyframe_i = i, .keyframe_j = i + 1,
+                                                 .T_j_i = scene.T_cam_world[static_cast<std::size_t>(i + 1)] *
+                                                          scene.T_cam_world[static_cast<std::size_t>(i)].inverse()})
+                    .ok());
+  auto adjuster = std::make_unique<BundleAdjuster>();
+  std::array<int, kMaxWindowLandmarks> remap{};
+  const std::size_t before = test::allocation_count();
+  const BundleReport first = adjuster->solve(*problem);
+  problem->drop_oldest_keyframe(remap);
+  const BundleReport second = adjuster->solve(*problem);
+  const std::size_t after = test::allocation_count();
+  ASSERT_TRUE(first.ok && second.ok);
+  EXPECT_GE(first.iterations, 3);
+  EXPECT_EQ(after - before, 0u);
+}
+
 TEST(BundleAdjuster, RepeatedSolvesAreBitIdentical) {
   const BundleScene scene = test::make_bundle_scene(41);
   auto a = std::make_unique<BundleProblem>();
