@@ -40,6 +40,27 @@ Vec3 camera_centre(const SE3& T_cam_world) {
   return -(T_cam_world.rotation().transpose() * T_cam_world.translation());
 }
 
+// S(ra + i, rb + j) += sum_r A(r, i) * B(r, j) for 2x6 A, B: straight into
+// S, no 6x6 temporary (this and the next are the inner loop of the solve).
+template <typename Matrix>
+void add_At_B(Matrix& S, int ra, int rb, const Mat26& A, const Mat26& B) {
+  for (int j = 0; j < 6; ++j) {
+    double* column = S.col(rb + j).data() + ra;
+    const double b0 = B(0, j), b1 = B(1, j);
+    for (int i = 0; i < 6; ++i) column[i] += A(0, i) * b0 + A(1, i) * b1;
+  }
+}
+
+// The upper triangle of S(r.., r..) += A^T A (the lower one is never read).
+template <typename Matrix>
+void add_At_A_upper(Matrix& S, int r, const Mat26& A, const Mat26& wA) {
+  for (int j = 0; j < 6; ++j) {
+    double* column = S.col(r + j).data() + r;
+    const double b0 = wA(0, j), b1 = wA(1, j);
+    for (int i = 0; i <= j; ++i) column[i] += A(0, i) * b0 + A(1, i) * b1;
+  }
+}
+
 }  // namespace
 
 const char* BundleAdjuster::prepare(const BundleProblem& problem) {
@@ -193,15 +214,23 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, Landmar
       Eigen::Map<Vec6>(block->W.data() + pt) += w * (lin.J_target.transpose() * lin.J_inv_depth);
       block->touches_pose[at(ob.keyframe)] = true;
     }
+    const Mat26 wJ_target = w * lin.J_target;
     if (ph >= 0) {
-      H_cc_.block<6, 6>(ph, ph) += w * (lin.J_host.transpose() * lin.J_host);
-      g_c_.segment<6>(ph) += w * (lin.J_host.transpose() * lin.residual);
+      const Mat26 wJ_host = w * lin.J_host;
+      add_At_A_upper(H_cc_, ph, lin.J_host, wJ_host);
+      g_c_.segment<6>(ph) += wJ_host.transpose() * lin.residual;
+      if (pt >= 0) {
+        if (ph < pt) {
+          add_At_B(H_cc_, ph, pt, lin.J_host, wJ_target);
+        } else {
+          add_At_B(H_cc_, pt, ph, wJ_target, lin.J_host);
+        }
+      }
     }
     if (pt >= 0) {
-      H_cc_.block<6, 6>(pt, pt) += w * (lin.J_target.transpose() * lin.J_target);
-      g_c_.segment<6>(pt) += w * (lin.J_target.transpose() * lin.residual);
+      add_At_A_upper(H_cc_, pt, lin.J_target, wJ_target);
+      g_c_.segment<6>(pt) += wJ_target.transpose() * lin.residual;
     }
-    if (ph >= 0 && pt >= 0) add_upper(H_cc_, ph, pt, w * (lin.J_host.transpose() * lin.J_target));
   }
 
   if (prior_used_[at(l)]) {
