@@ -260,7 +260,10 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
   g_red_.setZero(n);
 
   compute_relative_poses(state);
-  std::array<int, kMaxReducedDof> touched{};
+  struct Run {
+    int offset, length;
+  };
+  std::array<Run, 2 * kMaxWindowKeyframes> runs{};
   for (int l = 0; l < p.num_landmarks(); ++l) {
     LandmarkBlock& block = landmark_blocks_[at(l)];
     linearize_landmark(l, state, &block);
@@ -273,25 +276,35 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
     damp_l_[at(l)] = lambda * std::max(block.H_ll, kMinDampingDiagonal);
     const double H_ll = block.H_ll + damp_l_[at(l)];
     H_ll_damped_[at(l)] = H_ll;
-    // The touched reduced unknowns in increasing order: the outer product
-    // then only writes the upper triangle.
-    int m = 0;
+    // The touched unknowns form runs of consecutive offsets (poses and
+    // affine maps of neighbouring keyframes) in increasing order: the outer product W W^T / H_ll
+    // then goes run pair by run pair into the upper triangle, with
+    // contiguous inner loops.
+    int n_runs = 0;
+    auto add_run = [&](int offset, int length) {  // adjacent runs merge
+      if (n_runs > 0 && runs[at(n_runs - 1)].offset + runs[at(n_runs - 1)].length == offset) {
+        runs[at(n_runs - 1)].length += length;
+      } else {
+        runs[at(n_runs++)] = {offset, length};
+      }
+    };
     for (int k = 0; k < p.num_keyframes(); ++k) {
-      if (block.touches_pose[at(k)])
-        for (int d = 0; d < kPoseDof; ++d) touched[at(m++)] = pose_offset_[at(k)] + d;
-      if (block.touches_affine[at(k)])
-        for (int d = 0; d < kAffineDof; ++d) touched[at(m++)] = affine_offset_[at(k)] + d;
+      if (block.touches_pose[at(k)]) add_run(pose_offset_[at(k)], kPoseDof);
+      if (block.touches_affine[at(k)]) add_run(affine_offset_[at(k)], kAffineDof);
     }
     const double inv_H_ll = 1.0 / H_ll;
-    // Column by column (column-major storage), rows up to the diagonal.
-    for (int b = 0; b < m; ++b) {
-      const int ib = touched[at(b)];
-      const double wb = block.W[at(ib)] * inv_H_ll;
-      g_red_[ib] -= wb * block.g_l;
-      double* column = schur_.col(ib).data();
-      for (int a = 0; a <= b; ++a) {
-        const int ia = touched[at(a)];
-        column[ia] += block.W[at(ia)] * wb;
+    const double* W = block.W.data();
+    for (int rb = 0; rb < n_runs; ++rb) {
+      const Run& run_b = runs[at(rb)];
+      for (int j = run_b.offset; j < run_b.offset + run_b.length; ++j) {
+        const double wb = W[j] * inv_H_ll;
+        g_red_[j] -= wb * block.g_l;
+        double* column = schur_.col(j).data();
+        for (int ra = 0; ra < rb; ++ra) {
+          const Run& run_a = runs[at(ra)];
+          for (int i = run_a.offset; i < run_a.offset + run_a.length; ++i) column[i] += W[i] * wb;
+        }
+        for (int i = run_b.offset; i <= j; ++i) column[i] += W[i] * wb;
       }
     }
   }
