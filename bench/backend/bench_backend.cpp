@@ -33,5 +33,44 @@ void BM_BundleAdjustK7(benchmark::State& state) {
 }
 BENCHMARK(BM_BundleAdjustK7)->Arg(150)->Arg(300)->Unit(benchmark::kMicrosecond);
 
+// The full reduced system: every keyframe with its affine depth map (A, B)
+// as unknowns (6 * 6 + 7 * 2 = 50 unknowns), every landmark with a prior,
+// and pose-graph edges between neighbours.
+void BM_BundleAdjustK7AffineEdges(benchmark::State& state) {
+  const test::BundleScene scene = test::make_bundle_scene(1, {.landmarks = 150});
+  auto start = std::make_unique<BundleProblem>();
+  test::fill_perturbed_problem(scene, 101, {}, start.get());
+  for (int k = 0; k < start->num_keyframes(); ++k) {
+    start->keyframe(k).has_affine = true;
+    start->keyframe(k).affine_scale = 0.8;
+    start->keyframe(k).affine_shift_m = 0.1;
+  }
+  for (int l = 0; l < start->num_landmarks(); ++l) {
+    start->landmark(l).prior_depth = (scene.landmarks[static_cast<std::size_t>(l)].depth_m - 0.2) / 0.9;
+    start->landmark(l).prior_weight = 0.05;
+  }
+  for (int i = 0; i + 1 < start->num_keyframes(); ++i) {
+    RelativePoseEdge edge{.keyframe_i = i, .keyframe_j = i + 1,
+                          .T_j_i = scene.T_cam_world[static_cast<std::size_t>(i + 1)] *
+                                   scene.T_cam_world[static_cast<std::size_t>(i)].inverse()};
+    edge.information *= 1e2;
+    if (!start->add_relative_pose_edge(edge).ok()) std::abort();
+  }
+  auto problem = std::make_unique<BundleProblem>();
+  *problem = *start;
+  BundleAdjuster adjuster;
+  long iterations = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < start->num_keyframes(); ++k) problem->keyframe(k) = start->keyframe(k);
+    for (int l = 0; l < start->num_landmarks(); ++l) problem->landmark(l) = start->landmark(l);
+    const BundleReport report = adjuster.solve(*problem);
+    if (!report.ok) state.SkipWithError("solve failed");
+    iterations += report.iterations;
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_BundleAdjustK7AffineEdges)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace uno

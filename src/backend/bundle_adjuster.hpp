@@ -20,20 +20,23 @@
 //     pose_fixed flag; pose_fixed can fix further keyframes.
 //   - scale: the problem's ScaleGauge softly holds the distance between the
 //     centres of keyframes a and b (default 0 and 1) at distance_m, by the
-//     quadratic term above. The weight is moderate on purpose: scale is a
-//     pure gauge freedom, so any weight pins it, while a stiff penalty on
-//     the curved |c_b - c_a| = d surface slowed Gauss-Newton to a crawl
-//     (measured: 1e6 needed ~16 iterations from the truth, 1e2 needs 5). distance_m <= 0 means "keep
-//     the distance the poses have when the solve starts", which makes the
-//     solve scale-neutral; a metric source (e.g. the depth prior's fit or an
-//     odometer) can set it instead. The term is skipped when both keyframes'
-//     poses are fixed (the scale is then fixed already) or the window has
-//     fewer than two keyframes, or switched off (ScaleGauge::keyframe_a =
-//     -1) when relative-pose edges with metric translation fix the scale.
+//     quadratic term above. distance_m <= 0 means "keep the distance the
+//     poses have when the solve starts" (scale-neutral); a metric source
+//     (the front-end's metric initialisation, an odometer) can set it. The
+//     weight is moderate on purpose: scale is a pure gauge freedom, so any
+//     weight pins it, while a stiff penalty on the curved |c_b - c_a| = d
+//     surface slows Gauss-Newton down (measured: weight 1e6 took 16
+//     iterations from the truth, 1e2 takes 5-6 from a 5 cm / 2 deg start).
+//     The term is skipped when both poses are fixed (the scale is fixed
+//     already) or the window has fewer than two keyframes, and is switched
+//     off by ScaleGauge::keyframe_a = -1 when relative-pose edges with
+//     metric translation fix the scale.
 //   (A, B) bring no gauge of their own once the scale is fixed.
 //
-// configure-free: all scratch lives in the object (fixed capacities), so
-// solve() never touches the heap. Deterministic: same input -> same bits.
+// configure-free: all scratch lives in the object (fixed capacities, about
+// 0.35 MB: create it once, statically or at start-up, not on a small
+// stack), so solve() never touches the heap. Deterministic: same input ->
+// same bits (fixed evaluation order, no threads).
 #pragma once
 
 #include <array>
