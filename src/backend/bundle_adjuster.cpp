@@ -6,6 +6,7 @@
 
 #include "backend/depth_prior_residual.hpp"
 #include "backend/inverse_depth_reprojection.hpp"
+#include "backend/relative_pose_residual.hpp"
 #include "pose/robust_loss.hpp"
 
 namespace uno {
@@ -37,6 +38,27 @@ void add_upper(Matrix& S, int ra, int rb, const Eigen::MatrixBase<Derived>& M) {
 // Centre of a camera in the world: c = -R^T t.
 Vec3 camera_centre(const SE3& T_cam_world) {
   return -(T_cam_world.rotation().transpose() * T_cam_world.translation());
+}
+
+// S(ra + i, rb + j) += sum_r A(r, i) * B(r, j) for 2x6 A, B: straight into
+// S, no 6x6 temporary (this and the next are the inner loop of the solve).
+template <typename Matrix>
+void add_At_B(Matrix& S, int ra, int rb, const Mat26& A, const Mat26& B) {
+  for (int j = 0; j < 6; ++j) {
+    double* column = S.col(rb + j).data() + ra;
+    const double b0 = B(0, j), b1 = B(1, j);
+    for (int i = 0; i < 6; ++i) column[i] += A(0, i) * b0 + A(1, i) * b1;
+  }
+}
+
+// The upper triangle of S(r.., r..) += A^T A (the lower one is never read).
+template <typename Matrix>
+void add_At_A_upper(Matrix& S, int r, const Mat26& A, const Mat26& wA) {
+  for (int j = 0; j < 6; ++j) {
+    double* column = S.col(r + j).data() + r;
+    const double b0 = wA(0, j), b1 = wA(1, j);
+    for (int i = 0; i <= j; ++i) column[i] += A(0, i) * b0 + A(1, i) * b1;
+  }
 }
 
 }  // namespace
@@ -110,8 +132,17 @@ void BundleAdjuster::load_state(const BundleProblem& problem, WindowState* state
   for (int l = 0; l < problem.num_landmarks(); ++l) state->inv_depth_per_m[at(l)] = problem.landmark(l).inv_depth_per_m;
 }
 
-double BundleAdjuster::evaluate_cost(const WindowState& state) const {
+void BundleAdjuster::compute_relative_poses(const WindowState& state) {
+  const int K = problem_->num_keyframes();
+  for (int h = 0; h < K; ++h) {
+    const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
+    for (int t = 0; t < K; ++t) T_target_host_[at(t * kMaxWindowKeyframes + h)] = state.T_cam_world[at(t)] * T_world_host;
+  }
+}
+
+double BundleAdjuster::evaluate_cost(const WindowState& state) {
   const BundleProblem& p = *problem_;
+  compute_relative_poses(state);
   const HuberLoss huber(options_.huber_delta_norm);
   double cost = 0.0;
   for (int l = 0; l < p.num_landmarks(); ++l) {
@@ -119,13 +150,12 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) const {
     const double inv_depth = state.inv_depth_per_m[at(l)];
     if (inv_depth < 0.0) return kInfinity;
     const int h = lm.host_keyframe;
-    const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
     for (int i = landmark_obs_begin_[at(l)]; i < landmark_obs_begin_[at(l + 1)]; ++i) {
       const int o = obs_by_landmark_[at(i)];
       if (!obs_used_[at(o)]) continue;
       const BundleObservation& ob = p.observation(o);
       Vec2 r;
-      if (!inverse_depth_residual(state.T_cam_world[at(ob.keyframe)] * T_world_host, lm.xy_host, inv_depth, ob.xy, &r))
+      if (!inverse_depth_residual(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &r))
         return kInfinity;
       cost += huber.cost(r.squaredNorm());
     }
@@ -137,6 +167,12 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) const {
       cost += prior.residual * prior.residual;
     }
   }
+  for (int e = 0; e < p.num_edges(); ++e) {
+    const RelativePoseEdge& edge = p.edge(e);
+    const Vec6 r = relative_pose_residual(state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)],
+                                          edge.T_j_i);
+    cost += r.dot(edge.information * r);
+  }
   if (gauge_a_ >= 0) {
     const double d = (camera_centre(state.T_cam_world[at(gauge_b_)]) - camera_centre(state.T_cam_world[at(gauge_a_)])).norm();
     cost += options_.scale_gauge_weight * (d - gauge_distance_m_) * (d - gauge_distance_m_);
@@ -144,14 +180,13 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) const {
   return cost;
 }
 
-void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool accumulate, LandmarkBlock* block) {
+void BundleAdjuster::linearize_landmark(int l, const WindowState& state, LandmarkBlock* block) {
   const BundleProblem& p = *problem_;
   const BundleLandmark& lm = p.landmark(l);
   const HuberLoss huber(options_.huber_delta_norm);
   const int h = lm.host_keyframe;
   const int ph = pose_offset_[at(h)];
   const double inv_depth = state.inv_depth_per_m[at(l)];
-  const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
 
   block->H_ll = 0.0;
   block->g_l = 0.0;
@@ -165,7 +200,7 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
     const BundleObservation& ob = p.observation(o);
     InverseDepthLinearization lin;
     // A used observation stays projectable: steps that break that are rejected.
-    if (!linearize_inverse_depth(state.T_cam_world[at(ob.keyframe)] * T_world_host, lm.xy_host, inv_depth, ob.xy, &lin))
+    if (!linearize_inverse_depth(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &lin))
       continue;
     const double w = huber.weight(lin.residual.squaredNorm());
     const int pt = pose_offset_[at(ob.keyframe)];
@@ -179,16 +214,23 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
       Eigen::Map<Vec6>(block->W.data() + pt) += w * (lin.J_target.transpose() * lin.J_inv_depth);
       block->touches_pose[at(ob.keyframe)] = true;
     }
-    if (!accumulate) continue;
+    const Mat26 wJ_target = w * lin.J_target;
     if (ph >= 0) {
-      H_cc_.block<6, 6>(ph, ph) += w * (lin.J_host.transpose() * lin.J_host);
-      g_c_.segment<6>(ph) += w * (lin.J_host.transpose() * lin.residual);
+      const Mat26 wJ_host = w * lin.J_host;
+      add_At_A_upper(H_cc_, ph, lin.J_host, wJ_host);
+      g_c_.segment<6>(ph) += wJ_host.transpose() * lin.residual;
+      if (pt >= 0) {
+        if (ph < pt) {
+          add_At_B(H_cc_, ph, pt, lin.J_host, wJ_target);
+        } else {
+          add_At_B(H_cc_, pt, ph, wJ_target, lin.J_host);
+        }
+      }
     }
     if (pt >= 0) {
-      H_cc_.block<6, 6>(pt, pt) += w * (lin.J_target.transpose() * lin.J_target);
-      g_c_.segment<6>(pt) += w * (lin.J_target.transpose() * lin.residual);
+      add_At_A_upper(H_cc_, pt, lin.J_target, wJ_target);
+      g_c_.segment<6>(pt) += wJ_target.transpose() * lin.residual;
     }
-    if (ph >= 0 && pt >= 0) add_upper(H_cc_, ph, pt, w * (lin.J_host.transpose() * lin.J_target));
   }
 
   if (prior_used_[at(l)]) {
@@ -203,10 +245,8 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, bool ac
     if (pa >= 0) {
       Eigen::Map<Vec2>(block->W.data() + pa) += prior.J_affine * prior.J_inv_depth;
       block->touches_affine[at(h)] = true;
-      if (accumulate) {
-        H_cc_.block<2, 2>(pa, pa) += prior.J_affine * prior.J_affine.transpose();
-        g_c_.segment<2>(pa) += prior.J_affine * prior.residual;
-      }
+      H_cc_.block<2, 2>(pa, pa) += prior.J_affine * prior.J_affine.transpose();
+      g_c_.segment<2>(pa) += prior.J_affine * prior.residual;
     }
   }
 }
@@ -219,37 +259,73 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
   g_c_.setZero(n);
   g_red_.setZero(n);
 
-  std::array<int, kMaxReducedDof> touched{};
+  compute_relative_poses(state);
+  struct Run {
+    int offset, length;
+  };
+  std::array<Run, 2 * kMaxWindowKeyframes> runs{};
   for (int l = 0; l < p.num_landmarks(); ++l) {
-    linearize_landmark(l, state, true, &block_);
-    g_l_[at(l)] = block_.g_l;
-    if (!(block_.H_ll > 0.0)) {  // unconstrained landmark: left as it is
+    LandmarkBlock& block = landmark_blocks_[at(l)];
+    linearize_landmark(l, state, &block);
+    g_l_[at(l)] = block.g_l;
+    if (!(block.H_ll > 0.0)) {  // unconstrained landmark: left as it is
       H_ll_damped_[at(l)] = 0.0;
       damp_l_[at(l)] = 0.0;
       continue;
     }
-    damp_l_[at(l)] = lambda * std::max(block_.H_ll, kMinDampingDiagonal);
-    const double H_ll = block_.H_ll + damp_l_[at(l)];
+    damp_l_[at(l)] = lambda * std::max(block.H_ll, kMinDampingDiagonal);
+    const double H_ll = block.H_ll + damp_l_[at(l)];
     H_ll_damped_[at(l)] = H_ll;
-    // The touched reduced unknowns in increasing order: the outer product
-    // then only writes the upper triangle.
-    int m = 0;
+    // The touched unknowns form runs of consecutive offsets (poses and
+    // affine maps of neighbouring keyframes) in increasing order: the outer product W W^T / H_ll
+    // then goes run pair by run pair into the upper triangle, with
+    // contiguous inner loops.
+    int n_runs = 0;
+    auto add_run = [&](int offset, int length) {  // adjacent runs merge
+      if (n_runs > 0 && runs[at(n_runs - 1)].offset + runs[at(n_runs - 1)].length == offset) {
+        runs[at(n_runs - 1)].length += length;
+      } else {
+        runs[at(n_runs++)] = {offset, length};
+      }
+    };
     for (int k = 0; k < p.num_keyframes(); ++k) {
-      if (block_.touches_pose[at(k)])
-        for (int d = 0; d < kPoseDof; ++d) touched[at(m++)] = pose_offset_[at(k)] + d;
-      if (block_.touches_affine[at(k)])
-        for (int d = 0; d < kAffineDof; ++d) touched[at(m++)] = affine_offset_[at(k)] + d;
+      if (block.touches_pose[at(k)]) add_run(pose_offset_[at(k)], kPoseDof);
+      if (block.touches_affine[at(k)]) add_run(affine_offset_[at(k)], kAffineDof);
     }
     const double inv_H_ll = 1.0 / H_ll;
-    for (int a = 0; a < m; ++a) {
-      const int ia = touched[at(a)];
-      const double wa = block_.W[at(ia)] * inv_H_ll;
-      g_red_[ia] -= wa * block_.g_l;
-      for (int b = a; b < m; ++b) {
-        const int ib = touched[at(b)];
-        schur_(ia, ib) += wa * block_.W[at(ib)];
+    const double* W = block.W.data();
+    for (int rb = 0; rb < n_runs; ++rb) {
+      const Run& run_b = runs[at(rb)];
+      for (int j = run_b.offset; j < run_b.offset + run_b.length; ++j) {
+        const double wb = W[j] * inv_H_ll;
+        g_red_[j] -= wb * block.g_l;
+        double* column = schur_.col(j).data();
+        for (int ra = 0; ra < rb; ++ra) {
+          const Run& run_a = runs[at(ra)];
+          for (int i = run_a.offset; i < run_a.offset + run_a.length; ++i) column[i] += W[i] * wb;
+        }
+        for (int i = run_b.offset; i <= j; ++i) column[i] += W[i] * wb;
       }
     }
+  }
+
+  for (int e = 0; e < p.num_edges(); ++e) {
+    const RelativePoseEdge& edge = p.edge(e);
+    const RelativePoseLinearization lin = linearize_relative_pose(
+        state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)], edge.T_j_i);
+    const int pi = pose_offset_[at(edge.keyframe_i)];
+    const int pj = pose_offset_[at(edge.keyframe_j)];
+    const Mat6 info_J_i = edge.information * lin.J_i;
+    const Mat6 info_J_j = edge.information * lin.J_j;
+    if (pi >= 0) {
+      H_cc_.block<6, 6>(pi, pi) += lin.J_i.transpose() * info_J_i;
+      g_c_.segment<6>(pi) += info_J_i.transpose() * lin.residual;
+    }
+    if (pj >= 0) {
+      H_cc_.block<6, 6>(pj, pj) += lin.J_j.transpose() * info_J_j;
+      g_c_.segment<6>(pj) += info_J_j.transpose() * lin.residual;
+    }
+    if (pi >= 0 && pj >= 0) add_upper(H_cc_, pi, pj, lin.J_i.transpose() * info_J_j);
   }
 
   if (gauge_a_ >= 0) {
@@ -298,14 +374,14 @@ void BundleAdjuster::compute_trial(const WindowState& state) {
       dx_l_[at(l)] = 0.0;
       continue;
     }
-    linearize_landmark(l, state, false, &block_);
+    const LandmarkBlock& block = landmark_blocks_[at(l)];  // W from build_system at this state
     double coupling = 0.0;  // W^T dx_c over the touched unknowns
     for (int k = 0; k < p.num_keyframes(); ++k) {
-      if (block_.touches_pose[at(k)])
-        coupling += Eigen::Map<const Vec6>(block_.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
-      if (block_.touches_affine[at(k)]) {
+      if (block.touches_pose[at(k)])
+        coupling += Eigen::Map<const Vec6>(block.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
+      if (block.touches_affine[at(k)]) {
         const int pa = affine_offset_[at(k)];
-        coupling += block_.W[at(pa)] * dx_c_[pa] + block_.W[at(pa + 1)] * dx_c_[pa + 1];
+        coupling += block.W[at(pa)] * dx_c_[pa] + block.W[at(pa + 1)] * dx_c_[pa + 1];
       }
     }
     dx_l_[at(l)] = -(g_l_[at(l)] + coupling) / H_ll_damped_[at(l)];
@@ -337,17 +413,17 @@ double BundleAdjuster::predicted_reduction() const {
   return -g_dx + dx_D_dx;
 }
 
-int BundleAdjuster::count_inliers(const WindowState& state) const {
+int BundleAdjuster::count_inliers(const WindowState& state) {
   const BundleProblem& p = *problem_;
+  compute_relative_poses(state);
   const double delta2 = options_.huber_delta_norm * options_.huber_delta_norm;
   int inliers = 0;
   for (int o = 0; o < p.num_observations(); ++o) {
     if (!obs_used_[at(o)]) continue;
     const BundleObservation& ob = p.observation(o);
     const BundleLandmark& lm = p.landmark(ob.landmark);
-    const SE3 T_target_host = state.T_cam_world[at(ob.keyframe)] * state.T_cam_world[at(lm.host_keyframe)].inverse();
     Vec2 r;
-    if (inverse_depth_residual(T_target_host, lm.xy_host, state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
+    if (inverse_depth_residual(relative_pose(ob.keyframe, lm.host_keyframe), lm.xy_host, state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
         r.squaredNorm() <= delta2)
       ++inliers;
   }

@@ -38,9 +38,10 @@ struct BundleLandmark {
   Vec2 xy_host = Vec2::Zero();  // normalised bearing in the host, held fixed
   double inv_depth_per_m = 0.0;
   double prior_depth = std::numeric_limits<double>::quiet_NaN();  // affine-invariant units; NaN: none
-  // Weight of the prior residual (inv_depth - 1 / (A d^ + B))^2 in the cost,
-  // i.e. 1 / sigma^2 with sigma in 1/m, against reprojection residuals in
-  // normalised units.
+  // Weight of the prior residual (inv_depth - 1 / (A d^ + B))^2 in the cost.
+  // Reprojection residuals (normalised units) enter with unit weight, so
+  // for a prior with inverse-depth sigma s (1/m) and image noise sigma_n
+  // (normalised) the balanced weight is (sigma_n / s)^2.
   double prior_weight = 0.0;
 
   bool has_prior() const { return !std::isnan(prior_depth) && prior_weight > 0.0; }
@@ -54,7 +55,8 @@ struct BundleObservation {
 
 // Pose-graph edge: a measured T_j_i = T_cam_j_world * T_cam_i_world^-1 (maps
 // points of camera i into camera j) with a 6x6 information matrix on the
-// residual r = log(T_j * T_i^-1 * T_j_i_measured^-1), ordered (rho, phi).
+// residual r = log(T_j * T_i^-1 * T_j_i_measured^-1), ordered (rho, phi);
+// information is symmetric positive semi-definite (inverse covariance of r).
 struct RelativePoseEdge {
   int keyframe_i = -1;
   int keyframe_j = -1;
@@ -63,7 +65,9 @@ struct RelativePoseEdge {
 };
 
 // Monocular scale gauge: the distance between the centres of two keyframes
-// is softly held at distance_m (see bundle_adjuster.hpp).
+// is softly held at distance_m (see bundle_adjuster.hpp). keyframe_a = -1
+// switches it off, for windows whose scale other terms fix (relative-pose
+// edges with metric translation, or fixed poses).
 struct ScaleGauge {
   int keyframe_a = 0;
   int keyframe_b = 1;
@@ -97,6 +101,17 @@ class BundleProblem {
 
   // p_world of landmark l from its host pose and inverse depth (inf when inv_depth == 0).
   Vec3 landmark_point_world(int l) const;
+
+  // Sliding: removes keyframe 0 and renumbers the rest (k -> k - 1). Its
+  // information is dropped, not marginalised: its observations and edges go,
+  // and each landmark it hosted is re-anchored in the keyframe of its first
+  // remaining observation (bearing and inverse depth from the current
+  // estimate; that observation becomes the anchor; the depth prior, which
+  // belonged to the old host's depth map, is dropped). Landmarks left with no
+  // observation are removed. The scale gauge resets to keyframes 0 and 1 at
+  // their current distance, so the window keeps its scale. landmark_remap (length >= num_landmarks() before
+  // the call, may be empty) receives each old landmark's new index or -1.
+  void drop_oldest_keyframe(std::span<int> landmark_remap);
 
  private:
   std::array<BundleKeyframe, kMaxWindowKeyframes> keyframes_{};
