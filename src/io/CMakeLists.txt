@@ -1,5 +1,5 @@
-# Image decoding (libpng, libjpeg-turbo) and calibration files (text formats,
-# YAML through OpenCV core's FileStorage).
+# Image decoding (libpng, libjpeg-turbo), calibration files (text formats,
+# YAML through OpenCV core's FileStorage) and replay logs (.unolog).
 target_sources(uno PRIVATE
   c_file.cpp
   image_format.cpp
@@ -14,4 +14,9 @@ target_sources(uno PRIVATE
   distortion_model.cpp
   yaml_calibration.cpp
   euroc_extrinsics.cpp
-  calibration_io.cpp)
+  calibration_io.cpp
+  crc32.cpp
+  unolog_format.cpp
+  unolog_header.cpp
+  unolog_writer.cpp
+  unolog_reader.cpp)
