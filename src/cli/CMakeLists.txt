@@ -1,4 +1,4 @@
-add_executable(uno_cli main.cpp args.cpp run_command.cpp source_factory.cpp)
+add_executable(uno_cli main.cpp args.cpp run_command.cpp record_command.cpp source_factory.cpp)
 set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
 target_include_directories(uno_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")

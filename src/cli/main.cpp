@@ -1,10 +1,12 @@
 // uno: the command-line front door. Subcommands:
 //   uno run [SOURCE] [options]   odometry on a dataset, synthetic sequence, ...
+//   uno record [SOURCE] OUT.unolog [options]   a source into a replay log
 //   uno eval EST GT [options]    trajectory accuracy (ATE, RPE, KITTI)
 //   uno --version | --help
 #include <cstdio>
 #include <cstring>
 
+#include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
 #include "eval/eval_command.hpp"
 
@@ -16,8 +18,10 @@ constexpr const char* kUsage =
     "commands:\n"
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
     "      [--threads N] [--config FILE] [--quiet]\n"
-    "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts) or synthetic:car|drone|handheld;\n"
-    "      none: the built-in synthetic sequence.\n"
+    "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog)\n"
+    "      or synthetic:car|drone|handheld; none: the built-in synthetic sequence.\n"
+    "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet]\n"
+    "      writes the frames of SOURCE (as for run) into a replay log that `uno run OUT.unolog` replays.\n"
     "  eval EST GT [--format tum|kitti] [--no-scale] [--rpe-delta N] [--max-dt S] [--plot FILE.svg]\n"
     "\n"
     "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure\n";
@@ -39,6 +43,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (std::strcmp(command, "run") == 0) return uno::cli::run_command(argc - 1, argv + 1, stdout, stderr);
+  if (std::strcmp(command, "record") == 0) return uno::cli::record_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "eval") == 0) return uno::eval_command(argc - 1, argv + 1, stdout, stderr);
   std::fprintf(stderr, "uno: unknown command '%s'\n\n%s", command, kUsage);
   return 2;

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 
+#include "io/unolog_format.hpp"
+#include "io/unolog_reader.hpp"
+#include "uno/calibration_io.hpp"
 #include "uno/dataset.hpp"
 #include "uno/synthetic.hpp"
 
@@ -21,6 +24,26 @@ Result<OpenedSource> open_synthetic(MotionProfile profile) {
   OpenedSource opened;
   opened.groundtruth = (*sequence)->groundtruth();
   opened.source = std::move(*sequence);
+  return opened;
+}
+
+bool has_unolog_extension(const std::string& path) {
+  return std::filesystem::path(path).extension() == io::kUnologExtension;
+}
+
+Result<OpenedSource> open_replay_log(const std::string& path, const SourceOptions& options) {
+  auto reader = io::UnologReader::open(path);
+  if (!reader) return reader.error();
+  if (!options.calib_path.empty()) {
+    // The log's size is the hint: formats without a size (KITTI) take it,
+    // formats with one must agree.
+    const Camera& recorded = (*reader)->camera();
+    auto camera = load_calibration(options.calib_path, ImageSize{recorded.width(), recorded.height()});
+    if (!camera) return camera.error();
+    UNO_TRY((*reader)->use_calibration(*camera));
+  }
+  OpenedSource opened;
+  opened.source = std::move(*reader);
   return opened;
 }
 
@@ -44,8 +67,11 @@ Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& o
     opened.groundtruth = std::move(dataset->groundtruth);
     return opened;
   }
+  // By extension, so that a damaged log says what is wrong with it, or by
+  // magic, so that a log renamed on its way still replays.
+  if (has_unolog_extension(spec) || io::looks_like_unolog(spec)) return open_replay_log(spec, options);
   return input_error("source '" + spec +
-                     "' is neither a dataset folder nor synthetic:PROFILE (replay logs and cameras come with later releases)");
+                     "' is neither a dataset folder, a replay log (.unolog) nor synthetic:PROFILE (cameras come with a later release)");
 }
 
 }  // namespace uno::cli

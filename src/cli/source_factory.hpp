@@ -2,6 +2,8 @@
 //   (none)                the embedded default: a built-in synthetic sequence
 //   synthetic:PROFILE     a synthetic sequence (car | drone | handheld)
 //   DIR                   a dataset folder (shared, TUM, EuRoC or KITTI layout)
+//   FILE                  a replay log (.unolog), told by its extension or its
+//                         magic bytes
 #pragma once
 
 #include <memory>
@@ -15,7 +17,7 @@
 namespace uno::cli {
 
 struct SourceOptions {
-  std::string calib_path;
+  std::string calib_path;  // overrides the dataset's or the replay log's calibration
 };
 
 struct OpenedSource {

@@ -7,44 +7,22 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
 #include "support/test_data.hpp"
 #include "uno/se3.hpp"
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult run_uno(const std::string& args) {
-  const std::string command = std::string(UNO_CLI_PATH) + " " + args + " 2>&1";
-  CommandResult result;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string last_line(const std::string& text) {
-  std::string trimmed = text;
-  while (!trimmed.empty() && trimmed.back() == '\n') trimmed.pop_back();
-  const auto pos = trimmed.rfind('\n');
-  return pos == std::string::npos ? trimmed : trimmed.substr(pos + 1);
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using uno::test::last_line;
+using uno::test::run_uno;
+using uno::test::write_file;
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_uno("--version").exit_code, 0);
   const auto help = run_uno("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("run [SOURCE]"), std::string::npos);
+  EXPECT_NE(help.output.find("record [SOURCE] OUT.unolog"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
