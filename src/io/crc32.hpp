@@ -1,7 +1,7 @@
 // CRC-32 (IEEE 802.3 / zlib / PNG: reflected polynomial 0xEDB88320, initial
-// value and final xor 0xFFFFFFFF), table-driven, one byte per step.
+// value and final xor 0xFFFFFFFF), table-driven (slicing-by-8).
 //
-// Our own ~30 lines instead of zlib: the replay log needs nothing else from
+// Our own ~50 lines instead of zlib: the replay log needs nothing else from
 // zlib, and a dependency-free checksum keeps the log format readable on a
 // target that ships without it. The check value is the standard one:
 // crc32("123456789") == 0xCBF43926, so any other implementation (zlib's

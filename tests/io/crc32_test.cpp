@@ -29,6 +29,28 @@ TEST(Crc32, IncrementalEqualsOneShot) {
   EXPECT_EQ(crc.value(), crc32(bytes.data(), bytes.size()));
 }
 
+// Bit by bit, straight from the definition: the reference for the
+// slicing-by-8 tables at every length and alignment.
+std::uint32_t bitwise_crc32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    c ^= data[i];
+    for (int bit = 0; bit < 8; ++bit) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+  }
+  return ~c;
+}
+
+TEST(Crc32, MatchesTheBitwiseDefinitionAtEveryLengthAndAlignment) {
+  std::vector<std::uint8_t> bytes(80);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>((i * 151 + 7) ^ (i >> 2));
+  for (std::size_t offset = 0; offset < 8; ++offset) {
+    for (std::size_t size = 0; offset + size <= bytes.size(); ++size) {
+      ASSERT_EQ(crc32(bytes.data() + offset, size), bitwise_crc32(bytes.data() + offset, size))
+          << "offset " << offset << " size " << size;
+    }
+  }
+}
+
 TEST(Crc32, DetectsEverySingleBitFlip) {
   std::vector<std::uint8_t> bytes(64, 0x5A);
   const std::uint32_t reference = crc32(bytes.data(), bytes.size());
