@@ -42,7 +42,7 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
   auto parsed = parse_args(argc, argv, 1, kRecordOptions);
   if (!parsed) return parsed.error();
   const auto& positional = parsed->positional;
-  if (positional.empty()) return usage_error("record needs an output file OUT.unolog");
+  if (positional.empty()) return usage_error("record needs an output file OUT.unolog (usage: uno record [SOURCE] OUT.unolog)");
   if (positional.size() > 2) return usage_error("record takes [SOURCE] OUT.unolog, got " + std::to_string(positional.size()) + " arguments");
   RecordOptions options;
   options.out_path = positional.back();
@@ -50,11 +50,11 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
   // The extension guards against `uno record DIR` (OUT forgotten) or a
   // swapped SOURCE and OUT overwriting something that is not a log.
   if (std::filesystem::path(options.out_path).extension() != io::kUnologExtension) {
-    return usage_error("record: the output '" + options.out_path + "' must end in " + io::kUnologExtension);
+    return usage_error("the output '" + options.out_path + "' must end in " + io::kUnologExtension);
   }
   std::error_code ec;
   if (!options.source.empty() && std::filesystem::equivalent(options.source, options.out_path, ec)) {
-    return usage_error("record: the output '" + options.out_path + "' is the source itself");
+    return usage_error("the output '" + options.out_path + "' is the source itself");
   }
   options.source_options.calib_path = parsed->get("--calib").value_or("");
   options.quiet = parsed->has("--quiet");
