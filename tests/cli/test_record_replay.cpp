@@ -63,6 +63,17 @@ TEST(CliRecord, ReplayOfASyntheticRecordingMatchesTheDirectRun) {
   EXPECT_EQ(a, read_file(dir / "B.txt"));
 }
 
+TEST(CliRecord, WithoutASourceRecordsTheBuiltInSequence) {
+  ScratchDir dir("cli_record");
+  const auto log = dir / "default.unolog";
+  const auto r = run_uno("record " + log.string() + " --max-frames 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("recorded 2 frames (640x480 gray8)"), std::string::npos) << r.output;
+  const auto replay = run_uno("run " + log.string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("(recorded from synthetic car"), std::string::npos) << replay.output;
+}
+
 TEST(CliRecord, ReplayIsByteIdenticalAcrossRunsAndThreadCounts) {
   ScratchDir dir("cli_record");
   const auto log = dir / "car.unolog";
