@@ -13,6 +13,9 @@ target_compile_definitions(uno_test_support INTERFACE
 # The counting global operator new, for tests of no-allocation paths.
 add_library(uno_allocation_counter OBJECT support/allocation_counter.cpp)
 target_link_libraries(uno_allocation_counter PRIVATE uno_build_flags)
+# The interposed malloc family, for tests that a path makes no heap call at all.
+add_library(uno_malloc_counter OBJECT support/malloc_counter.cpp)
+target_link_libraries(uno_malloc_counter PRIVATE uno_build_flags)
 
 # uno_add_test(NAME source... [LABELS label...])
 function(uno_add_test name)

@@ -1,1 +1,1 @@
-target_sources(uno PRIVATE pose_estimate.cpp)
+target_sources(uno PRIVATE pose_estimate.cpp seconds_text.cpp)

@@ -12,16 +12,15 @@
 
 namespace uno::dataset {
 
-// Decimal seconds with an optional sign, fraction and exponent. Digits
-// below one nanosecond are rounded to the nearest nanosecond, halves away
-// from zero. Errors (kInput) quote the text; callers add file and line.
+// core/seconds_text's parser with an error that quotes the text (kInput);
+// callers add file and line.
 Result<TimeNs> parse_seconds_ns(std::string_view text);
 
 // Integer nanoseconds, optionally signed.
 Result<TimeNs> parse_integer_ns(std::string_view text);
 
-// "-12.000000500": exact seconds text for messages (the inverse of
-// parse_seconds_ns).
+// "-12.000000500": exact seconds text for messages (core/seconds_text's
+// format, as a string).
 std::string format_seconds(TimeNs t_ns);
 
 }  // namespace uno::dataset

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "eval/seconds_text.hpp"
+#include "core/seconds_text.hpp"
 #include "uno/eval.hpp"
 #include "uno/trajectory_io.hpp"
 
@@ -52,7 +52,7 @@ Result<int> parse_frames(std::string_view text) {
 }
 
 Result<TimeNs> parse_max_dt(std::string_view text) {
-  const std::optional<TimeNs> dt_ns = eval::parse_seconds_text(text);
+  const std::optional<TimeNs> dt_ns = parse_seconds_text(text);
   if (!dt_ns || *dt_ns < 0) return usage_error("--max-dt needs seconds >= 0, got '" + std::string(text) + "'");
   return *dt_ns;
 }

@@ -10,7 +10,7 @@
 
 #include <Eigen/SVD>
 
-#include "eval/seconds_text.hpp"
+#include "core/seconds_text.hpp"
 #include "eval/text_fields.hpp"
 
 namespace uno {
@@ -48,7 +48,7 @@ Status parse_numbers(const std::string& path, int line, const std::string_view* 
 
 Result<StampedPose> parse_tum_line(const std::string& path, int line, const std::string_view* fields) {
   StampedPose pose;
-  const std::optional<TimeNs> t_ns = eval::parse_seconds_text(fields[0]);
+  const std::optional<TimeNs> t_ns = parse_seconds_text(fields[0]);
   if (!t_ns) return input_error(where(path, line) + "bad timestamp '" + std::string(fields[0]) + "'");
   pose.t_ns = *t_ns;
 
@@ -98,7 +98,7 @@ Result<std::ifstream> open_for_reading(const std::string& path) {
 }
 
 int print_tum(char* buf, int capacity, const StampedPose& pose) {
-  const int n_t = eval::format_seconds_text(buf, capacity, pose.t_ns);
+  const int n_t = format_seconds_text(buf, capacity, pose.t_ns);
   if (n_t < 0) return -1;
   Quat q = pose.T_world_cam.quaternion();
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // q and -q are one rotation: print the qw >= 0 one

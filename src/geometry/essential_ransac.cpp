@@ -9,28 +9,14 @@ namespace uno {
 
 MsacScore score_essential(const Mat3& E, std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq,
                           double bound) {
-  MsacScore s;
-  for (std::size_t i = 0; i < x_ref.size() && s.cost < bound; ++i) {
-    const double e2 = essential_sampson_sq(E, x_ref[i], x_cur[i]);
-    if (e2 < threshold_sq) {
-      s.cost += e2;
-      ++s.inliers;
-    } else {
-      s.cost += threshold_sq;
-    }
-  }
-  return s;
+  return msac_score([&](std::size_t i) { return essential_sampson_sq(E, x_ref[i], x_cur[i]); }, x_ref.size(), threshold_sq,
+                    bound);
 }
 
 bool essential_ransac_step(std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq, Prng& prng,
                            EssentialHypothesis& best) {
-  int sample[kFivePointSampleSize];
-  draw_sample(prng, static_cast<int>(x_ref.size()), sample);
   Vec3 r[kFivePointSampleSize], c[kFivePointSampleSize];
-  for (int k = 0; k < kFivePointSampleSize; ++k) {
-    r[k] = x_ref[sample[k]];
-    c[k] = x_cur[sample[k]];
-  }
+  draw_correspondences(prng, x_ref, x_cur, r, c);
   Mat3 solutions[kFivePointMaxSolutions];
   const int count = solve_five_point(r, c, solutions);
   bool improved = false;
@@ -85,14 +71,8 @@ EssentialHypothesis ransac_essential(std::span<const Vec3> x_ref, std::span<cons
 
 int classify_essential(const Mat3& E, std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq,
                        std::span<std::uint8_t> mask, std::span<double> err2) {
-  int inliers = 0;
-  for (std::size_t i = 0; i < x_ref.size(); ++i) {
-    const double e2 = essential_sampson_sq(E, x_ref[i], x_cur[i]);
-    if (!err2.empty()) err2[i] = e2;
-    mask[i] = e2 < threshold_sq ? 1 : 0;
-    inliers += mask[i];
-  }
-  return inliers;
+  return classify_by_error([&](std::size_t i) { return essential_sampson_sq(E, x_ref[i], x_cur[i]); }, threshold_sq,
+                           mask.first(x_ref.size()), err2);
 }
 
 }  // namespace uno

@@ -8,28 +8,14 @@ namespace uno {
 
 MsacScore score_homography(const Mat3& H, std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq,
                            double bound) {
-  MsacScore s;
-  for (std::size_t i = 0; i < x_ref.size() && s.cost < bound; ++i) {
-    const double e2 = homography_sampson_sq(H, x_ref[i], x_cur[i]);
-    if (e2 < threshold_sq) {
-      s.cost += e2;
-      ++s.inliers;
-    } else {
-      s.cost += threshold_sq;
-    }
-  }
-  return s;
+  return msac_score([&](std::size_t i) { return homography_sampson_sq(H, x_ref[i], x_cur[i]); }, x_ref.size(), threshold_sq,
+                    bound);
 }
 
 bool homography_ransac_step(std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq, Prng& prng,
                             HomographyHypothesis& best) {
-  int sample[kHomographySampleSize];
-  draw_sample(prng, static_cast<int>(x_ref.size()), sample);
   Vec3 r[kHomographySampleSize], c[kHomographySampleSize];
-  for (int k = 0; k < kHomographySampleSize; ++k) {
-    r[k] = x_ref[sample[k]];
-    c[k] = x_cur[sample[k]];
-  }
+  draw_correspondences(prng, x_ref, x_cur, r, c);
   Mat3 H;
   if (!solve_homography_4pt(r, c, H)) return false;
   const MsacScore score = score_homography(H, x_ref, x_cur, threshold_sq, best.score.cost);
@@ -57,14 +43,8 @@ HomographyHypothesis ransac_homography(std::span<const Vec3> x_ref, std::span<co
 
 int classify_homography(const Mat3& H, std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, double threshold_sq,
                         std::span<std::uint8_t> mask, std::span<double> err2) {
-  int inliers = 0;
-  for (std::size_t i = 0; i < x_ref.size(); ++i) {
-    const double e2 = homography_sampson_sq(H, x_ref[i], x_cur[i]);
-    if (!err2.empty()) err2[i] = e2;
-    mask[i] = e2 < threshold_sq ? 1 : 0;
-    inliers += mask[i];
-  }
-  return inliers;
+  return classify_by_error([&](std::size_t i) { return homography_sampson_sq(H, x_ref[i], x_cur[i]); }, threshold_sq,
+                           mask.first(x_ref.size()), err2);
 }
 
 }  // namespace uno

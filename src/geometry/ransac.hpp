@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "core/prng.hpp"
+#include "uno/se3.hpp"
 
 namespace uno {
 
@@ -49,5 +52,48 @@ struct MsacScore {
   double cost = 0;
   int inliers = 0;
 };
+
+// MSAC cost of a model whose squared error on correspondence i is
+// error_sq(i); gives up (returns cost >= bound) as soon as the running cost
+// reaches bound, which is what makes scoring losers cheap.
+template <typename ErrorSq>
+MsacScore msac_score(ErrorSq&& error_sq, std::size_t n, double threshold_sq, double bound) {
+  MsacScore s;
+  for (std::size_t i = 0; i < n && s.cost < bound; ++i) {
+    const double e2 = error_sq(i);
+    if (e2 < threshold_sq) {
+      s.cost += e2;
+      ++s.inliers;
+    } else {
+      s.cost += threshold_sq;
+    }
+  }
+  return s;
+}
+
+// Inlier mask (and optionally each squared error) of a model; returns the count.
+template <typename ErrorSq>
+int classify_by_error(ErrorSq&& error_sq, double threshold_sq, std::span<std::uint8_t> mask, std::span<double> err2) {
+  int inliers = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const double e2 = error_sq(i);
+    if (!err2.empty()) err2[i] = e2;
+    mask[i] = e2 < threshold_sq ? 1 : 0;
+    inliers += mask[i];
+  }
+  return inliers;
+}
+
+// Draws K distinct correspondences and copies both sides out for a minimal solver.
+template <int K>
+void draw_correspondences(Prng& prng, std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, Vec3 (&r)[K],
+                          Vec3 (&c)[K]) {
+  int sample[K];
+  draw_sample(prng, static_cast<int>(x_ref.size()), sample);
+  for (int k = 0; k < K; ++k) {
+    r[k] = x_ref[sample[k]];
+    c[k] = x_cur[sample[k]];
+  }
+}
 
 }  // namespace uno

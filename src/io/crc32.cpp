@@ -1,6 +1,7 @@
 #include "io/crc32.hpp"
 
 #include <array>
+#include <cstdio>
 
 #include "io/little_endian.hpp"
 
@@ -52,6 +53,12 @@ std::uint32_t crc32(const void* data, std::size_t size) {
   Crc32 crc;
   crc.update(data, size);
   return crc.value();
+}
+
+std::string crc_mismatch_text(std::uint32_t stored, std::uint32_t computed) {
+  char text[64];
+  std::snprintf(text, sizeof text, "CRC mismatch (stored 0x%08x, computed 0x%08x)", stored, computed);
+  return text;
 }
 
 }  // namespace uno::io

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace uno::io {
 
@@ -25,5 +26,9 @@ class Crc32 {
 };
 
 std::uint32_t crc32(const void* data, std::size_t size);
+
+// "CRC mismatch (stored 0x........, computed 0x........)": the one wording
+// every checksummed structure reports a damaged block with.
+std::string crc_mismatch_text(std::uint32_t stored, std::uint32_t computed);
 
 }  // namespace uno::io

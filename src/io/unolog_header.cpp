@@ -1,7 +1,6 @@
 #include "io/unolog_header.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 
 #include "io/crc32.hpp"
@@ -9,15 +8,6 @@
 #include "io/little_endian.hpp"
 
 namespace uno::io {
-namespace {
-
-std::string hex32(std::uint32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08x", v);
-  return text;
-}
-
-}  // namespace
 
 std::vector<std::uint8_t> encode_unolog_header(const UnologHeader& header) {
   const std::size_t description_bytes = std::min(header.description.size(), kMaxDescriptionBytes);
@@ -78,7 +68,7 @@ Result<UnologHeader> decode_unolog_header(std::span<const std::uint8_t> bytes, c
   const std::uint32_t stored_crc = load_u32_le(p + crc_offset);
   const std::uint32_t computed_crc = crc32(p, crc_offset);
   if (stored_crc != computed_crc) {
-    return input_error(path + ": header CRC mismatch (stored " + hex32(stored_crc) + ", computed " + hex32(computed_crc) + ")");
+    return input_error(path + ": header " + crc_mismatch_text(stored_crc, computed_crc));
   }
   // From here on the bytes are as written: a bad value is a writer bug or a
   // log from an incompatible tool, not line noise.

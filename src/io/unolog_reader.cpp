@@ -13,12 +13,6 @@
 namespace uno::io {
 namespace {
 
-std::string hex32(std::uint32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08x", v);
-  return text;
-}
-
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 }  // namespace
@@ -109,7 +103,7 @@ Result<std::optional<Frame>> UnologReader::next() {
   const std::uint32_t stored = load_u32_le(record_.data() + crc_offset);
   const std::uint32_t computed = crc32(record_.data(), crc_offset);
   // The CRC first: a damaged length or marker shows as what it is, damage.
-  if (stored != computed) return record_error("CRC mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")");
+  if (stored != computed) return record_error(crc_mismatch_text(stored, computed));
   if (!std::equal(kRecordMarker.begin(), kRecordMarker.end(), record_.begin())) return record_error("bad record marker");
   const std::uint32_t payload = load_u32_le(record_.data() + kRecordPayloadSizeOffset);
   if (payload != crc_offset - kRecordHeaderBytes) {

@@ -330,7 +330,7 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
   PnpResult r = pnp_.refine(p, xy, T_world_pred.inverse(), mask);
   if (!r.ok || 2 * r.inliers < m) r = pnp_.solve(p, xy, seed(frame.index), mask);
   if (!r.ok) {
-    lose_tracking(frame);
+    lose_tracking();
     return start_reference(frame, T_world_pred, sink);
   }
   // Landmarks PnP rejects are wrong matches or wrong depths: drop the tracks.
@@ -418,12 +418,10 @@ bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
          frame_index - last_keyframe_index_ >= static_cast<std::uint64_t>(vo_params::kKeyframeMaxGap);
 }
 
-void VisualOdometry::lose_tracking(const Frame& frame) {
+void VisualOdometry::lose_tracking() {
   ++stats_.reinitialisations;
   recovering_ = true;
-  const std::uint64_t steps = std::max<std::uint64_t>(1, frame.index - prev_index_);
   recovery_step_m_ = have_velocity_ ? T_prev_prevprev_.translation().norm() : 0.0;
-  (void)steps;
 }
 
 Status VisualOdometry::finish(PoseSink& sink) { return flush_pending(sink, 0); }

@@ -61,7 +61,7 @@ class VisualOdometry {
   Status flush_pending(PoseSink& sink, int keep);
   Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
               PoseSink& sink);
-  void lose_tracking(const Frame& frame);
+  void lose_tracking();
   std::uint64_t seed(std::uint64_t frame_index) const;
   double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
 

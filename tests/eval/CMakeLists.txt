@@ -1,5 +1,4 @@
 uno_add_test(test_eval
-  seconds_text_test.cpp
   trajectory_io_test.cpp
   trajectory_file_sink_test.cpp
   association_test.cpp

@@ -4,3 +4,4 @@ uno_add_test(test_geometry
   test_geometric_expert.cpp
   test_geometry_allocation.cpp
   test_homography.cpp)
+target_link_libraries(test_geometry PRIVATE uno_malloc_counter)

@@ -4,3 +4,4 @@ uno_add_test(test_pose
   test_pose_allocation.cpp
   test_reprojection_jacobian.cpp
   test_triangulation.cpp)
+target_link_libraries(test_pose PRIVATE uno_malloc_counter)

@@ -1,5 +1,7 @@
 // Seconds as decimal text <-> TimeNs, exactly, without a double in between:
 // "1403715273.262142976" is 1403715273262142976 ns, not the nearest double.
+// One parser for every text timestamp uno reads: dataset time files
+// (EuRoC, TUM, KITTI's %e), trajectory files and CLI arguments.
 #pragma once
 
 #include <optional>
@@ -7,7 +9,7 @@
 
 #include "uno/time.hpp"
 
-namespace uno::eval {
+namespace uno {
 
 // "[+-]digits[.digits][(e|E)[+-]digits]", at least one digit in the
 // mantissa. Digits below one nanosecond are rounded to the nearest
@@ -22,4 +24,4 @@ int format_seconds_text(char* buf, int capacity, TimeNs t_ns);
 // Longest text format_seconds_text can produce ("-9223372036.854775808").
 inline constexpr int kMaxSecondsTextChars = 21;
 
-}  // namespace uno::eval
+}  // namespace uno

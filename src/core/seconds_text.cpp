@@ -1,11 +1,11 @@
-#include "eval/seconds_text.hpp"
+#include "core/seconds_text.hpp"
 
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
 
-namespace uno::eval {
+namespace uno {
 namespace {
 
 constexpr int kNsDecimals = 9;
@@ -96,4 +96,4 @@ int format_seconds_text(char* buf, int capacity, TimeNs t_ns) {
   return (n < 0 || n >= capacity) ? -1 : n;
 }
 
-}  // namespace uno::eval
+}  // namespace uno

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/seconds_text.hpp"
+#include "core/seconds_text.hpp"
 
-namespace uno::eval {
+namespace uno {
 namespace {
 
 TEST(SecondsText, ParsesEuRoCStampExactly) {
@@ -62,4 +62,4 @@ TEST(SecondsText, FormatsExactlyAndRoundTrips) {
 }
 
 }  // namespace
-}  // namespace uno::eval
+}  // namespace uno
