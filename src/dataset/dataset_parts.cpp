@@ -2,6 +2,9 @@
 
 #include <utility>
 
+#include "dataset/image_folder.hpp"
+#include "dataset/text_lines.hpp"
+#include "dataset/times_file.hpp"
 #include "uno/image_io.hpp"
 #include "uno/trajectory_io.hpp"
 
@@ -37,17 +40,38 @@ Result<std::optional<Camera>> calibration_override(const DatasetOptions& options
   return std::optional<Camera>(*camera);
 }
 
-Result<std::vector<ImageEntry>> pair_times_with_images(const std::vector<TimeNs>& times,
-                                                       const std::vector<std::string>& images,
-                                                       const std::filesystem::path& times_path,
-                                                       const std::filesystem::path& image_dir) {
-  if (times.size() != images.size()) {
-    return input_error(times_path.string() + " has " + std::to_string(times.size()) + " times but " +
-                       image_dir.string() + " holds " + std::to_string(images.size()) +
+Result<std::vector<ImageEntry>> read_timed_image_folder(const std::filesystem::path& image_dir,
+                                                        const std::filesystem::path& times_path) {
+  auto images = list_image_files(image_dir);
+  if (!images) return images.error();
+  auto times = read_times_file(times_path);
+  if (!times) return times.error();
+  if (times->size() != images->size()) {
+    return input_error(times_path.string() + " has " + std::to_string(times->size()) + " times but " +
+                       image_dir.string() + " holds " + std::to_string(images->size()) +
                        " images (one time per image, in file-name order)");
   }
-  std::vector<ImageEntry> frames(times.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = {times[i], images[i]};
+  std::vector<ImageEntry> frames(times->size());
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = {(*times)[i], (*images)[i]};
+  return frames;
+}
+
+Result<std::vector<ImageEntry>> read_image_list(const std::filesystem::path& list_path,
+                                                const std::filesystem::path& image_dir, TimeParser parse_time,
+                                                const char* expected) {
+  auto lines = read_data_lines(list_path);
+  if (!lines) return lines.error();
+  std::vector<ImageEntry> frames;
+  frames.reserve(lines->size());
+  for (const TextLine& line : *lines) {
+    const auto fields = split_fields(line.text);
+    if (fields.size() != 2) return input_error(where(list_path, line.number) + ": expected \"" + expected + "\"");
+    auto t_ns = parse_time(fields[0]);
+    if (!t_ns) return input_error(where(list_path, line.number) + ": " + t_ns.error().message);
+    if (!frames.empty()) UNO_TRY(check_increasing(frames.back().t_ns, *t_ns, list_path, line.number));
+    frames.push_back({*t_ns, (image_dir / fields[1]).string()});
+  }
+  if (frames.empty()) return input_error(list_path.string() + " lists no images");
   return frames;
 }
 

@@ -31,11 +31,19 @@ Result<ImageSize> image_size_of(const std::string& image_path);
 // a user-supplied file may lack one or belong to other images), else nullopt.
 Result<std::optional<Camera>> calibration_override(const DatasetOptions& options, const std::string& first_image);
 
-// Pairs times[i] with images[i]; differing counts are an error naming both.
-Result<std::vector<ImageEntry>> pair_times_with_images(const std::vector<TimeNs>& times,
-                                                       const std::vector<std::string>& images,
-                                                       const std::filesystem::path& times_path,
-                                                       const std::filesystem::path& image_dir);
+// The images of image_dir in file-name order, each paired with the line of
+// times_path at its position (KITTI, the shared layout); differing counts
+// are an error naming both.
+Result<std::vector<ImageEntry>> read_timed_image_folder(const std::filesystem::path& image_dir,
+                                                        const std::filesystem::path& times_path);
+
+// A list file of "time filename" lines (EuRoC's data.csv, TUM's rgb.txt):
+// times parsed by parse_time and strictly increasing, names resolved under
+// image_dir; `expected` is the line format quoted in errors.
+using TimeParser = Result<TimeNs> (*)(std::string_view text);
+Result<std::vector<ImageEntry>> read_image_list(const std::filesystem::path& list_path,
+                                                const std::filesystem::path& image_dir, TimeParser parse_time,
+                                                const char* expected);
 
 // groundtruth.txt (TUM format) when the file exists; absent is not an error.
 Status attach_tum_groundtruth(const std::filesystem::path& path, Dataset* dataset);

@@ -17,21 +17,7 @@ namespace {
 constexpr std::size_t kGroundtruthPoseFields = 8;
 
 Result<std::vector<ImageEntry>> read_camera_list(const std::filesystem::path& cam_dir) {
-  const auto list_path = cam_dir / "data.csv";
-  auto lines = read_data_lines(list_path);
-  if (!lines) return lines.error();
-  std::vector<ImageEntry> frames;
-  frames.reserve(lines->size());
-  for (const TextLine& line : *lines) {
-    const auto fields = split_fields(line.text);
-    if (fields.size() != 2) return input_error(where(list_path, line.number) + ": expected \"timestamp_ns,filename\"");
-    auto t_ns = parse_integer_ns(fields[0]);
-    if (!t_ns) return input_error(where(list_path, line.number) + ": " + t_ns.error().message);
-    if (!frames.empty()) UNO_TRY(check_increasing(frames.back().t_ns, *t_ns, list_path, line.number));
-    frames.push_back({*t_ns, (cam_dir / "data" / fields[1]).string()});
-  }
-  if (frames.empty()) return input_error(list_path.string() + " lists no images");
-  return frames;
+  return read_image_list(cam_dir / "data.csv", cam_dir / "data", parse_integer_ns, "timestamp_ns,filename");
 }
 
 Result<SE3> parse_body_pose(const std::vector<std::string_view>& fields) {

@@ -2,9 +2,7 @@
 // calib.txt (P0; the image size comes from the first image), optional
 // poses (12 numbers per line, cam0-to-world, one per image, no times).
 #include "dataset/dataset_parts.hpp"
-#include "dataset/image_folder.hpp"
 #include "dataset/layout_readers.hpp"
-#include "dataset/times_file.hpp"
 #include "uno/trajectory_io.hpp"
 
 namespace uno::dataset {
@@ -32,15 +30,15 @@ Result<fs::path> find_poses_file(const fs::path& dir, const DatasetOptions& opti
   return fs::path();
 }
 
-// KITTI poses carry no times: they take times.txt's, pose i for frame i.
-Status attach_kitti_groundtruth(const fs::path& poses_path, const std::vector<TimeNs>& times, Dataset* dataset) {
+// KITTI poses carry no times: they take the frames' (times.txt), pose i for frame i.
+Status attach_kitti_groundtruth(const fs::path& poses_path, const std::vector<ImageEntry>& frames, Dataset* dataset) {
   auto trajectory = read_trajectory(poses_path.string(), TrajectoryFormat::kKitti);
   if (!trajectory) return trajectory.error();
-  if (trajectory->size() != times.size()) {
+  if (trajectory->size() != frames.size()) {
     return input_error(poses_path.string() + " has " + std::to_string(trajectory->size()) +
-                       " poses but the sequence has " + std::to_string(times.size()) + " frames (one pose per frame)");
+                       " poses but the sequence has " + std::to_string(frames.size()) + " frames (one pose per frame)");
   }
-  for (std::size_t i = 0; i < times.size(); ++i) (*trajectory)[i].t_ns = times[i];
+  for (std::size_t i = 0; i < frames.size(); ++i) (*trajectory)[i].t_ns = frames[i].t_ns;
   dataset->groundtruth = std::move(*trajectory);
   dataset->groundtruth_path = poses_path.string();
   return ok_status();
@@ -60,20 +58,17 @@ Result<Camera> kitti_camera(const fs::path& dir, const DatasetOptions& options, 
 Result<Dataset> open_kitti_layout(const fs::path& dir, const DatasetOptions& options) {
   const auto image_dir = dir / "image_0";
   const auto times_path = dir / "times.txt";
-  auto images = list_image_files(image_dir);
-  if (!images) return images.error();
-  auto times = read_times_file(times_path);
-  if (!times) return times.error();
-  auto frames = pair_times_with_images(*times, *images, times_path, image_dir);
+  auto frames = read_timed_image_folder(image_dir, times_path);
   if (!frames) return frames.error();
-  auto camera = kitti_camera(dir, options, images->front());
+  auto camera = kitti_camera(dir, options, frames->front().path);
   if (!camera) return camera.error();
   auto poses_path = find_poses_file(dir, options);
   if (!poses_path) return poses_path.error();
 
+  const std::vector<ImageEntry> frame_times = *frames;
   auto dataset = make_dataset(DatasetLayout::kKitti, dir, *camera, std::move(*frames));
   if (!dataset) return dataset.error();
-  if (!poses_path->empty()) UNO_TRY(attach_kitti_groundtruth(*poses_path, *times, &*dataset));
+  if (!poses_path->empty()) UNO_TRY(attach_kitti_groundtruth(*poses_path, frame_times, &*dataset));
   return dataset;
 }
 

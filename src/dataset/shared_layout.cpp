@@ -1,23 +1,17 @@
 // The shared layout (../shared/data): images/ in file-name order, times.txt
 // one line per image, calib.txt, optional groundtruth.txt (TUM format).
 #include "dataset/dataset_parts.hpp"
-#include "dataset/image_folder.hpp"
 #include "dataset/layout_readers.hpp"
-#include "dataset/times_file.hpp"
 
 namespace uno::dataset {
 
 Result<Dataset> open_shared_layout(const std::filesystem::path& dir, const DatasetOptions& options) {
   const auto image_dir = dir / "images";
   const auto times_path = dir / "times.txt";
-  auto images = list_image_files(image_dir);
-  if (!images) return images.error();
-  auto times = read_times_file(times_path);
-  if (!times) return times.error();
-  auto frames = pair_times_with_images(*times, *images, times_path, image_dir);
+  auto frames = read_timed_image_folder(image_dir, times_path);
   if (!frames) return frames.error();
 
-  auto camera_override = calibration_override(options, images->front());
+  auto camera_override = calibration_override(options, frames->front().path);
   if (!camera_override) return camera_override.error();
   // calib.txt carries its own size: no hint, so that a wrong-sized image is
   // reported as that frame's error rather than the calibration's.

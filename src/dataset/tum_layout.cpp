@@ -4,29 +4,13 @@
 #include "dataset/dataset_parts.hpp"
 #include "dataset/decimal_time.hpp"
 #include "dataset/layout_readers.hpp"
-#include "dataset/text_lines.hpp"
-#include "dataset/times_file.hpp"
 #include "dataset/tum_intrinsics.hpp"
 
 namespace uno::dataset {
 namespace {
 
 Result<std::vector<ImageEntry>> read_rgb_list(const std::filesystem::path& dir) {
-  const auto list_path = dir / "rgb.txt";
-  auto lines = read_data_lines(list_path);
-  if (!lines) return lines.error();
-  std::vector<ImageEntry> frames;
-  frames.reserve(lines->size());
-  for (const TextLine& line : *lines) {
-    const auto fields = split_fields(line.text);
-    if (fields.size() != 2) return input_error(where(list_path, line.number) + ": expected \"timestamp filename\"");
-    auto t_ns = parse_seconds_ns(fields[0]);
-    if (!t_ns) return input_error(where(list_path, line.number) + ": " + t_ns.error().message);
-    if (!frames.empty()) UNO_TRY(check_increasing(frames.back().t_ns, *t_ns, list_path, line.number));
-    frames.push_back({*t_ns, (dir / fields[1]).string()});
-  }
-  if (frames.empty()) return input_error(list_path.string() + " lists no images");
-  return frames;
+  return read_image_list(dir / "rgb.txt", dir, parse_seconds_ns, "timestamp filename");
 }
 
 Result<Camera> tum_camera(const std::filesystem::path& dir, const DatasetOptions& options,
