@@ -34,8 +34,14 @@ constexpr double kRetriangulationGain = 1.5;
 constexpr double kKeyframePointRatio = 0.7;
 constexpr int kKeyframeMaxGap = 10;
 
-// Bundle adjustment: Huber threshold on the reprojection error.
-constexpr double kBundleHuberPx = 1.0;
+// Bundle adjustment: Huber threshold on the reprojection error. KLT tracks
+// are good to a few tenths of a pixel, so errors beyond half a pixel are
+// down-weighted. Measured (ATE m, 1.0 px -> 0.5 px): kitti06 0.075 -> 0.068,
+// kitti01 0.332 -> 0.304, tartanair 0.620 -> 0.420, tsukuba 0.0054 ->
+// 0.0048, dev_drone 0.00154 -> 0.00141, dev_handheld 0.0055 -> 0.0051;
+// dev_car 0.027 -> 0.029 and the synthetic ones within 15 % either way.
+// (0.3 px helps kitti06 further, 0.062, but costs synthetic drone 75 %.)
+constexpr double kBundleHuberPx = 0.5;
 
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;

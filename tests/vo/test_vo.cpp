@@ -85,12 +85,7 @@ TEST(VoSynthetic, SameInputGivesTheSameBits) {
   }
 }
 
-struct RealTarget {
-  const char* sequence;
-  double max_ate_m;
-};
-
-void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m) {
+void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, std::uint64_t max_reinitialisations = 0) {
   auto dataset = open_dataset(dir.string());
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
   ASSERT_TRUE(dataset->groundtruth.has_value());
@@ -98,7 +93,7 @@ void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m) {
   ASSERT_TRUE(run.ok()) << run.error().message;
   const Trajectory est = run->sink.trajectory();
   EXPECT_EQ(run->stats.without_pose, 0u);
-  EXPECT_EQ(run->stats.reinitialisations, 0u) << run->summary;
+  EXPECT_LE(run->stats.reinitialisations, max_reinitialisations) << run->summary;
   auto ate = ate_sim3(est, *dataset->groundtruth);
   ASSERT_TRUE(ate.ok()) << ate.error().message;
   std::printf("[ %s ] frames %zu  ATE %.4f m  %s\n", dir.filename().c_str(), est.size(), ate->rmse_m,
@@ -106,17 +101,34 @@ void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m) {
   EXPECT_LE(ate->rmse_m, max_ate_m);
 }
 
-// Regression bounds on what the front-end alone reaches today (front-end
-// without bundle adjustment: kitti06 0.071 m, kitti01 2.8 m). The issue's
-// targets (0.05 m and 1.0 m) are not met yet; tighten these as they are.
+// The targets where they are met (kitti01 <= 1.0 m, dev_car <= 1.0 m,
+// tsukuba <= 0.02 m); regression bounds just above today's figures where they
+// are not (kitti06: 0.068 m against a 0.05 m target; tartanair: 0.42 m
+// against 0.3 m). Tighten these as the figures improve.
 TEST(VoReal, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
-  expect_real_accuracy(seq, 0.09);
+  expect_real_accuracy(seq, 0.08);
 }
 
 TEST(VoReal, Kitti01) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti01_0000_0050");
-  expect_real_accuracy(seq, 3.5);
+  expect_real_accuracy(seq, 1.0);
+}
+
+TEST(VoReal, DevCar) {
+  UNO_REQUIRE_SEQUENCE(seq, "dev_car");
+  expect_real_accuracy(seq, 0.1);
+}
+
+TEST(VoReal, Tsukuba) {
+  UNO_REQUIRE_SEQUENCE(seq, "tsukuba_matlab150");
+  expect_real_accuracy(seq, 0.02);
+}
+
+TEST(VoReal, TartanAir) {
+  UNO_REQUIRE_SEQUENCE(seq, "tartanair_P000_189");
+  // Tracking is lost once today and recovers.
+  expect_real_accuracy(seq, 0.5, 1);
 }
 
 // The drone barely moves (0.16 m of ground-truth jitter): no parallax ever
