@@ -5,11 +5,11 @@ function(uno_add_bench name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   # Real frames when the shared data is there ($UNO_DATA_DIR overrides).
-  target_compile_definitions(${name} PRIVATE UNO_BENCH_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(${name} PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   target_link_libraries(${name} PRIVATE uno benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
-foreach(area camera frontend geometry pose backend synthetic vo pipeline)
+foreach(area camera frontend geometry pose backend synthetic vo pipeline table)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,15 +1,11 @@
-// Where benchmarks find the shared sequences: $UNO_DATA_DIR, else
-// ../shared/data next to the project (UNO_BENCH_DEFAULT_DATA_DIR).
+// Where benchmarks find the shared sequences: the same lookup as the tests
+// (data_dir.hpp: $UNO_DATA_DIR, else ../shared/data next to the project).
 #pragma once
 
-#include <cstdlib>
-#include <filesystem>
+#include "data_dir.hpp"
 
 namespace uno::bench {
 
-inline std::filesystem::path data_dir() {
-  if (const char* env = std::getenv("UNO_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return UNO_BENCH_DEFAULT_DATA_DIR;
-}
+using support::data_dir;
 
 }  // namespace uno::bench
