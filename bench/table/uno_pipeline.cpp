@@ -1,0 +1,29 @@
+#include <memory>
+
+#include "replay_pipeline.hpp"
+#include "uno/odometry.hpp"
+
+namespace uno::bench {
+namespace {
+
+class UnoPipeline final : public ReplayPipeline {
+ public:
+  explicit UnoPipeline(std::unique_ptr<Odometry> odometry) : odometry_(std::move(odometry)) {}
+  Status process(const Frame& frame, PoseSink& sink) override { return odometry_->process(frame, sink); }
+  Status finish(PoseSink& sink) override { return odometry_->finish(sink); }
+
+ private:
+  std::unique_ptr<Odometry> odometry_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ReplayPipeline>> make_uno_pipeline(const Camera& camera) {
+  OdometryConfig config;  // the defaults `uno run` uses
+  config.threads = 1;     // the table reports single-threaded cost
+  auto odometry = Odometry::create(camera, config);
+  if (!odometry.ok()) return odometry.error();
+  return std::unique_ptr<ReplayPipeline>(std::make_unique<UnoPipeline>(std::move(*odometry)));
+}
+
+}  // namespace uno::bench
