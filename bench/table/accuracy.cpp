@@ -1,5 +1,7 @@
 #include "accuracy.hpp"
 
+#include <cstdio>
+
 #include "uno/eval.hpp"
 
 namespace uno::bench {
@@ -26,7 +28,11 @@ void evaluate_accuracy(const Trajectory& estimate, const Trajectory& groundtruth
   out->gt_length_m = path_length_m(pairs.gt);
   const bool with_scale = true;  // monocular: Sim(3)
   const auto ate = compute_ate(pairs, with_scale);
-  if (!ate.ok()) return;
+  if (!ate.ok()) {
+    std::snprintf(out->accuracy_note, sizeof out->accuracy_note, "%zu pairs: %s", pairs.size(),
+                  ate.error().message.c_str());
+    return;
+  }
   out->has_ate = true;
   out->ate_rmse_m = ate->rmse_m;
   out->ate_scale = ate->alignment.scale;

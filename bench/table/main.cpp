@@ -3,7 +3,9 @@
 // child; the parent collects one row per sequence and prints the table.
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "bench_options.hpp"
 #include "bench_row.hpp"
@@ -75,8 +77,12 @@ int run(int argc, char** argv) {
   bench_report.baseline_note = baseline_note(*options);
   if (!bench_report.baseline_note.empty()) std::fprintf(stderr, "uno_bench: %s\n", bench_report.baseline_note.c_str());
   const bool with_baseline = bench_report.baseline_note.empty();
-  for (const SequenceSpec& spec : list.sequences) {
-    if (selected(spec, *options)) bench_report.rows.push_back(measure_row(spec, *options, with_baseline));
+  std::vector<SequenceSpec> chosen;
+  std::copy_if(list.sequences.begin(), list.sequences.end(), std::back_inserter(chosen),
+               [&](const SequenceSpec& spec) { return selected(spec, *options); });
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    std::fprintf(stderr, "uno_bench: [%zu/%zu] %s\n", i + 1, chosen.size(), chosen[i].name.c_str());
+    bench_report.rows.push_back(measure_row(chosen[i], *options, with_baseline));
   }
   return report(bench_report, *options);
 }

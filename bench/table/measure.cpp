@@ -76,7 +76,11 @@ RunMetrics measure(const SequenceSpec& spec, PipelineKind kind, const MeasureOpt
   m.height = recording->camera->height();
   fill_timing(*recording, *replayed, &m);
   fill_allocations(*replayed, &m);
-  if (recording->groundtruth) evaluate_accuracy(replayed->estimate, *recording->groundtruth, &m);
+  if (recording->groundtruth) {
+    evaluate_accuracy(replayed->estimate, *recording->groundtruth, &m);
+  } else {
+    std::snprintf(m.accuracy_note, sizeof m.accuracy_note, "no ground truth");
+  }
   return m;
 }
 

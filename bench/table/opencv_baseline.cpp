@@ -3,8 +3,8 @@
 //   FAST corners -> pyramidal Lucas-Kanade (cv::calcOpticalFlowPyrLK) ->
 //   five-point essential matrix in RANSAC (cv::findEssentialMat) ->
 //   cv::recoverPose (cheirality) -> chain the relative poses.
-// Corners are re-detected (all replaced) when fewer than kRedetectBelow
-// tracks survive.
+// Corners (the kMaxCorners strongest) are re-detected, all replaced, when
+// fewer than kRedetectBelow tracks survive.
 //
 // Scale: unit translation per frame. A monocular pipeline has no metric
 // scale, and uno has no external scale source either (its scale is fixed
@@ -34,6 +34,7 @@ namespace uno::bench {
 namespace {
 
 constexpr int kFastThreshold = 20;         // OpenCV's tutorial value
+constexpr int kMaxCorners = 2000;          // strongest FAST responses kept (ORB-SLAM's KITTI budget)
 constexpr int kRedetectBelow = 1000;       // re-detect when fewer tracks survive
 constexpr int kKltWindowPx = 21;
 constexpr int kKltPyramidLevels = 3;
@@ -93,6 +94,9 @@ class OpenCvBaseline final : public ReplayPipeline {
  private:
   void detect(const cv::Mat& image) {
     fast_->detect(image, keypoints_);
+    // Uncapped, FAST finds tens of thousands of corners on a clean render
+    // and LK time explodes; every practical pipeline keeps the strongest.
+    cv::KeyPointsFilter::retainBest(keypoints_, kMaxCorners);
     cv::KeyPoint::convert(keypoints_, points_);
   }
 

@@ -34,6 +34,7 @@ struct RunMetrics {
   double pipeline_rss_mb = 0;  // peak_rss_mb - rss_start_mb: what the pipeline added
 
   bool has_ate = false;
+  char accuracy_note[kMessageCapacity] = {};  // why there is no ATE (no ground truth, evaluation refused)
   double ate_rmse_m = 0, ate_scale = 0;
   std::uint64_t ate_pairs = 0;
   double gt_length_m = 0;

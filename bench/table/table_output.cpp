@@ -29,7 +29,8 @@ std::string allocations(const RunMetrics& m) {
   return format("%.1f", m.allocations_per_frame);
 }
 
-std::string ate(const RunMetrics& m) { return m.has_ate ? format("%.4f", m.ate_rmse_m) : "-"; }
+// Why an ATE is missing goes under the table (print_notes), not into the cell.
+std::string ate(const RunMetrics& m) { return m.has_ate ? format("%.4f", m.ate_rmse_m) : "- (see below)"; }
 
 std::string kitti(const RunMetrics& m) {
   if (!m.has_kitti) return "-";
@@ -131,7 +132,7 @@ std::string quoted(const std::string& text) {
 void write_json_run(const RunMetrics& m, std::FILE* f) {
   std::fputs("{", f);
   for (const Field& field : fields()) std::fprintf(f, "\"%s\": %s, ", field.name, field.value(m).c_str());
-  std::fprintf(f, "\"error\": %s}", quoted(m.error).c_str());
+  std::fprintf(f, "\"accuracy_note\": %s, \"error\": %s}", quoted(m.accuracy_note).c_str(), quoted(m.error).c_str());
 }
 
 Status io_error(const std::string& path) { return input_error(path + ": " + std::strerror(errno)); }
@@ -153,6 +154,14 @@ Status close_checked(File* file, const std::string& path) {
   return failed || closed != 0 ? io_error(path) : ok_status();
 }
 
+void print_notes(const BenchReport& report, std::FILE* out) {
+  for (const BenchRow& row : report.rows) {
+    for (const auto& [name, m] : {std::pair{"uno", &row.uno}, std::pair{"OpenCV", row.baseline ? &*row.baseline : nullptr}}) {
+      if (m != nullptr && m->ok && !m->has_ate) std::fprintf(out, "\n%s, %s: no ATE: %s\n", row.sequence.c_str(), name, m->accuracy_note);
+    }
+  }
+}
+
 }  // namespace
 
 void print_markdown_table(const BenchReport& report, std::FILE* out) {
@@ -171,6 +180,7 @@ void print_markdown_table(const BenchReport& report, std::FILE* out) {
     cells.insert(cells.end(), extra.begin(), extra.end());
     print_cells(cells, out);
   }
+  print_notes(report, out);
 }
 
 Status write_json(const BenchReport& report, const std::string& path) {
@@ -199,12 +209,12 @@ Status write_csv(const BenchReport& report, const std::string& path) {
   if (file.f == nullptr) return io_error(path);
   std::fputs("sequence,pipeline", file.f);
   for (const Field& field : fields()) std::fprintf(file.f, ",%s", field.name);
-  std::fputs(",error\n", file.f);
+  std::fputs(",accuracy_note,error\n", file.f);
   // One line per (sequence, pipeline): the same columns for both.
   auto line = [&](const std::string& sequence, const char* pipeline, const RunMetrics& m) {
     std::fprintf(file.f, "%s,%s", quoted(sequence).c_str(), pipeline);
     for (const Field& field : fields()) std::fprintf(file.f, ",%s", field.value(m).c_str());
-    std::fprintf(file.f, ",%s\n", quoted(m.error).c_str());
+    std::fprintf(file.f, ",%s,%s\n", quoted(m.accuracy_note).c_str(), quoted(m.error).c_str());
   };
   for (const BenchRow& row : report.rows) {
     line(row.sequence, "uno", row.uno);
