@@ -42,7 +42,7 @@ std::string kitti(const RunMetrics& m) {
 using Cells = std::vector<std::string>;
 
 const Cells kHeader = {"sequence",       "frames",          "resolution",     "CPU ms/frame median / p99",
-                       "wall ms/frame median / p99",        "real-time factor", "peak RSS MB (pipeline MB)",
+                       "wall ms/frame median / p99",        "real-time factor", "peak RSS MB: total / less frames / pipeline",
                        "allocs/frame",   "ATE m (Sim3)",    "KITTI t_err % / r_err deg/100m",
                        "OpenCV CPU ms/frame median", "OpenCV ATE m", "ms uno/OpenCV", "ATE uno/OpenCV"};
 
@@ -54,7 +54,8 @@ Cells uno_cells(const BenchRow& row) {
           format("%.2f", m.cpu_ms_median) + " / " + format("%.2f", m.cpu_ms_p99),
           format("%.2f", m.wall_ms_median) + " / " + format("%.2f", m.wall_ms_p99),
           format("%.1f", m.realtime_factor),
-          format("%.1f", m.peak_rss_mb) + " (" + format("%.1f", m.pipeline_rss_mb) + ")",
+          format("%.1f", m.peak_rss_mb) + " / " + format("%.1f", m.peak_rss_mb - m.frames_mb) + " / " +
+              format("%.1f", m.pipeline_rss_mb),
           allocations(m),
           ate(m),
           kitti(m)};
@@ -107,6 +108,8 @@ const std::vector<Field>& fields() {
       {"rss_start_mb", [](const RunMetrics& m) { return num(m.rss_start_mb); }},
       {"peak_rss_mb", [](const RunMetrics& m) { return num(m.peak_rss_mb); }},
       {"pipeline_rss_mb", [](const RunMetrics& m) { return num(m.pipeline_rss_mb); }},
+      // What the process would peak at streaming its frames instead of holding them all.
+      {"peak_rss_less_frames_mb", [](const RunMetrics& m) { return num(m.peak_rss_mb - m.frames_mb); }},
       {"has_ate", [](const RunMetrics& m) { return boolean(m.has_ate); }},
       {"ate_rmse_m", [](const RunMetrics& m) { return num(m.ate_rmse_m); }},
       {"ate_scale", [](const RunMetrics& m) { return num(m.ate_scale); }},
