@@ -7,6 +7,9 @@ add_executable(uno_bench
 target_include_directories(uno_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(uno_bench PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(uno_bench PRIVATE uno)
+if(UNO_SANITIZE)
+  target_compile_definitions(uno_bench PRIVATE UNO_BENCH_NO_MALLOC_COUNTER)  # see allocation_counter.cpp
+endif()
 
 # The OpenCV baseline: a bench-only dependency in its own static library, so
 # that only opencv_baseline.cpp sees OpenCV's headers (as SYSTEM includes,

@@ -24,7 +24,7 @@ namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<std::uint64_t> g_allocations{0};
 
-void count_one() {
+[[maybe_unused]] void count_one() {  // unused without the replacement
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
@@ -47,6 +47,10 @@ bool allocation_counter_works() {
 
 }  // namespace uno::bench
 
+// A sanitizer runtime brings its own malloc, which this replacement would
+// bypass (and then free its pointers with glibc's): CMake leaves the
+// counter out of sanitizer builds, and the table says "n/a".
+#ifndef UNO_BENCH_NO_MALLOC_COUNTER
 // glibc declares these noexcept (__THROW) for C++; the definitions must match.
 extern "C" {
 
@@ -82,3 +86,4 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
 }
 
 }  // extern "C"
+#endif  // UNO_BENCH_NO_MALLOC_COUNTER
