@@ -3,13 +3,10 @@
 # peak RSS, and prints one table.
 add_executable(uno_bench
   main.cpp bench_options.cpp sequence_list.cpp recording.cpp replay.cpp measure.cpp accuracy.cpp
-  forked_run.cpp table_output.cpp allocation_counter.cpp uno_pipeline.cpp)
-target_include_directories(uno_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  forked_run.cpp table_output.cpp uno_pipeline.cpp ${PROJECT_SOURCE_DIR}/tests/support/malloc_counter.cpp)
+target_include_directories(uno_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(uno_bench PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(uno_bench PRIVATE uno)
-if(UNO_SANITIZE)
-  target_compile_definitions(uno_bench PRIVATE UNO_BENCH_NO_MALLOC_COUNTER)  # see allocation_counter.cpp
-endif()
 
 # The OpenCV baseline: a bench-only dependency in its own static library, so
 # that only opencv_baseline.cpp sees OpenCV's headers (as SYSTEM includes,

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "accuracy.hpp"
-#include "allocation_counter.hpp"
+#include "malloc_counter.hpp"
 #include "forked_run.hpp"
 #include "percentile.hpp"
 #include "recording.hpp"
@@ -40,7 +40,7 @@ void fill_timing(const Recording& recording, const ReplayMeasurement& r, RunMetr
 }
 
 void fill_allocations(const ReplayMeasurement& r, RunMetrics* m) {
-  m->allocations_counted = allocation_counter_works();
+  m->allocations_counted = support::malloc_counter_active();
   m->allocations = r.allocations;
   m->counted_frames = r.counted_frames;
   m->allocations_per_frame =

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <ctime>
 
-#include "allocation_counter.hpp"
+#include "malloc_counter.hpp"
 #include "uno/pose_sink.hpp"
 
 namespace uno::bench {
@@ -43,16 +43,16 @@ Result<ReplayMeasurement> replay(const Recording& recording, ReplayPipeline& pip
   m.wall_ms.reserve(recording.frames());
   m.estimate.reserve(recording.frames());
   TrajectorySink sink(&m.estimate);
-  const std::uint64_t allocations_before = allocation_count();
+  const std::uint64_t allocations_before = support::malloc_count();
   const auto replay_start = WallClock::now();
   for (std::size_t i = 0; i < recording.frames(); ++i) {
     const Frame frame = recording.frame(i);
     const bool counted = i >= warmup_frames;
     const double cpu_start_ms = cpu_now_ms();
     const auto wall_start = WallClock::now();
-    set_allocation_counting(counted);
+    support::set_malloc_counting(counted);
     const Status status = pipeline.process(frame, sink);
-    set_allocation_counting(false);
+    support::set_malloc_counting(false);
     m.wall_ms.push_back(elapsed_ms(wall_start));
     m.cpu_ms.push_back(cpu_now_ms() - cpu_start_ms);
     if (!status.ok()) return status.error();
@@ -60,7 +60,7 @@ Result<ReplayMeasurement> replay(const Recording& recording, ReplayPipeline& pip
   }
   UNO_TRY(pipeline.finish(sink));
   m.total_wall_s = 1e-3 * elapsed_ms(replay_start);
-  m.allocations = allocation_count() - allocations_before;
+  m.allocations = support::malloc_count() - allocations_before;
   return m;
 }
 

@@ -2,6 +2,7 @@
 // call of the test binary is counted (support/malloc_counter; operator new
 // ends in malloc too). Skipped under sanitizers, which own malloc.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@ namespace uno {
 namespace {
 
 TEST(GeometryAllocation, EstimateDoesNotAllocateAfterConfigure) {
-  if (!test::kMallocCounted) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
+  if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
   test::SceneSpec general;
   general.outlier_fraction = 0.3;
   general.noise_px = 0.5;
@@ -35,10 +36,12 @@ TEST(GeometryAllocation, EstimateDoesNotAllocateAfterConfigure) {
   ASSERT_TRUE(expert.configure(kMaxGeometryPoints, RelativePoseParams{}).ok());
   std::vector<std::uint8_t> mask(kMaxGeometryPoints);
   RelativePoseModel models[4];
-  const std::size_t calls_before = test::malloc_count();
+  const std::uint64_t calls_before = support::malloc_count();
+  support::set_malloc_counting(true);
   for (int k = 0; k < 3; ++k) models[k] = expert.estimate(scenes[k].xy_ref, scenes[k].xy_cur, 1, mask).model;
   models[3] = expert.estimate(noise, scenes[0].xy_cur, 1, mask).model;
-  EXPECT_EQ(test::malloc_count() - calls_before, 0u);
+  support::set_malloc_counting(false);
+  EXPECT_EQ(support::malloc_count() - calls_before, 0u);
   // The four calls did take the four branches.
   EXPECT_EQ(models[0], RelativePoseModel::kEssential);
   EXPECT_EQ(models[1], RelativePoseModel::kRotationOnly);

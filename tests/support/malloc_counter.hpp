@@ -1,22 +1,22 @@
-// Counts every malloc-family call of the whole test binary — C++ new,
-// libpng, libjpeg, the C library — to check that a path stays off the heap
-// entirely. Link uno_malloc_counter into the test: it interposes malloc,
-// calloc, realloc and aligned_alloc (malloc_counter.cpp), which glibc
-// allows. Sanitizer runtimes own malloc themselves, so under ASan/TSan
-// nothing is interposed and kMallocCounted says so: skip, don't pass.
+// Counts malloc-family calls made while counting is switched on, by any code
+// in the process (uno, libstdc++, libpng, OpenCV): malloc_counter.cpp
+// replaces glibc's malloc family in the executable it is linked into
+// (uno_malloc_counter), and libstdc++'s operator new allocates through
+// malloc, so C and C++ allocations are both seen and neither is counted
+// twice. Used by the no-heap tests and by uno_bench.
 #pragma once
 
-#include <cstddef>
+#include <cstdint>
 
-namespace uno::test {
+namespace uno::support {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-inline constexpr bool kMallocCounted = false;
-#else
-inline constexpr bool kMallocCounted = true;
-#endif
+// Counting is off at start; callers switch it on around the code under test.
+void set_malloc_counting(bool on);
+std::uint64_t malloc_count();
 
-// malloc-family calls since the program started (0 forever when !kMallocCounted).
-std::size_t malloc_count();
+// True when the replacement is the malloc the process actually calls. Not
+// under ASan/TSan, whose runtime owns malloc (the replacement is compiled
+// out there): callers skip rather than report a count of zero.
+bool malloc_counter_active();
 
-}  // namespace uno::test
+}  // namespace uno::support

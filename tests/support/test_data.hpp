@@ -2,19 +2,16 @@
 // folders that clean up after themselves.
 #pragma once
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "data_dir.hpp"
+
 namespace uno::test {
 
-// $UNO_DATA_DIR, else ../shared/data beside the project.
-inline std::filesystem::path data_dir() {
-  if (const char* env = std::getenv("UNO_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return UNO_DEFAULT_DATA_DIR;
-}
+using support::data_dir;
 
 // Path of one shared sequence, or empty when it is absent (callers skip).
 inline std::filesystem::path shared_sequence(const std::string& name) {
