@@ -61,8 +61,11 @@ Status add_piece(std::uint64_t seed, std::uint32_t index, const Piece& piece, Sc
   const double scale = 1.0 + rng.uniform(-kJitterScale, kJitterScale);
   Box box;
   box.half_extent_m = Vec3(piece.half_x, piece.half_y, piece.half_z) * scale;
-  box.center_w = Vec3(piece.x + rng.uniform(-kJitterM, kJitterM), piece.base_y - box.half_extent_m.y(),
-                      piece.z + rng.uniform(-kJitterM, kJitterM));
+  // One draw per statement: the order in which a call's arguments are
+  // evaluated is unspecified, and GCC's differs between x86-64 and aarch64.
+  const double jitter_x_m = rng.uniform(-kJitterM, kJitterM);
+  const double jitter_z_m = rng.uniform(-kJitterM, kJitterM);
+  box.center_w = Vec3(piece.x + jitter_x_m, piece.base_y - box.half_extent_m.y(), piece.z + jitter_z_m);
   box.R_world_box = rotation_about_y((piece.yaw_deg + rng.uniform(-kJitterYawDeg, kJitterYawDeg)) * kDegToRad);
   box.faces = piece.faces;
   return scene->add_box(box, surface_style(&rng, piece.texel_m, 40.0, 210.0, piece.largest_shape_m, 0.35),

@@ -128,8 +128,8 @@ struct Pin {
 };
 constexpr Pin kPins[] = {
     {MotionProfile::kCar, 0x108adfce9ec48392ULL, 0x81e6fe4e20d128e1ULL},
-    {MotionProfile::kDrone, 0x4fa669ec87f2c5d7ULL, 0x535c7968524629b9ULL},
-    {MotionProfile::kHandheld, 0x1d674e3ff5c7e934ULL, 0x240022b47277e97dULL},
+    {MotionProfile::kDrone, 0xe0bbc14e25392449ULL, 0xa938fb7ff25a2875ULL},
+    {MotionProfile::kHandheld, 0x37995814947da796ULL, 0xe38f288093f748f9ULL},
 };
 
 TEST(SyntheticSequence, FramesMatchPinnedHashes) {
