@@ -16,6 +16,7 @@ target_sources(uno PRIVATE
   euroc_extrinsics.cpp
   calibration_io.cpp
   crc32.cpp
+  sha256.cpp
   unolog_format.cpp
   unolog_header.cpp
   unolog_writer.cpp
