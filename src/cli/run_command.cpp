@@ -10,6 +10,7 @@
 
 #include "cli/args.hpp"
 #include "cli/source_factory.hpp"
+#include "pipeline/pipeline.hpp"
 #include "uno/eval.hpp"
 #include "uno/odometry.hpp"
 #include "uno/trajectory_io.hpp"
@@ -20,6 +21,7 @@ namespace {
 const std::vector<OptionSpec> kRunOptions = {
     {"--calib", true},   {"--out", true},     {"--format", true}, {"--max-frames", true},
     {"--threads", true}, {"--config", true},  {"--quiet", false},
+    {"--stats", false},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -59,6 +61,7 @@ struct RunOptions {
   std::optional<std::uint64_t> max_frames;
   OdometryConfig config;
   bool quiet = false;
+  bool stats = false;  // the full per-stage latency table
 };
 
 Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
@@ -70,6 +73,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.source_options.calib_path = parsed->get("--calib").value_or("");
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");
+  options.stats = parsed->has("--stats");
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();
@@ -104,6 +108,31 @@ void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint
                  static_cast<unsigned long long>(s.with_pose));
   }
   std::fflush(err);
+}
+
+// The VO stage: the Odometry facade, and the progress line (printed from
+// the VO thread: it is the one that knows the odometry's counters).
+class OdometryStage final : public pipeline::FrameProcessor {
+ public:
+  OdometryStage(Odometry& odometry, std::FILE* progress, std::optional<std::uint64_t> total)
+      : odometry_(odometry), progress_(progress), total_(total) {}
+  Status process(const Frame& frame, PoseSink& sink) override {
+    UNO_TRY(odometry_.process(frame, sink));
+    if (progress_ != nullptr) print_progress(progress_, odometry_.stats().frames, total_, odometry_.stats());
+    return ok_status();
+  }
+  Status finish(PoseSink& sink) override { return odometry_.finish(sink); }
+
+ private:
+  Odometry& odometry_;
+  std::FILE* progress_;
+  std::optional<std::uint64_t> total_;
+};
+
+void print_pipeline(std::FILE* out, const pipeline::PipelineReport& report) {
+  std::fprintf(out, "pipeline: %d thread%s (%s), %llu frames dropped; %s\n", report.threads, report.threads == 1 ? "" : "s",
+               report.mode == SourceMode::kLive ? "live" : "replay", static_cast<unsigned long long>(report.frames_dropped),
+               pipeline::latency_summary_line(report.latency).c_str());
 }
 
 void print_evaluation(std::FILE* out, const Trajectory& estimate, const Trajectory& groundtruth) {
@@ -141,21 +170,10 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
 
   const auto start = std::chrono::steady_clock::now();
-  std::optional<Error> input_failure;
-  std::uint64_t frames = 0;
-  while (!total || frames < *total) {
-    auto frame = source.next();
-    if (!frame) {
-      input_failure = frame.error();
-      break;
-    }
-    if (!frame->has_value()) break;
-    if (Status s = (*odometry)->process(**frame, sink); !s) return fail(err, s.error());
-    ++frames;
-    if (progress) print_progress(err, frames, total, (*odometry)->stats());
-  }
-  if (Status s = (*odometry)->finish(sink); !s) return fail(err, s.error());
-  if (Status s = sink.flush(); !s) return fail(err, s.error());
+  OdometryStage stage(**odometry, progress ? err : nullptr, total);
+  auto report = pipeline::run_pipeline(source, stage, sink, {options->config.threads, total});
+  if (!report) return fail(err, report.error());
+  const std::uint64_t frames = report->frames_processed;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (progress) std::fprintf(err, "\n");
 
@@ -165,8 +183,10 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
                static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
                static_cast<unsigned long long>(stats.reinitialisations), frames > 0 ? elapsed_ms / static_cast<double>(frames) : 0.0);
   if (!options->quiet) std::fprintf(out, "%s\n", (*odometry)->summary().c_str());
+  if (!options->quiet || report->frames_dropped > 0) print_pipeline(out, *report);
+  if (options->stats) std::fputs(pipeline::latency_table(report->latency).c_str(), out);
   if (opened->groundtruth && !sink.trajectory().empty()) print_evaluation(out, sink.trajectory(), *opened->groundtruth);
-  if (input_failure) return fail(err, *input_failure);
+  if (report->input_failure) return fail(err, *report->input_failure);
   return 0;
 }
 
