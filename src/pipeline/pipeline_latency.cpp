@@ -25,12 +25,14 @@ double ms(std::int64_t ns) { return static_cast<double>(ns) * kMsPerNs; }
 
 std::string latency_summary_line(const PipelineLatency& latency) {
   std::string line = "latency ms p50/p99/max:";
+  const char* separator = " ";
   char field[96];
   for (const auto& [name, histogram] : stages_of(latency)) {
     if (histogram->count() == 0) continue;  // a stage that did not run here (slot-wait inline)
-    std::snprintf(field, sizeof field, "  %s %.2f/%.2f/%.2f", name, ms(histogram->quantile_ns(0.50)),
+    std::snprintf(field, sizeof field, "%s%s %.2f/%.2f/%.2f", separator, name, ms(histogram->quantile_ns(0.50)),
                   ms(histogram->quantile_ns(0.99)), ms(histogram->max_ns()));
     line += field;
+    separator = "  ";
   }
   return line;
 }
