@@ -51,7 +51,9 @@ add_library(uno_opencv_core UNKNOWN IMPORTED)
 set_target_properties(uno_opencv_core PROPERTIES IMPORTED_LOCATION ${OPENCV_CORE_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${OPENCV_CORE_INCLUDE_DIR})
 
-# ---- the library and the CLI ----------------------------------------------------
+# ---- the library, the platform adapters and the CLI -----------------------------
+# platform first: the CLI (src/cli) links the adapters that exist here.
+add_subdirectory(platform)
 add_subdirectory(src)
 
 foreach(adapter V4L2 LIBCAMERA)

@@ -3,3 +3,8 @@ set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
 target_include_directories(uno_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(uno_cli PRIVATE uno)
+# --realtime (platform/realtime) where the platform has it.
+if(TARGET uno_platform_realtime)
+  target_link_libraries(uno_cli PRIVATE uno_platform_realtime)
+  target_compile_definitions(uno_cli PRIVATE UNO_HAVE_REALTIME=1)
+endif()

@@ -11,6 +11,9 @@
 #include "cli/args.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
+#ifdef UNO_HAVE_REALTIME
+#include "realtime/linux_realtime.hpp"
+#endif
 #include "uno/eval.hpp"
 #include "uno/odometry.hpp"
 #include "uno/trajectory_io.hpp"
@@ -21,7 +24,7 @@ namespace {
 const std::vector<OptionSpec> kRunOptions = {
     {"--calib", true},   {"--out", true},     {"--format", true}, {"--max-frames", true},
     {"--threads", true}, {"--config", true},  {"--quiet", false},
-    {"--stats", false},
+    {"--stats", false},  {"--realtime", false},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -62,6 +65,7 @@ struct RunOptions {
   OdometryConfig config;
   bool quiet = false;
   bool stats = false;  // the full per-stage latency table
+  bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
 };
 
 Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
@@ -74,6 +78,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");
   options.stats = parsed->has("--stats");
+  options.realtime = parsed->has("--realtime");
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();
@@ -171,7 +176,14 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
 
   const auto start = std::chrono::steady_clock::now();
   OdometryStage stage(**odometry, progress ? err : nullptr, total);
-  auto report = pipeline::run_pipeline(source, stage, sink, {options->config.threads, total});
+  pipeline::PipelineOptions pipeline_options{options->config.threads, total};
+#ifdef UNO_HAVE_REALTIME
+  platform::LinuxRealtime realtime(err);
+  if (options->realtime) pipeline_options.stage_hook = &realtime;
+#else
+  if (options->realtime) std::fprintf(err, "uno run: warning: --realtime is not available on this platform; ignored\n");
+#endif
+  auto report = pipeline::run_pipeline(source, stage, sink, pipeline_options);
   if (!report) return fail(err, report.error());
   const std::uint64_t frames = report->frames_processed;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -10,6 +10,7 @@ Result<PipelineReport> run_inline(FrameSource& source, FrameProcessor& processor
   report.threads = 1;
   report.mode = source.mode();
   TimedSink timed(sink, report.latency);
+  notify_stage_start(options, Stage::kCapture);
   while (may_read_more(options, report.frames_read)) {
     const std::int64_t capture_start_ns = stage_now_ns();
     auto frame = source.next();

@@ -20,6 +20,7 @@
 
 #include "pipeline/frame_processor.hpp"
 #include "pipeline/pipeline_latency.hpp"
+#include "pipeline/stage_thread_hook.hpp"
 #include "uno/frame_source.hpp"
 #include "uno/pose_sink.hpp"
 #include "uno/result.hpp"
@@ -29,6 +30,7 @@ namespace uno::pipeline {
 struct PipelineOptions {
   int threads = 1;                          // stage threads, 1..kMaxStageThreads (more is clamped)
   std::optional<std::uint64_t> max_frames;  // stop after reading this many frames
+  StageThreadHook* stage_hook = nullptr;    // e.g. real-time scheduling (platform/realtime)
 };
 
 struct PipelineReport {

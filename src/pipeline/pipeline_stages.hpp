@@ -37,6 +37,10 @@ inline bool may_read_more(const PipelineOptions& options, std::uint64_t frames_r
   return !options.max_frames || frames_read < *options.max_frames;
 }
 
+inline void notify_stage_start(const PipelineOptions& options, Stage stage) {
+  if (options.stage_hook != nullptr) options.stage_hook->on_stage_start(stage);
+}
+
 Result<PipelineReport> run_inline(FrameSource& source, FrameProcessor& processor, PoseSink& sink,
                                   const PipelineOptions& options);
 Result<PipelineReport> run_threaded(FrameSource& source, FrameProcessor& processor, PoseSink& sink,

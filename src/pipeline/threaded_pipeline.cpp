@@ -175,11 +175,12 @@ void reserve_frame_slots(StagedRun& run, const Camera& camera) {
 }
 
 // The workers: VO alone (its sink times the final sink), or VO and output.
-Status start_workers(FrameProcessor& processor, PoseSink& sink, StagedRun& run, int threads, TimedSink& timed,
-                     ChannelSink& channel, std::thread& vo, std::thread& output) {
+Status start_workers(FrameProcessor& processor, PoseSink& sink, StagedRun& run, const PipelineOptions& options,
+                     int threads, TimedSink& timed, ChannelSink& channel, std::thread& vo, std::thread& output) {
   try {
     if (threads == 2) {
       vo = std::thread([&] {
+        notify_stage_start(options, Stage::kVo);
         vo_stage(processor, timed, run);
         if (!run.vo_error) {
           if (Status status = timed.flush(); !status) run.output_error = status.error();
@@ -187,8 +188,12 @@ Status start_workers(FrameProcessor& processor, PoseSink& sink, StagedRun& run, 
       });
       return ok_status();
     }
-    output = std::thread([&sink, &run] { output_stage(sink, run); });
+    output = std::thread([&sink, &run, &options] {
+      notify_stage_start(options, Stage::kOutput);
+      output_stage(sink, run);
+    });
     vo = std::thread([&] {
+      notify_stage_start(options, Stage::kVo);
       vo_stage(processor, channel, run);
       run.poses.filled_ring().push_wait(kEndOfStream);
     });
@@ -219,13 +224,14 @@ Result<PipelineReport> run_threaded(FrameSource& source, FrameProcessor& process
   ChannelSink channel(*run);
   std::thread vo;
   std::thread output;
-  if (Status started = start_workers(processor, sink, *run, threads, timed, channel, vo, output); !started) {
+  if (Status started = start_workers(processor, sink, *run, options, threads, timed, channel, vo, output); !started) {
     if (output.joinable()) {
       run->poses.filled_ring().push_wait(kEndOfStream);
       output.join();
     }
     return started.error();
   }
+  notify_stage_start(options, Stage::kCapture);
   capture_stage(source, options, *run, report);
   vo.join();
   if (output.joinable()) output.join();

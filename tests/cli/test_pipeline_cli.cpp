@@ -57,5 +57,17 @@ TEST(CliPipeline, StatsPrintsThePerStageTable) {
   EXPECT_NE(r.output.find("\nvo                 4 "), std::string::npos) << r.output;
 }
 
+TEST(CliPipeline, RealtimeFailsSoftAndChangesNoPose) {
+  // Whether SCHED_FIFO is permitted depends on the machine (root, rlimits,
+  // container): either way the run succeeds and writes the same poses.
+  ScratchDir dir("cli_pipeline");
+  const auto plain = run_uno("run synthetic:car --max-frames 8 --quiet --threads 3 --out " + (dir / "a.txt").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const auto rt = run_uno("run synthetic:car --max-frames 8 --quiet --threads 3 --realtime --out " + (dir / "b.txt").string());
+  ASSERT_EQ(rt.exit_code, 0) << rt.output;
+  EXPECT_EQ(read_file(dir / "a.txt"), read_file(dir / "b.txt"));
+  EXPECT_EQ(last_line(rt.output).rfind("ATE ", 0), 0u) << rt.output;
+}
+
 }  // namespace
 }  // namespace uno::test

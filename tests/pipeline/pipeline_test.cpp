@@ -127,7 +127,6 @@ TEST_P(PipelineThreads, SinkFailureStopsTheRunWithTheSinksError) {
   EXPECT_EQ(sink.indices(), iota_indices(3));
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 8));
 
 // A live source far faster than VO: VO is held on its first frame until
 // the source has delivered everything, so whatever the interleaving, VO
@@ -182,6 +181,33 @@ TEST(LivePipelineInline, ProcessesEveryFrameItReads) {
   EXPECT_EQ(report->frames_dropped, 0u);
   EXPECT_EQ(sink.indices(), iota_indices(20));
 }
+
+// Counts the stage threads that started, from whichever thread calls.
+class CountingHook final : public StageThreadHook {
+ public:
+  void on_stage_start(Stage stage) override { starts_[static_cast<int>(stage)].fetch_add(1); }
+  int starts(Stage stage) const { return starts_[static_cast<int>(stage)].load(); }
+
+ private:
+  std::atomic<int> starts_[3] = {0, 0, 0};
+};
+
+TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
+  PatternSource source({});
+  CheckingProcessor processor({});
+  RecordingSink sink(64);
+  CountingHook hook;
+  PipelineOptions options{GetParam(), std::nullopt};
+  options.stage_hook = &hook;
+  auto report = run_pipeline(source, processor, sink, options);
+  ASSERT_TRUE(report.ok()) << report.error().message;
+  const int threads = std::min(GetParam(), kMaxStageThreads);
+  EXPECT_EQ(hook.starts(Stage::kCapture), 1);
+  EXPECT_EQ(hook.starts(Stage::kVo), threads >= 2 ? 1 : 0);
+  EXPECT_EQ(hook.starts(Stage::kOutput), threads >= 3 ? 1 : 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 8));
 
 TEST(Pipeline, ZeroThreadsIsAUsageError) {
   PatternSource source({});
