@@ -1,10 +1,16 @@
-add_executable(uno_cli main.cpp args.cpp run_command.cpp record_command.cpp source_factory.cpp)
-set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
-target_include_directories(uno_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(uno_cli PRIVATE uno)
+# The subcommands as a library, so that tests can call `uno run` / `uno
+# record` in-process (the golden replay test runs under qemu-user, where a
+# child process of another architecture could not be started).
+add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp)
+target_include_directories(uno_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(uno_cli_commands PUBLIC uno)
 # --realtime (platform/realtime) where the platform has it.
 if(TARGET uno_platform_realtime)
-  target_link_libraries(uno_cli PRIVATE uno_platform_realtime)
-  target_compile_definitions(uno_cli PRIVATE UNO_HAVE_REALTIME=1)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_realtime)
+  target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_REALTIME=1)
 endif()
+
+add_executable(uno_cli main.cpp)
+set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
+target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(uno_cli PRIVATE uno_cli_commands)

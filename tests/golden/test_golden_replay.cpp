@@ -1,0 +1,56 @@
+// What CI replays must be what the board computes: `uno record` then `uno
+// run LOG --out T.txt`, and T.txt's SHA-256 against a pinned value that is
+// the same on every architecture (README: "Same bits on every
+// architecture"). A mismatch on one architecture only is
+// a determinism bug, not a value to re-pin; a mismatch everywhere after a
+// deliberate change to the estimator is re-pinned in that commit, saying why.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli/record_command.hpp"
+#include "cli/run_command.hpp"
+#include "io/sha256.hpp"
+#include "support/test_data.hpp"
+
+namespace uno::test {
+namespace {
+
+// Runs one CLI command in-process with its output discarded; returns its exit code.
+int run_cli(int (*command)(int, const char* const*, std::FILE*, std::FILE*), std::vector<std::string> args) {
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::FILE* sink = std::fopen("/dev/null", "w");
+  const int rc = command(static_cast<int>(argv.size()), argv.data(), sink, sink);
+  std::fclose(sink);
+  return rc;
+}
+
+// Records SOURCE (first max_frames frames), replays the log, returns the
+// trajectory file's SHA-256 in hex.
+std::string replay_digest(const std::string& source, int max_frames) {
+  ScratchDir dir("golden");
+  const std::string log = (dir / "replay.unolog").string();
+  const std::string trajectory = (dir / "trajectory.txt").string();
+  const std::string frames = std::to_string(max_frames);
+  EXPECT_EQ(run_cli(cli::record_command, {"record", source, log, "--max-frames", frames, "--quiet"}), 0);
+  EXPECT_EQ(run_cli(cli::run_command, {"run", log, "--out", trajectory, "--quiet"}), 0);
+  auto digest = io::sha256_file(trajectory);
+  EXPECT_TRUE(digest.ok()) << digest.error().message;
+  return digest.ok() ? io::to_hex(*digest) : std::string();
+}
+
+TEST(GoldenReplay, SyntheticDrone) {
+  EXPECT_EQ(replay_digest("synthetic:drone", 60), "292386944d6e8e47a2c7fbb0b9e066f0724bd5253b1621035b00b63862637611");
+}
+
+TEST(GoldenReplay, Kitti06) {
+  UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
+  EXPECT_EQ(replay_digest(seq.string(), 51), "cd386dfaffbbfe8975665ee570b7b8132ac94a2e4793f7ccf89e2618b0ac5af7");
+}
+
+}  // namespace
+}  // namespace uno::test
