@@ -19,4 +19,5 @@ target_sources(uno PRIVATE
   unolog_format.cpp
   unolog_header.cpp
   unolog_writer.cpp
-  unolog_reader.cpp)
+  unolog_reader.cpp
+  depth_folder_prior.cpp)
