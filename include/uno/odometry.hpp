@@ -14,6 +14,7 @@
 #include <string>
 
 #include "uno/camera/camera.hpp"
+#include "uno/depth_prior.hpp"
 #include "uno/frame.hpp"
 #include "uno/odometry_config.hpp"
 #include "uno/pose_sink.hpp"
@@ -32,7 +33,11 @@ struct OdometryStats {
 
 class Odometry {
  public:
-  static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config);
+  // depth_prior (optional, not owned, must outlive the Odometry): sampled at
+  // every keyframe and fed to the window bundle adjustment (see
+  // uno/depth_prior.hpp). nullptr: pure triangulation, as before.
+  static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config,
+                                                  DepthPrior* depth_prior = nullptr);
   ~Odometry();
   Odometry(const Odometry&) = delete;
   Odometry& operator=(const Odometry&) = delete;

@@ -17,6 +17,12 @@ struct OdometryConfig {
   std::uint64_t ransac_seed = 0x5eed;  // every RANSAC draws from a PRNG seeded by this and the frame index
   int threads = 1;                // pipeline worker threads (results do not depend on it)
   bool bundle_adjustment = true;  // sliding-window BA over the keyframes (false: front-end poses only)
+  // Multiplies the depth prior's weight in the window BA (1 = the prior's
+  // fitted scatter balanced against 1 px of image noise; 0 = the prior is
+  // sampled and fitted but not used). The default was measured: at 1 and
+  // 0.1 the synthetic drone's ATE gets worse, at 0.01 no sequence does and
+  // TartanAir's improves most (README). Without a prior: no effect.
+  double depth_prior_weight = 0.01;
 };
 
 Result<OdometryConfig> load_odometry_config(const std::string& path);

@@ -6,12 +6,13 @@ namespace uno {
 
 class Odometry::Impl {
  public:
-  explicit Impl(const Camera& camera) : vo(camera) {}
+  Impl(const Camera& camera, DepthPrior* depth_prior) : vo(camera, depth_prior) {}
   VisualOdometry vo;
 };
 
-Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config) {
-  auto impl = std::make_unique<Impl>(camera);
+Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config,
+                                                   DepthPrior* depth_prior) {
+  auto impl = std::make_unique<Impl>(camera, depth_prior);
   if (Status s = impl->vo.configure(config); !s) return s.error();
   return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));
 }

@@ -28,6 +28,9 @@ constexpr IntKey kIntKeys[] = {
     {"threads", &OdometryConfig::threads, 1, 64},
 };
 
+// Beyond this the prior would drown the reprojection terms entirely.
+constexpr double kMaxDepthPriorWeight = 1000.0;
+
 Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfig* config) {
   const std::string key = node.name();
   if (key == "ransac_seed") {
@@ -45,6 +48,16 @@ Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfi
     } else {
       return usage_error(path + ": 'bundle_adjustment' must be true or false");
     }
+    return ok_status();
+  }
+  if (key == "depth_prior_weight") {
+    if (!node.isInt() && !node.isReal()) return usage_error(path + ": 'depth_prior_weight' must be a number");
+    const double value = static_cast<double>(node);
+    if (!(value >= 0.0 && value <= kMaxDepthPriorWeight)) {
+      return usage_error(path + ": 'depth_prior_weight' = " + std::to_string(value) + " is outside [0, " +
+                         std::to_string(static_cast<int>(kMaxDepthPriorWeight)) + "]");
+    }
+    config->depth_prior_weight = value;
     return ok_status();
   }
   for (const IntKey& k : kIntKeys) {

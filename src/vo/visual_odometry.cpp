@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "backend/affine_depth_fit.hpp"
 #include "core/prng.hpp"
 #include "pose/triangulation.hpp"
 #include "vo/vo_params.hpp"
@@ -37,10 +38,12 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
 
   tracks_.configure(n);
   pending_.configure(n);
-  window_.configure(n);
-  BundleAdjusterOptions ba;
-  ba.huber_delta_norm = px_to_norm(vo_params::kBundleHuberPx);
-  bundle_.configure(n, ba);
+  window_.configure(n, /*with_samples=*/depth_prior_ != nullptr);
+  WindowBundleOptions bundle;
+  bundle.adjuster.huber_delta_norm = px_to_norm(vo_params::kBundleHuberPx);
+  bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
+  bundle.prior_weight = config.depth_prior_weight;
+  bundle_.configure(bundle);
   guess_uv_.resize(n);
   klt_status_.resize(n);
   keep_.resize(n);
@@ -54,6 +57,13 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
   pnp_xy_.resize(n);
   pnp_track_.resize(n);
   ids_.resize(n);
+  if (depth_prior_ != nullptr) {
+    prior_samples_.resize(n);
+    const int fit_capacity = std::min(n, kMaxAffineFitPoints);
+    fit_prior_.resize(fit_capacity);
+    fit_depth_m_.resize(fit_capacity);
+    fit_index_.resize(fit_capacity);
+  }
   return ok_status();
 }
 
@@ -193,7 +203,9 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
     recovering_ = false;
     last_keyframe_index_ = frame.index;
     points_at_keyframe_ = tracks_.points();
-    return emit(frame.index, frame.t_ns, state, add_keyframe(frame, T_world_prev_), true, sink);
+    const Result<SE3> T_world_keyframe = add_keyframe(frame, T_world_prev_);
+    if (!T_world_keyframe) return T_world_keyframe.error();
+    return emit(frame.index, frame.t_ns, state, *T_world_keyframe, true, sink);
   }
 
   if (pending_.full()) UNO_TRY(flush_pending(sink, kMaxPendingFrames - 1));
@@ -347,7 +359,11 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
   // New tracks start only at keyframes, so that every track's origin is a
   // window keyframe whose pose the bundle adjustment keeps up to date.
   const bool keyframe = is_keyframe(frame.index) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
-  if (keyframe) T_world_cam = add_keyframe(frame, T_world_cam);
+  if (keyframe) {
+    const Result<SE3> T_world_keyframe = add_keyframe(frame, T_world_cam);
+    if (!T_world_keyframe) return T_world_keyframe.error();
+    T_world_cam = *T_world_keyframe;
+  }
   if (keyframe) {
     TrackOrigin origin;
     origin.frame_index = frame.index;
@@ -394,15 +410,20 @@ void VisualOdometry::start_window() {
 
 // Adds the frame to the window (the oldest keyframe leaves when it is full),
 // runs the bundle adjustment and returns the frame's refined pose.
-SE3 VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
+Result<SE3> VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
   if (window_.full()) window_.pop_front();
   const int n = tracks_.size();
   for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
   WindowKeyframe keyframe;
   keyframe.frame_index = frame.index;
-  keyframe.t_ns = frame.t_ns;
   keyframe.T_world_cam = T_world_cam;
-  window_.push(keyframe, std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm());
+  std::span<const float> samples;
+  if (depth_prior_ != nullptr) {
+    UNO_TRY(sample_depth_prior(frame));
+    fit_depth_prior(T_world_cam, &keyframe);
+    samples = std::span<const float>(prior_samples_.data(), n);
+  }
+  window_.push(keyframe, std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm(), samples);
   if (!config_.bundle_adjustment || window_.size() < 3) return T_world_cam;
   const WindowBundleReport report = bundle_.optimise(window_, tracks_);
   if (!report.solved) return T_world_cam;
@@ -411,6 +432,44 @@ SE3 VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
   // The motion model continues from the refined pose with the same velocity.
   T_world_prev_ = T_world_refined;
   return T_world_refined;
+}
+
+Status VisualOdometry::sample_depth_prior(const Frame& frame) {
+  UNO_TRY(depth_prior_->load(frame));
+  const std::span<const Vec2f> uv = tracks_.uv_px();
+  for (int i = 0; i < tracks_.size(); ++i) {
+    prior_samples_[i] = depth_prior_->depth_at(uv[i].x(), uv[i].y()).value_or(KeyframeWindow::kNoSample);
+  }
+  return ok_status();
+}
+
+// The keyframe's affine map from the tracks that carry a landmark: at a
+// keyframe those are PnP inliers (track() drops the outliers' tracks) or
+// the initialisation's RANSAC inliers, so sky and moving objects, which
+// RANSAC rejects, do not bend the fit (UNO.md, "Back-end").
+void VisualOdometry::fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* keyframe) {
+  const SE3 T_cam_world = T_world_cam.inverse();
+  const int capacity = static_cast<int>(fit_index_.size());
+  int m = 0;
+  for (int i = 0; i < tracks_.size() && m < capacity; ++i) {
+    if (!tracks_.has_point(i) || !(prior_samples_[i] > 0.0f)) continue;
+    const double depth_m = (T_cam_world * tracks_.p_world(i)).z();
+    if (!(depth_m > 0.0)) continue;
+    fit_prior_[m] = static_cast<double>(prior_samples_[i]);
+    fit_depth_m_[m] = depth_m;
+    fit_index_[m] = m;
+    ++m;
+  }
+  const AffineDepthFit fit = fit_affine_depth(std::span<const double>(fit_prior_.data(), m),
+                                              std::span<const double>(fit_depth_m_.data(), m),
+                                              std::span<const int>(fit_index_.data(), m));
+  // A non-positive scale means prior and geometry disagree on which points are near.
+  if (!fit.ok || !(fit.affine_scale > 0.0)) return;
+  keyframe->has_affine = true;
+  keyframe->affine_scale = fit.affine_scale;
+  keyframe->affine_shift_m = fit.affine_shift_m;
+  keyframe->prior_sigma_rel = fit.sigma_rel;
+  ++prior_keyframes_;
 }
 
 bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
@@ -435,7 +494,10 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), rotation_only_frames_, homography_inits_,
                 bundle_solves_);
-  return line;
+  if (depth_prior_ == nullptr) return line;
+  char prior[96];
+  std::snprintf(prior, sizeof prior, ", depth prior fitted on %d keyframe(s)", prior_keyframes_);
+  return std::string(line) + prior;
 }
 
 }  // namespace uno

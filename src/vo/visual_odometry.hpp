@@ -22,6 +22,7 @@
 #include "geometry/geometric_expert.hpp"
 #include "pose/pnp.hpp"
 #include "uno/camera/camera.hpp"
+#include "uno/depth_prior.hpp"
 #include "uno/frame.hpp"
 #include "uno/odometry.hpp"
 #include "uno/pose_sink.hpp"
@@ -34,7 +35,8 @@ namespace uno {
 
 class VisualOdometry {
  public:
-  explicit VisualOdometry(const Camera& camera) : camera_(camera) {}
+  // depth_prior: not owned, may be nullptr (no prior); see uno/depth_prior.hpp.
+  VisualOdometry(const Camera& camera, DepthPrior* depth_prior) : camera_(camera), depth_prior_(depth_prior) {}
   Status configure(const OdometryConfig& config);
   Status process(const Frame& frame, PoseSink& sink);
   Status finish(PoseSink& sink);
@@ -56,7 +58,9 @@ class VisualOdometry {
   void triangulate_new_points(const SE3& T_world_cam);
   bool is_keyframe(std::uint64_t frame_index) const;
   void start_window();
-  SE3 add_keyframe(const Frame& frame, const SE3& T_world_cam);
+  Result<SE3> add_keyframe(const Frame& frame, const SE3& T_world_cam);
+  Status sample_depth_prior(const Frame& frame);
+  void fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* keyframe);
   Status pose_pending_frames(PoseSink& sink);
   Status flush_pending(PoseSink& sink, int keep);
   Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
@@ -66,6 +70,7 @@ class VisualOdometry {
   double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
 
   Camera camera_;
+  DepthPrior* depth_prior_ = nullptr;
   OdometryConfig config_;
   Phase phase_ = Phase::kWaitingForReference;
 
@@ -94,6 +99,10 @@ class VisualOdometry {
   std::vector<Vec2> pnp_xy_;
   std::vector<int> pnp_track_;
   std::vector<std::uint32_t> ids_;
+  std::vector<float> prior_samples_;  // the depth prior at each track's pixel in the new keyframe
+  std::vector<double> fit_prior_;     // (prior, triangulated depth) pairs of the affine fit
+  std::vector<double> fit_depth_m_;
+  std::vector<int> fit_index_;
 
   // Reference frame of the current (re-)initialisation.
   std::uint64_t ref_index_ = 0;
@@ -116,6 +125,7 @@ class VisualOdometry {
   int rotation_only_frames_ = 0;
   int homography_inits_ = 0;
   int bundle_solves_ = 0;
+  int prior_keyframes_ = 0;  // keyframes whose affine depth map was fitted
 };
 
 }  // namespace uno

@@ -36,6 +36,8 @@ constexpr int kKeyframeMaxGap = 10;
 
 // Bundle adjustment: Huber threshold on the reprojection error.
 constexpr double kBundleHuberPx = 1.0;
+// Image noise the depth prior's weight is balanced against (window_bundle.hpp).
+constexpr double kPriorPixelSigmaPx = 1.0;
 
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;

@@ -1,13 +1,15 @@
 #include "vo/window_bundle.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace uno {
 
-void WindowBundle::configure(int max_tracks, const BundleAdjusterOptions& options) {
-  max_tracks_ = max_tracks;
+void WindowBundle::configure(const WindowBundleOptions& options) {
+  options_ = options;
   problem_ = std::make_unique<BundleProblem>();
-  adjuster_ = std::make_unique<BundleAdjuster>(options);
+  adjuster_ = std::make_unique<BundleAdjuster>(options.adjuster);
   landmark_track_ = std::make_unique<int[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
 }
 
@@ -17,8 +19,11 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
   BundleProblem& problem = *problem_;
   problem.clear();
   for (int k = 0; k < window.size(); ++k) {
+    const WindowKeyframe& record = window.record(k);
     BundleKeyframe keyframe;
-    keyframe.T_cam_world = window.record(k).T_world_cam.inverse();
+    keyframe.T_cam_world = record.T_world_cam.inverse();
+    keyframe.affine_scale = record.affine_scale;
+    keyframe.affine_shift_m = record.affine_shift_m;
     if (!problem.add_keyframe(keyframe).ok()) return report;
   }
   // Gauge: the oldest keyframe is fixed by the adjuster; the monocular scale
@@ -43,6 +48,13 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
   problem.set_scale_gauge(gauge);
   report.landmarks = add_landmarks(window, tracks);
   report.observations = problem.num_observations();
+  // Only keyframes that host a prior get (A, B) unknowns: an affine map no
+  // residual touches would make the system singular.
+  for (int l = 0; l < problem.num_landmarks(); ++l) {
+    if (!problem.landmark(l).has_prior()) continue;
+    problem.keyframe(problem.landmark(l).host_keyframe).has_affine = true;
+    ++report.priors;
+  }
   if (report.landmarks == 0) return report;
   const BundleReport solved = adjuster_->solve(problem);
   report.iterations = solved.iterations;
@@ -80,6 +92,8 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     landmark.host_keyframe = host;
     landmark.xy_host = window.xy_norm(host)[static_cast<std::size_t>(seen_at[host])];
     landmark.inv_depth_per_m = 1.0 / depth_m;
+    const auto samples = window.samples(host);
+    if (!samples.empty()) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
     const Result<int> l = problem.add_landmark(landmark);
     if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
     landmark_track_[static_cast<std::size_t>(*l)] = t;
@@ -91,9 +105,31 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
   return problem.num_landmarks();
 }
 
+// Weight: the prior's inverse-depth sigma is sigma_rel * inv_depth (a
+// relative depth error), balanced against the reprojection noise as
+// bundle_problem.hpp says: weight = (pixel_sigma / inv_depth_sigma)^2.
+void WindowBundle::add_prior(const WindowKeyframe& host, float sample, BundleLandmark* landmark) const {
+  if (!host.has_affine || !(sample > 0.0f) || !(options_.prior_weight > 0.0)) return;
+  const double metric_m = host.affine_scale * static_cast<double>(sample) + host.affine_shift_m;
+  if (!(metric_m > 0.0)) return;
+  const double depth_m = 1.0 / landmark->inv_depth_per_m;
+  const double sigma_rel = std::max(host.prior_sigma_rel, kMinPriorSigmaRel);
+  if (std::abs(metric_m - depth_m) > kPriorGateSigmas * sigma_rel * depth_m) return;
+  const double inv_depth_sigma = sigma_rel * landmark->inv_depth_per_m;
+  const double balance = options_.pixel_sigma_norm / inv_depth_sigma;
+  landmark->prior_depth = static_cast<double>(sample);
+  landmark->prior_weight = options_.prior_weight * balance * balance;
+}
+
 void WindowBundle::write_back(KeyframeWindow& window, TrackSet& tracks) const {
   const BundleProblem& problem = *problem_;
-  for (int k = 0; k < window.size(); ++k) window.record(k).T_world_cam = problem.keyframe(k).T_cam_world.inverse();
+  for (int k = 0; k < window.size(); ++k) {
+    WindowKeyframe& record = window.record(k);
+    record.T_world_cam = problem.keyframe(k).T_cam_world.inverse();
+    if (!problem.keyframe(k).has_affine) continue;
+    record.affine_scale = problem.keyframe(k).affine_scale;
+    record.affine_shift_m = problem.keyframe(k).affine_shift_m;
+  }
   for (int l = 0; l < problem.num_landmarks(); ++l) {
     const int t = landmark_track_[static_cast<std::size_t>(l)];
     tracks.set_point(t, problem.landmark_point_world(l), tracks.point_parallax_deg(t));

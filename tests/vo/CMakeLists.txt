@@ -1,1 +1,1 @@
-uno_add_test(test_vo test_vo.cpp test_odometry_config.cpp test_observation_ring.cpp)
+uno_add_test(test_vo test_vo.cpp test_odometry_config.cpp test_observation_ring.cpp test_depth_prior_vo.cpp)

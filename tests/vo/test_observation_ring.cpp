@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "vo/observation_ring.hpp"
@@ -40,6 +41,28 @@ TEST(ObservationRing, StoresAtMostMaxTracksPerFrame) {
   const std::array<Vec2, 3> xy = {Vec2(1, 0), Vec2(2, 0), Vec2(3, 0)};
   ring.push(Tag{0}, ids, xy);
   EXPECT_EQ(ring.ids(0).size(), 2u);
+}
+
+TEST(ObservationRing, SamplesFollowTheirFrameAndDefaultToNaN) {
+  ObservationRing<Tag, 2> ring;
+  ring.configure(3, /*with_samples=*/true);
+  const std::array<std::uint32_t, 3> ids = {1, 2, 3};
+  const std::array<Vec2, 3> xy = {Vec2(1, 0), Vec2(2, 0), Vec2(3, 0)};
+  const std::array<float, 3> samples = {0.5f, 1.5f, 2.5f};
+  ring.push(Tag{0}, ids, xy, samples);
+  ring.push(Tag{1}, ids, xy, std::span<const float>(samples.data(), 1));
+  ring.pop_front();
+  ring.push(Tag{2}, ids, xy, samples);  // reuses frame 0's slot
+  ASSERT_EQ(ring.samples(0).size(), 3u);
+  EXPECT_EQ(ring.samples(0)[0], 0.5f);
+  EXPECT_TRUE(std::isnan(ring.samples(0)[1])) << "missing samples are NaN, not the slot's old values";
+  EXPECT_TRUE(std::isnan(ring.samples(0)[2]));
+  EXPECT_EQ(ring.samples(1)[2], 2.5f);
+
+  ObservationRing<Tag, 2> plain;
+  plain.configure(3);
+  plain.push(Tag{0}, ids, xy, samples);
+  EXPECT_TRUE(plain.samples(0).empty());
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// OdometryConfig YAML: the bundle-adjustment switch and its errors.
+// OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and their errors.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -35,6 +35,23 @@ TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
   ASSERT_FALSE(config.ok());
   EXPECT_EQ(config.error().code, ErrorCode::kUsage);
   EXPECT_NE(config.error().message.find("bundle_adjustment"), std::string::npos);
+}
+
+TEST(OdometryConfig, DepthPriorWeight) {
+  const ScratchDir dir("config");
+  EXPECT_EQ(OdometryConfig{}.depth_prior_weight, 0.01);
+  auto real = load(dir, "depth_prior_weight: 0.25\n");
+  ASSERT_TRUE(real.ok()) << real.error().message;
+  EXPECT_EQ(real->depth_prior_weight, 0.25);
+  auto integer = load(dir, "depth_prior_weight: 3\n");
+  ASSERT_TRUE(integer.ok()) << integer.error().message;
+  EXPECT_EQ(integer->depth_prior_weight, 3.0);
+  for (const char* bad : {"depth_prior_weight: -1\n", "depth_prior_weight: 1e9\n", "depth_prior_weight: heavy\n"}) {
+    auto config = load(dir, bad);
+    ASSERT_FALSE(config.ok()) << bad;
+    EXPECT_EQ(config.error().code, ErrorCode::kUsage);
+    EXPECT_NE(config.error().message.find("depth_prior_weight"), std::string::npos) << config.error().message;
+  }
 }
 
 }  // namespace

@@ -34,8 +34,8 @@ struct VoRun {
   std::string summary;
 };
 
-inline Result<VoRun> run_vo(FrameSource& source, const OdometryConfig& config = {}) {
-  auto odometry = Odometry::create(source.camera(), config);
+inline Result<VoRun> run_vo(FrameSource& source, const OdometryConfig& config = {}, DepthPrior* depth_prior = nullptr) {
+  auto odometry = Odometry::create(source.camera(), config, depth_prior);
   if (!odometry) return odometry.error();
   VoRun run;
   for (;;) {

@@ -1,0 +1,138 @@
+// The depth prior wired into the odometry: a prior must never make things
+// worse, a good one (ground truth under an unknown affine map, plus noise)
+// must hold the monocular scale better, and "no prior" must be exactly the
+// triangulation-only odometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gt_depth_prior.hpp"
+#include "io/depth_folder_prior.hpp"
+#include "support/test_data.hpp"
+#include "uno/dataset.hpp"
+#include "uno/no_depth_prior.hpp"
+#include "vo_harness.hpp"
+
+namespace uno::test {
+namespace {
+
+// "Not worse": the ATE with a prior may exceed the one without by this
+// factor at most (run-to-run the trajectories differ by RANSAC draws).
+constexpr double kNotWorseFactor = 1.05;
+// |log scale drift| with the prior may exceed the one without by this much.
+constexpr double kDriftTolerance = 0.005;
+constexpr double kTartanAirWithPriorMaxAteM = 0.45;
+
+// Sim(3) scale of the second half of the trajectory over that of the first
+// half: 1 when the monocular scale holds over the sequence.
+double scale_drift(const Trajectory& est, const Trajectory& gt) {
+  const PosePairs pairs = associate_by_time(est, gt, 1'000'000);
+  const std::size_t half = pairs.size() / 2;
+  PosePairs first;
+  PosePairs second;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    PosePairs& to = i < half ? first : second;
+    to.t_ns.push_back(pairs.t_ns[i]);
+    to.est.push_back(pairs.est[i]);
+    to.gt.push_back(pairs.gt[i]);
+  }
+  auto a = compute_ate(first, true);
+  auto b = compute_ate(second, true);
+  if (!a.ok() || !b.ok()) return std::nan("");
+  return b->alignment.scale / a->alignment.scale;
+}
+
+struct Outcome {
+  double ate_m = -1.0;
+  double drift = std::nan("");
+  std::string summary;
+  std::vector<PoseEstimate> estimates;
+};
+
+Outcome run_synthetic(MotionProfile profile, bool with_prior) {
+  SyntheticConfig sequence_config;
+  sequence_config.profile = profile;
+  sequence_config.render_depth = true;
+  auto sequence = SyntheticSequence::create(sequence_config);
+  EXPECT_TRUE(sequence.ok());
+  if (!sequence.ok()) return {};
+  GtDepthPrior prior(**sequence, AffineCorruption{});
+  auto run = run_vo(**sequence, OdometryConfig{}, with_prior ? &prior : nullptr);
+  EXPECT_TRUE(run.ok()) << run.error().message;
+  if (!run.ok()) return {};
+  if (with_prior) {
+    EXPECT_GT(prior.loads(), 2) << "the prior was never asked";
+  }
+  Outcome outcome;
+  const Trajectory est = run->sink.trajectory();
+  auto ate = ate_sim3(est, (*sequence)->groundtruth());
+  if (ate.ok()) outcome.ate_m = ate->rmse_m;
+  outcome.drift = scale_drift(est, (*sequence)->groundtruth());
+  outcome.summary = run->summary;
+  outcome.estimates = run->sink.estimates;
+  return outcome;
+}
+
+void expect_prior_helps(MotionProfile profile) {
+  const Outcome without = run_synthetic(profile, false);
+  const Outcome with = run_synthetic(profile, true);
+  std::printf("[ synthetic %s ] ATE without prior %.5f m, with prior %.5f m; scale drift %.4f -> %.4f  (%s)\n",
+              to_string(profile), without.ate_m, with.ate_m, without.drift, with.drift, with.summary.c_str());
+  ASSERT_GT(without.ate_m, 0.0);
+  ASSERT_GT(with.ate_m, 0.0);
+  EXPECT_NE(with.summary.find("depth prior fitted on"), std::string::npos) << with.summary;
+  EXPECT_EQ(with.summary.find("depth prior fitted on 0 "), std::string::npos) << with.summary;
+  EXPECT_LE(with.ate_m, kNotWorseFactor * without.ate_m) << to_string(profile);
+  EXPECT_LE(std::abs(std::log(with.drift)), std::abs(std::log(without.drift)) + kDriftTolerance) << to_string(profile);
+}
+
+TEST(VoDepthPrior, GroundTruthUnderAffineMapCar) { expect_prior_helps(MotionProfile::kCar); }
+TEST(VoDepthPrior, GroundTruthUnderAffineMapDrone) { expect_prior_helps(MotionProfile::kDrone); }
+TEST(VoDepthPrior, GroundTruthUnderAffineMapHandheld) { expect_prior_helps(MotionProfile::kHandheld); }
+
+// A prior that never answers changes no bit: the window gets no prior
+// residual and no affine unknown.
+TEST(VoDepthPrior, PriorWithoutSamplesIsTheTriangulationOnlyOdometry) {
+  SyntheticConfig config;
+  config.profile = MotionProfile::kDrone;
+  config.frames = 60;
+  std::vector<PoseEstimate> runs[2];
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto sequence = SyntheticSequence::create(config);
+    ASSERT_TRUE(sequence.ok());
+    NoDepthPrior none;
+    auto run = run_vo(**sequence, OdometryConfig{}, attempt == 0 ? nullptr : &none);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    runs[attempt] = run->sink.estimates;
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    ASSERT_EQ(runs[0][i].T_world_cam.matrix(), runs[1][i].T_world_cam.matrix()) << "frame " << i;
+  }
+}
+
+TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
+  UNO_REQUIRE_SEQUENCE(dir, "tartanair_P000_189");
+  if (!std::filesystem::is_directory(dir / "depth")) GTEST_SKIP() << dir << " has no depth/ folder; skipping";
+  double ate[2] = {-1.0, -1.0};
+  for (int with_prior = 0; with_prior < 2; ++with_prior) {
+    auto dataset = open_dataset(dir.string());
+    ASSERT_TRUE(dataset.ok()) << dataset.error().message;
+    auto prior = io::DepthFolderPrior::open(dir / "depth", dataset->source->camera().width(),
+                                            dataset->source->camera().height(), dataset->source->frame_count());
+    ASSERT_TRUE(prior.ok()) << prior.error().message;
+    auto run = run_vo(*dataset->source, OdometryConfig{}, with_prior == 1 ? prior->get() : nullptr);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    auto result = ate_sim3(run->sink.trajectory(), *dataset->groundtruth);
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    ate[with_prior] = result->rmse_m;
+    std::printf("[ tartanair ] %s prior: ATE %.4f m  %s\n", with_prior == 1 ? "with" : "without", ate[with_prior],
+                run->summary.c_str());
+  }
+  EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
+  // Regression bound: 0.405 m measured (2026-12-17) against 0.620 m without.
+  EXPECT_LE(ate[1], kTartanAirWithPriorMaxAteM);
+}
+
+}  // namespace
+}  // namespace uno::test
