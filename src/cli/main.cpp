@@ -17,7 +17,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
-    "      [--threads N] [--config FILE] [--quiet]\n"
+    "      [--threads N] [--config FILE] [--depth-prior FOLDER] [--quiet]\n"
     "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog)\n"
     "      or synthetic:car|drone|handheld; none: the built-in synthetic sequence.\n"
     "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet]\n"

@@ -10,7 +10,9 @@
 
 #include "cli/args.hpp"
 #include "cli/source_factory.hpp"
+#include "io/depth_folder_prior.hpp"
 #include "uno/eval.hpp"
+#include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
 #include "uno/trajectory_io.hpp"
 
@@ -19,7 +21,7 @@ namespace {
 
 const std::vector<OptionSpec> kRunOptions = {
     {"--calib", true},   {"--out", true},     {"--format", true}, {"--max-frames", true},
-    {"--threads", true}, {"--config", true},  {"--quiet", false},
+    {"--threads", true}, {"--config", true},  {"--quiet", false},  {"--depth-prior", true},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -58,6 +60,7 @@ struct RunOptions {
   TrajectoryFormat format = TrajectoryFormat::kTum;
   std::optional<std::uint64_t> max_frames;
   OdometryConfig config;
+  std::string depth_prior_dir;  // empty: no prior
   bool quiet = false;
 };
 
@@ -70,6 +73,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.source_options.calib_path = parsed->get("--calib").value_or("");
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");
+  options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();
@@ -126,16 +130,24 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   if (!opened) return fail(err, opened.error());
   FrameSource& source = *opened->source;
 
+  const std::optional<std::uint64_t> total = options->max_frames ? std::min(*options->max_frames, source.frame_count().value_or(*options->max_frames)) : source.frame_count();
+  std::unique_ptr<DepthPrior> depth_prior = std::make_unique<NoDepthPrior>();
+  if (!options->depth_prior_dir.empty()) {
+    auto folder = io::DepthFolderPrior::open(options->depth_prior_dir, source.camera().width(), source.camera().height(), total);
+    if (!folder) return fail(err, folder.error());
+    depth_prior = std::move(*folder);
+  }
   std::unique_ptr<TrajectoryFileSink> file;
   if (!options->out_path.empty()) {
     auto sink = TrajectoryFileSink::open(options->out_path, options->format);
     if (!sink) return fail(err, sink.error());
     file = std::move(*sink);
   }
-  auto odometry = Odometry::create(source.camera(), options->config);
+  // No folder: a null prior, so the odometry runs exactly as without the option.
+  auto odometry = Odometry::create(source.camera(), options->config,
+                                   options->depth_prior_dir.empty() ? nullptr : depth_prior.get());
   if (!odometry) return fail(err, odometry.error());
 
-  const std::optional<std::uint64_t> total = options->max_frames ? std::min(*options->max_frames, source.frame_count().value_or(*options->max_frames)) : source.frame_count();
   RunSink sink(std::move(file), total.value_or(0));
   const bool progress = !options->quiet && isatty(fileno(err));
   if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
@@ -165,6 +177,7 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
                static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
                static_cast<unsigned long long>(stats.reinitialisations), frames > 0 ? elapsed_ms / static_cast<double>(frames) : 0.0);
   if (!options->quiet) std::fprintf(out, "%s\n", (*odometry)->summary().c_str());
+  if (!options->quiet) std::fprintf(out, "depth prior: %s\n", depth_prior->describe().c_str());
   if (opened->groundtruth && !sink.trajectory().empty()) print_evaluation(out, sink.trajectory(), *opened->groundtruth);
   if (input_failure) return fail(err, *input_failure);
   return 0;
