@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,40 @@ TEST(Cli, MalformedDatasetExitsThreeNamingTheFile) {
   const auto r = run_uno("run " + (dir / "seq").string());
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("calib.txt"), std::string::npos) << r.output;
+}
+
+// Raw float32 maps of the synthetic sequences' 640x480, all at 5 (units free).
+void write_raw_depth_maps(const std::filesystem::path& dir, int count) {
+  std::filesystem::create_directories(dir);
+  const std::vector<float> depth(640 * 480, 5.0f);
+  for (int i = 0; i < count; ++i) {
+    std::ofstream out(dir / (std::to_string(i) + ".f32"), std::ios::binary);
+    out.write(reinterpret_cast<const char*>(depth.data()), static_cast<std::streamsize>(depth.size() * sizeof(float)));
+  }
+}
+
+TEST(Cli, DepthPriorFolderIsCheckedAtStartAndNamedInTheSummary) {
+  uno::test::ScratchDir dir("cli");
+  const auto missing = run_uno("run synthetic:car --max-frames 3 --depth-prior " + (dir / "none").string() +
+                               " --out " + (dir / "t.txt").string());
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_NE(missing.output.find("missing folder " + (dir / "none").string()), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.txt")) << "no trajectory file for a run that never started";
+
+  write_raw_depth_maps(dir / "depth", 2);
+  const auto few = run_uno("run synthetic:car --max-frames 3 --depth-prior " + (dir / "depth").string());
+  EXPECT_EQ(few.exit_code, 3);
+  EXPECT_NE(few.output.find("has 2 depth map(s), the source has 3 frames"), std::string::npos) << few.output;
+
+  write_raw_depth_maps(dir / "depth", 3);
+  const auto with = run_uno("run synthetic:car --max-frames 3 --depth-prior " + (dir / "depth").string());
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  EXPECT_NE(with.output.find("depth prior: depth folder " + (dir / "depth").string() + " (3 maps, float32)"),
+            std::string::npos)
+      << with.output;
+  const auto without = run_uno("run synthetic:car --max-frames 3");
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  EXPECT_NE(without.output.find("depth prior: none (pure triangulation)"), std::string::npos) << without.output;
 }
 
 TEST(Cli, EvalOfSim3TransformedGroundTruthIsZero) {
