@@ -8,6 +8,7 @@
 
 #include "gt_depth_prior.hpp"
 #include "io/depth_folder_prior.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
 #include "uno/no_depth_prior.hpp"
@@ -132,6 +133,56 @@ TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
   EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
   // Regression bound: 0.405 m measured (2026-12-17) against 0.620 m without.
   EXPECT_LE(ate[1], kTartanAirWithPriorMaxAteM);
+}
+
+}  // namespace
+}  // namespace uno::test
+
+namespace uno::test {
+namespace {
+
+// Counts poses without storing them: a sink that never allocates.
+class CountingSink final : public PoseSink {
+ public:
+  Status write(const PoseEstimate& e) override {
+    if (e.has_pose()) ++poses;
+    return ok_status();
+  }
+  Status flush() override { return ok_status(); }
+  int poses = 0;
+};
+
+// The prior path (load, sampling, affine fit, prior residuals) allocates
+// nothing once the odometry is warm, as the rest of a frame does not.
+TEST(VoDepthPrior, KeyframesWithAPriorAllocateNothing) {
+  SyntheticConfig config;
+  config.profile = MotionProfile::kDrone;
+  config.frames = 80;
+  config.render_depth = true;
+  auto sequence = SyntheticSequence::create(config);
+  ASSERT_TRUE(sequence.ok());
+  GtDepthPrior prior(**sequence, AffineCorruption{});
+  auto odometry = Odometry::create((*sequence)->camera(), OdometryConfig{}, &prior);
+  ASSERT_TRUE(odometry.ok());
+  CountingSink sink;
+  const std::size_t probe = allocation_count();
+  const std::vector<int> probe_buffer(64, 1);
+  ASSERT_GT(allocation_count(), probe) << "the allocation counter is not linked (" << probe_buffer[7] << ")";
+  constexpr int kWarmUpFrames = 40;
+  std::size_t before = 0;
+  int loads_before = 0;
+  for (int i = 0; i < config.frames; ++i) {
+    if (i == kWarmUpFrames) {
+      before = allocation_count();
+      loads_before = prior.loads();
+    }
+    auto frame = (*sequence)->next();
+    ASSERT_TRUE(frame.ok() && frame->has_value());
+    ASSERT_TRUE((*odometry)->process(**frame, sink).ok());
+  }
+  const std::size_t allocations = allocation_count() - before;
+  EXPECT_GT(prior.loads(), loads_before) << "no keyframe after the warm-up: the test checks nothing";
+  EXPECT_EQ(allocations, 0u) << sink.poses << " poses";
 }
 
 }  // namespace
