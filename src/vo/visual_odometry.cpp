@@ -418,7 +418,8 @@ Result<SE3> VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_
   keyframe.frame_index = frame.index;
   keyframe.T_world_cam = T_world_cam;
   std::span<const float> samples;
-  if (depth_prior_ != nullptr) {
+  // Only the window bundle adjustment uses the prior: without it, no decode.
+  if (depth_prior_ != nullptr && config_.bundle_adjustment) {
     UNO_TRY(sample_depth_prior(frame));
     fit_depth_prior(T_world_cam, &keyframe);
     samples = std::span<const float>(prior_samples_.data(), n);
