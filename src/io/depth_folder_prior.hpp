@@ -9,7 +9,8 @@
 //
 // Only keyframes are loaded (the odometry asks), so a depth map costs one
 // decode per keyframe. The depth buffer and the PNG scratch are sized at
-// open; load() allocates nothing after that.
+// open; load() makes no C++ heap allocation after that (libpng mallocs its
+// own decoder state per file, as for every PNG frame of a dataset source).
 #pragma once
 
 #include <cstdint>
