@@ -17,7 +17,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
-    "      [--threads N] [--config FILE] [--quiet] [--stats] [--realtime]\n"
+    "      [--threads N] [--config FILE] [--depth-prior FOLDER] [--quiet] [--stats] [--realtime]\n"
     "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog)\n"
     "      or synthetic:car|drone|handheld; none: the built-in synthetic sequence.\n"
     "      --threads 1: every stage inline; 2: capture | VO + output; 3: capture | VO | output\n"

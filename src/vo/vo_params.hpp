@@ -42,6 +42,8 @@ constexpr int kKeyframeMaxGap = 10;
 // dev_car 0.027 -> 0.029 and the synthetic ones within 15 % either way.
 // (0.3 px helps kitti06 further, 0.062, but costs synthetic drone 75 %.)
 constexpr double kBundleHuberPx = 0.5;
+// Image noise the depth prior's weight is balanced against (window_bundle.hpp).
+constexpr double kPriorPixelSigmaPx = 1.0;
 
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;
