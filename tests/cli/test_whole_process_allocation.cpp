@@ -1,0 +1,64 @@
+// Issue #5's "zero calls to malloc/new anywhere in the process per frame":
+// `uno run LOG --out T.txt` (replay reading, pipeline, front-end, window BA,
+// trajectory writing) on a 30-frame and a 120-frame recording of the same
+// sequence must make exactly the same number of malloc-family calls, so the
+// 90 frames in between made none. Every allocation of the process counts
+// (support/malloc_counter interposes malloc itself, so libstdc++, libc and
+// stdio are seen too). The two runs use paths of equal length: a path is a
+// std::string, and one character more can cost an allocation. A warm-up run
+// comes first, so that once-per-process costs are not counted.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli/record_command.hpp"
+#include "cli/run_command.hpp"
+#include "support/malloc_counter.hpp"
+#include "support/test_data.hpp"
+
+namespace uno::test {
+namespace {
+
+int run_cli(int (*command)(int, const char* const*, std::FILE*, std::FILE*), const std::vector<std::string>& args) {
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::FILE* sink = std::fopen("/dev/null", "w");
+  const int rc = command(static_cast<int>(argv.size()), argv.data(), sink, sink);
+  std::fclose(sink);
+  return rc;
+}
+
+// malloc-family calls of one whole `uno run` of log into trajectory.
+std::uint64_t mallocs_of_run(const std::string& log, const std::string& trajectory, int threads) {
+  const std::uint64_t before = support::malloc_count();
+  support::set_malloc_counting(true);
+  const int rc = run_cli(cli::run_command, {"run", log, "--out", trajectory, "--threads", std::to_string(threads), "--quiet"});
+  support::set_malloc_counting(false);
+  EXPECT_EQ(rc, 0);
+  return support::malloc_count() - before;
+}
+
+class WholeProcessAllocation : public ::testing::TestWithParam<int> {};
+
+TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
+  if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
+  ScratchDir dir("alloc");
+  const std::string short_log = (dir / "f030.unolog").string(), long_log = (dir / "f120.unolog").string();
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", short_log, "--max-frames", "30", "--quiet"}), 0);
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", long_log, "--max-frames", "120", "--quiet"}), 0);
+  const int threads = GetParam();
+  // Warm-up: what a process pays once (the first stage threads' start-up,
+  // stdio buffers) is not a per-frame cost.
+  mallocs_of_run(short_log, (dir / "t000.txt").string(), threads);
+  const std::uint64_t short_run = mallocs_of_run(short_log, (dir / "t030.txt").string(), threads);
+  const std::uint64_t long_run = mallocs_of_run(long_log, (dir / "t120.txt").string(), threads);
+  EXPECT_GT(short_run, 0u) << "the counter saw no start-up allocation: it is not counting";
+  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..119";
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3));
+
+}  // namespace
+}  // namespace uno::test
