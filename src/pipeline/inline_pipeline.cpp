@@ -11,19 +11,14 @@ Result<PipelineReport> run_inline(FrameSource& source, FrameProcessor& processor
   report.mode = source.mode();
   TimedSink timed(sink, report.latency);
   notify_stage_start(options, Stage::kCapture);
-  while (may_read_more(options, report.frames_read)) {
+  for (;;) {
     const std::int64_t capture_start_ns = stage_now_ns();
-    auto frame = source.next();
-    if (!frame) {
-      report.input_failure = frame.error();
-      break;
-    }
-    if (!frame->has_value()) break;
-    ++report.frames_read;
+    const std::optional<Frame> frame = read_next_frame(source, options, report);
+    if (!frame) break;
     const std::int64_t vo_start_ns = stage_now_ns();
     report.latency.capture.record(vo_start_ns - capture_start_ns);
     timed.set_capture_start_ns(capture_start_ns);
-    UNO_TRY(processor.process(**frame, timed));
+    UNO_TRY(processor.process(*frame, timed));
     report.latency.vo.record(stage_now_ns() - vo_start_ns);
     ++report.frames_processed;
   }

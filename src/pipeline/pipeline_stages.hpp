@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "pipeline/latency_histogram.hpp"
 #include "pipeline/pipeline.hpp"
@@ -35,6 +36,23 @@ class TimedSink final : public PoseSink {
 // Frames the run may still read (max_frames, else the source's own count).
 inline bool may_read_more(const PipelineOptions& options, std::uint64_t frames_read) {
   return !options.max_frames || frames_read < *options.max_frames;
+}
+
+// The next frame for either form of the run, or nullopt when the run reads
+// no more: max_frames reached, the clean end of the stream, or an input
+// failure (kept in the report: the frames before it are processed and the
+// run still ends cleanly).
+inline std::optional<Frame> read_next_frame(FrameSource& source, const PipelineOptions& options,
+                                            PipelineReport& report) {
+  if (!may_read_more(options, report.frames_read)) return std::nullopt;
+  auto frame = source.next();
+  if (!frame) {
+    report.input_failure = frame.error();
+    return std::nullopt;
+  }
+  if (!frame->has_value()) return std::nullopt;
+  ++report.frames_read;
+  return **frame;
 }
 
 inline void notify_stage_start(const PipelineOptions& options, Stage stage) {

@@ -89,22 +89,17 @@ SlotIndex acquire_frame_slot(StagedRun& run, SourceMode mode, std::uint64_t& dro
 
 void capture_stage(FrameSource& source, const PipelineOptions& options, StagedRun& run, PipelineReport& report) {
   const SourceMode mode = source.mode();
-  while (may_read_more(options, report.frames_read) && !run.stop.load(std::memory_order_acquire)) {
+  while (!run.stop.load(std::memory_order_acquire)) {
     const std::int64_t capture_start_ns = stage_now_ns();
-    auto frame = source.next();
-    if (!frame) {
-      report.input_failure = frame.error();
-      break;
-    }
-    if (!frame->has_value()) break;
-    ++report.frames_read;
+    const std::optional<Frame> frame = read_next_frame(source, options, report);
+    if (!frame) break;
     const std::int64_t wait_start_ns = stage_now_ns();
     const SlotIndex index = acquire_frame_slot(run, mode, report.frames_dropped);
     const std::int64_t copy_start_ns = stage_now_ns();
     FrameSlot& slot = run.frames.slot(index);
-    slot.image.assign((*frame)->image);  // the one copy of the pixels; no allocation within the reserve
-    slot.index = (*frame)->index;
-    slot.t_ns = (*frame)->t_ns;
+    slot.image.assign(frame->image);  // the one copy of the pixels; no allocation within the reserve
+    slot.index = frame->index;
+    slot.t_ns = frame->t_ns;
     slot.capture_start_ns = capture_start_ns;
     run.frames.filled_ring().push_wait(index);
     const std::int64_t end_ns = stage_now_ns();
