@@ -7,7 +7,7 @@ namespace uno::bench {
 bool baseline_built() { return false; }
 const char* baseline_unavailable_reason() { return UNO_BENCH_BASELINE_MISSING; }
 
-Result<std::unique_ptr<ReplayPipeline>> make_baseline_pipeline(const Camera&) {
+Result<std::unique_ptr<pipeline::FrameProcessor>> make_baseline_pipeline(const Camera&) {
   return usage_error(std::string("OpenCV baseline not built: ") + UNO_BENCH_BASELINE_MISSING);
 }
 

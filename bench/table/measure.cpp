@@ -25,7 +25,7 @@ RunMetrics failed(const std::string& message) {
   return m;
 }
 
-Result<std::unique_ptr<ReplayPipeline>> make_pipeline(PipelineKind kind, const Camera& camera) {
+Result<std::unique_ptr<pipeline::FrameProcessor>> make_pipeline(PipelineKind kind, const Camera& camera) {
   return kind == PipelineKind::kUno ? make_uno_pipeline(camera) : make_baseline_pipeline(camera);
 }
 

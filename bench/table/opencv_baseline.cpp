@@ -73,7 +73,7 @@ double median_flow_px(const std::vector<cv::Point2f>& a, const std::vector<cv::P
   return flow[flow.size() / 2];
 }
 
-class OpenCvBaseline final : public ReplayPipeline {
+class OpenCvBaseline final : public pipeline::FrameProcessor {
  public:
   explicit OpenCvBaseline(const Camera& camera)
       : K_(camera_matrix(camera.intrinsics())),
@@ -157,11 +157,11 @@ class OpenCvBaseline final : public ReplayPipeline {
 bool baseline_built() { return true; }
 const char* baseline_unavailable_reason() { return ""; }
 
-Result<std::unique_ptr<ReplayPipeline>> make_baseline_pipeline(const Camera& camera) {
+Result<std::unique_ptr<pipeline::FrameProcessor>> make_baseline_pipeline(const Camera& camera) {
   // Single-threaded, like uno's row: OpenCV would otherwise spread
   // calcOpticalFlowPyrLK and RANSAC over every core.
   cv::setNumThreads(1);
-  return std::unique_ptr<ReplayPipeline>(std::make_unique<OpenCvBaseline>(camera));
+  return std::unique_ptr<pipeline::FrameProcessor>(std::make_unique<OpenCvBaseline>(camera));
 }
 
 }  // namespace uno::bench

@@ -37,7 +37,7 @@ double elapsed_ms(WallClock::time_point since) {
 
 }  // namespace
 
-Result<ReplayMeasurement> replay(const Recording& recording, ReplayPipeline& pipeline, std::size_t warmup_frames) {
+Result<ReplayMeasurement> replay(const Recording& recording, pipeline::FrameProcessor& processor, std::size_t warmup_frames) {
   ReplayMeasurement m;
   m.cpu_ms.reserve(recording.frames());
   m.wall_ms.reserve(recording.frames());
@@ -51,14 +51,14 @@ Result<ReplayMeasurement> replay(const Recording& recording, ReplayPipeline& pip
     const double cpu_start_ms = cpu_now_ms();
     const auto wall_start = WallClock::now();
     support::set_malloc_counting(counted);
-    const Status status = pipeline.process(frame, sink);
+    const Status status = processor.process(frame, sink);
     support::set_malloc_counting(false);
     m.wall_ms.push_back(elapsed_ms(wall_start));
     m.cpu_ms.push_back(cpu_now_ms() - cpu_start_ms);
     if (!status.ok()) return status.error();
     m.counted_frames += counted ? 1 : 0;
   }
-  UNO_TRY(pipeline.finish(sink));
+  UNO_TRY(processor.finish(sink));
   m.total_wall_s = 1e-3 * elapsed_ms(replay_start);
   m.allocations = support::malloc_count() - allocations_before;
   return m;

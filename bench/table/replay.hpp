@@ -23,6 +23,6 @@ struct ReplayMeasurement {
 
 // Every buffer the measurement writes is reserved before the first frame, so
 // that the bench's own bookkeeping allocates nothing while counting.
-Result<ReplayMeasurement> replay(const Recording& recording, ReplayPipeline& pipeline, std::size_t warmup_frames);
+Result<ReplayMeasurement> replay(const Recording& recording, pipeline::FrameProcessor& processor, std::size_t warmup_frames);
 
 }  // namespace uno::bench

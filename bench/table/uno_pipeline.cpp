@@ -6,7 +6,7 @@
 namespace uno::bench {
 namespace {
 
-class UnoPipeline final : public ReplayPipeline {
+class UnoPipeline final : public pipeline::FrameProcessor {
  public:
   explicit UnoPipeline(std::unique_ptr<Odometry> odometry) : odometry_(std::move(odometry)) {}
   Status process(const Frame& frame, PoseSink& sink) override { return odometry_->process(frame, sink); }
@@ -18,12 +18,12 @@ class UnoPipeline final : public ReplayPipeline {
 
 }  // namespace
 
-Result<std::unique_ptr<ReplayPipeline>> make_uno_pipeline(const Camera& camera) {
+Result<std::unique_ptr<pipeline::FrameProcessor>> make_uno_pipeline(const Camera& camera) {
   OdometryConfig config;  // the defaults `uno run` uses
   config.threads = 1;     // the table reports single-threaded cost
   auto odometry = Odometry::create(camera, config);
   if (!odometry.ok()) return odometry.error();
-  return std::unique_ptr<ReplayPipeline>(std::make_unique<UnoPipeline>(std::move(*odometry)));
+  return std::unique_ptr<pipeline::FrameProcessor>(std::make_unique<UnoPipeline>(std::move(*odometry)));
 }
 
 }  // namespace uno::bench
