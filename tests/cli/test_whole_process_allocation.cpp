@@ -15,20 +15,12 @@
 
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
+#include "support/in_process_cli.hpp"
 #include "support/malloc_counter.hpp"
 #include "support/test_data.hpp"
 
 namespace uno::test {
 namespace {
-
-int run_cli(int (*command)(int, const char* const*, std::FILE*, std::FILE*), const std::vector<std::string>& args) {
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::FILE* sink = std::fopen("/dev/null", "w");
-  const int rc = command(static_cast<int>(argv.size()), argv.data(), sink, sink);
-  std::fclose(sink);
-  return rc;
-}
 
 // malloc-family calls of one whole `uno run` of log into trajectory.
 std::uint64_t mallocs_of_run(const std::string& log, const std::string& trajectory, int threads) {

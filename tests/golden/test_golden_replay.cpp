@@ -14,20 +14,11 @@
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
 #include "io/sha256.hpp"
+#include "support/in_process_cli.hpp"
 #include "support/test_data.hpp"
 
 namespace uno::test {
 namespace {
-
-// Runs one CLI command in-process with its output discarded; returns its exit code.
-int run_cli(int (*command)(int, const char* const*, std::FILE*, std::FILE*), std::vector<std::string> args) {
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::FILE* sink = std::fopen("/dev/null", "w");
-  const int rc = command(static_cast<int>(argv.size()), argv.data(), sink, sink);
-  std::fclose(sink);
-  return rc;
-}
 
 // Records SOURCE (first max_frames frames), replays the log, returns the
 // trajectory file's SHA-256 in hex.
