@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,15 +31,29 @@ std::vector<std::uint64_t> iota_indices(std::uint64_t n) {
   return v;
 }
 
+// One run over the test doubles, which stay for the checks afterwards.
+struct DoublesRun {
+  // Room for every estimate any test here produces.
+  static constexpr std::size_t kSinkCapacity = 256;
+
+  explicit DoublesRun(const PatternSourceOptions& source_options = {},
+                      const CheckingProcessorOptions& processor_options = {},
+                      std::optional<std::size_t> sink_fail_at_write = std::nullopt)
+      : source(source_options), processor(processor_options), sink(kSinkCapacity, sink_fail_at_write) {}
+  Result<PipelineReport> run(const PipelineOptions& options) { return run_pipeline(source, processor, sink, options); }
+
+  PatternSource source;
+  CheckingProcessor processor;
+  RecordingSink sink;
+};
+
 class PipelineThreads : public ::testing::TestWithParam<int> {};
 
 TEST_P(PipelineThreads, ReplayDeliversEveryFrameInOrderWithItsPixels) {
   PatternSourceOptions source_options;
   source_options.frames = 40;
-  PatternSource source(source_options);
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options);
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->threads, std::min(GetParam(), kMaxStageThreads));
   EXPECT_EQ(report->mode, SourceMode::kReplay);
@@ -46,10 +61,10 @@ TEST_P(PipelineThreads, ReplayDeliversEveryFrameInOrderWithItsPixels) {
   EXPECT_EQ(report->frames_processed, 40u);
   EXPECT_EQ(report->frames_dropped, 0u);
   EXPECT_FALSE(report->input_failure.has_value());
-  EXPECT_EQ(processor.processed(), iota_indices(40));
-  EXPECT_EQ(processor.pattern_mismatches(), 0u);
-  EXPECT_EQ(sink.indices(), iota_indices(40));
-  EXPECT_EQ(sink.flushes(), 1);
+  EXPECT_EQ(doubles.processor.processed(), iota_indices(40));
+  EXPECT_EQ(doubles.processor.pattern_mismatches(), 0u);
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(40));
+  EXPECT_EQ(doubles.sink.flushes(), 1);
   EXPECT_EQ(report->latency.vo.count(), 40u);
   EXPECT_EQ(report->latency.capture.count(), 40u);
   EXPECT_EQ(report->latency.output.count(), 40u);
@@ -61,70 +76,60 @@ TEST_P(PipelineThreads, ReplayNeverDropsWhenTheConsumerIsSlow) {
   // must wait for one instead of dropping.
   PatternSourceOptions source_options;
   source_options.frames = 3 * kFrameSlots;
-  PatternSource source(source_options);
   CheckingProcessorOptions slow;
   slow.sleep_us = 2000;
-  CheckingProcessor processor(slow);
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options, slow);
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->frames_dropped, 0u);
-  EXPECT_EQ(processor.processed(), iota_indices(3 * kFrameSlots));
-  EXPECT_EQ(processor.pattern_mismatches(), 0u);
-  EXPECT_EQ(sink.indices(), iota_indices(3 * kFrameSlots));
+  EXPECT_EQ(doubles.processor.processed(), iota_indices(3 * kFrameSlots));
+  EXPECT_EQ(doubles.processor.pattern_mismatches(), 0u);
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(3 * kFrameSlots));
 }
 
 TEST_P(PipelineThreads, MaxFramesStopsReading) {
-  PatternSource source({});
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), 7});
+  DoublesRun doubles;
+  auto report = doubles.run({GetParam(), 7});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->frames_read, 7u);
-  EXPECT_EQ(sink.indices(), iota_indices(7));
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(7));
 }
 
 TEST_P(PipelineThreads, SourceFailureKeepsEveryFrameBeforeIt) {
   PatternSourceOptions source_options;
   source_options.fail_at = 5;
-  PatternSource source(source_options);
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options);
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_TRUE(report.ok()) << report.error().message;
   ASSERT_TRUE(report->input_failure.has_value());
   EXPECT_EQ(report->input_failure->code, ErrorCode::kInput);
   EXPECT_NE(report->input_failure->message.find("frame 5"), std::string::npos);
   EXPECT_EQ(report->frames_processed, 5u);
-  EXPECT_EQ(sink.indices(), iota_indices(5)) << "finish() released the held estimates";
-  EXPECT_EQ(sink.flushes(), 1);
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(5)) << "finish() released the held estimates";
+  EXPECT_EQ(doubles.sink.flushes(), 1);
 }
 
 TEST_P(PipelineThreads, ProcessorFailureStopsTheRun) {
   PatternSourceOptions source_options;
   source_options.frames = 200;
-  PatternSource source(source_options);
   CheckingProcessorOptions failing;
   failing.fail_at = 4;
-  CheckingProcessor processor(failing);
-  RecordingSink sink(256);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options, failing);
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_FALSE(report.ok());
   EXPECT_EQ(report.error().code, ErrorCode::kRuntime);
   EXPECT_NE(report.error().message.find("failed at frame 4"), std::string::npos) << report.error().message;
-  EXPECT_EQ(processor.processed(), iota_indices(4)) << "nothing processed after the failure";
+  EXPECT_EQ(doubles.processor.processed(), iota_indices(4)) << "nothing processed after the failure";
 }
 
 TEST_P(PipelineThreads, SinkFailureStopsTheRunWithTheSinksError) {
   PatternSourceOptions source_options;
   source_options.frames = 200;
-  PatternSource source(source_options);
-  CheckingProcessor processor({});
-  RecordingSink sink(256, /*fail_at_write=*/3);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options, {}, /*sink_fail_at_write=*/3);
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_FALSE(report.ok());
   EXPECT_NE(report.error().message.find("disk full"), std::string::npos) << report.error().message;
-  EXPECT_EQ(sink.indices(), iota_indices(3));
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(3));
 }
 
 
@@ -139,31 +144,29 @@ TEST_P(LivePipeline, DropsTheOldestFramesWithoutBlockingCapture) {
   PatternSourceOptions source_options;
   source_options.mode = SourceMode::kLive;
   source_options.frames = kFrames;
-  PatternSource source(source_options);
   std::atomic<bool> gate{false};
-  // Capture reaching the end of the stream with VO still held proves that
-  // capture never waited on VO.
-  source.on_end = [&gate] {
-    gate.store(true, std::memory_order_release);
-    gate.notify_all();
-  };
   CheckingProcessorOptions held;
   held.gate = &gate;
   held.held_frames = 0;
-  CheckingProcessor processor(held);
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {GetParam(), std::nullopt});
+  DoublesRun doubles(source_options, held);
+  // Capture reaching the end of the stream with VO still held proves that
+  // capture never waited on VO.
+  doubles.source.on_end = [&gate] {
+    gate.store(true, std::memory_order_release);
+    gate.notify_all();
+  };
+  auto report = doubles.run({GetParam(), std::nullopt});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->mode, SourceMode::kLive);
   EXPECT_EQ(report->frames_read, kFrames);
   EXPECT_EQ(report->frames_processed, kFrameSlots);
   EXPECT_EQ(report->frames_dropped, kFrames - kFrameSlots);
-  EXPECT_EQ(processor.order_violations(), 0u);
-  EXPECT_EQ(processor.pattern_mismatches(), 0u) << "a dropped slot's reuse never tore a frame VO was reading";
-  ASSERT_EQ(processor.processed().size(), kFrameSlots);
+  EXPECT_EQ(doubles.processor.order_violations(), 0u);
+  EXPECT_EQ(doubles.processor.pattern_mismatches(), 0u) << "a dropped slot's reuse never tore a frame VO was reading";
+  ASSERT_EQ(doubles.processor.processed().size(), kFrameSlots);
   // After VO's first frame come the kFrameSlots - 1 newest, consecutive.
-  for (std::size_t i = 1; i < kFrameSlots; ++i) EXPECT_EQ(processor.processed()[i], kFrames - kFrameSlots + i);
-  EXPECT_EQ(sink.indices(), processor.processed());
+  for (std::size_t i = 1; i < kFrameSlots; ++i) EXPECT_EQ(doubles.processor.processed()[i], kFrames - kFrameSlots + i);
+  EXPECT_EQ(doubles.sink.indices(), doubles.processor.processed());
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, LivePipeline, ::testing::Values(2, 3));
@@ -173,13 +176,11 @@ TEST(LivePipelineInline, ProcessesEveryFrameItReads) {
   // driver drops in its own queue).
   PatternSourceOptions source_options;
   source_options.mode = SourceMode::kLive;
-  PatternSource source(source_options);
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {1, std::nullopt});
+  DoublesRun doubles(source_options);
+  auto report = doubles.run({1, std::nullopt});
   ASSERT_TRUE(report.ok()) << report.error().message;
   EXPECT_EQ(report->frames_dropped, 0u);
-  EXPECT_EQ(sink.indices(), iota_indices(20));
+  EXPECT_EQ(doubles.sink.indices(), iota_indices(20));
 }
 
 // Counts the stage threads that started, from whichever thread calls.
@@ -193,13 +194,11 @@ class CountingHook final : public StageThreadHook {
 };
 
 TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
-  PatternSource source({});
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
+  DoublesRun doubles;
   CountingHook hook;
   PipelineOptions options{GetParam(), std::nullopt};
   options.stage_hook = &hook;
-  auto report = run_pipeline(source, processor, sink, options);
+  auto report = doubles.run(options);
   ASSERT_TRUE(report.ok()) << report.error().message;
   const int threads = std::min(GetParam(), kMaxStageThreads);
   EXPECT_EQ(hook.starts(Stage::kCapture), 1);
@@ -210,10 +209,8 @@ TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
 INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 8));
 
 TEST(Pipeline, ZeroThreadsIsAUsageError) {
-  PatternSource source({});
-  CheckingProcessor processor({});
-  RecordingSink sink(64);
-  auto report = run_pipeline(source, processor, sink, {0, std::nullopt});
+  DoublesRun doubles;
+  auto report = doubles.run({0, std::nullopt});
   ASSERT_FALSE(report.ok());
   EXPECT_EQ(report.error().code, ErrorCode::kUsage);
 }
