@@ -360,17 +360,15 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
   // window keyframe whose pose the bundle adjustment keeps up to date.
   const bool keyframe = is_keyframe(frame.index) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
   if (keyframe) {
+    // The window adjusts the new keyframe first, so that the tracks born
+    // here start from its adjusted pose.
     const Result<SE3> T_world_keyframe = add_keyframe(frame, T_world_cam);
     if (!T_world_keyframe) return T_world_keyframe.error();
     T_world_cam = *T_world_keyframe;
-  }
-  if (keyframe) {
     TrackOrigin origin;
     origin.frame_index = frame.index;
     origin.T_world_cam = T_world_cam;
     detect_features(origin);
-  }
-  if (keyframe) {
     last_keyframe_index_ = frame.index;
     points_at_keyframe_ = tracks_.points();
   }
