@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -24,10 +25,8 @@ namespace uno::cli {
 namespace {
 
 const std::vector<OptionSpec> kRunOptions = {
-    {"--calib", true},   {"--out", true},     {"--format", true}, {"--max-frames", true},
-    {"--threads", true}, {"--config", true},  {"--quiet", false},
-    {"--stats", false},  {"--realtime", false},
-    {"--threads", true}, {"--config", true},  {"--quiet", false},  {"--depth-prior", true},
+    {"--calib", true},   {"--out", true},    {"--format", true}, {"--max-frames", true}, {"--threads", true},
+    {"--config", true},  {"--quiet", false}, {"--stats", false}, {"--realtime", false},  {"--depth-prior", true},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -155,64 +154,101 @@ void print_evaluation(std::FILE* out, const Trajectory& estimate, const Trajecto
   std::fprintf(out, "%s\n", ate_summary_line(*ate, /*with_scale=*/true).c_str());
 }
 
+// Everything one run needs, opened before the first frame so that a bad
+// source, prior folder, output path or configuration fails up front.
+struct RunSession {
+  OpenedSource opened;
+  std::optional<std::uint64_t> total;       // frames the run will read, if known
+  std::unique_ptr<DepthPrior> depth_prior;  // NoDepthPrior without --depth-prior
+  std::unique_ptr<Odometry> odometry;
+  std::unique_ptr<RunSink> sink;
+};
+
+Result<RunSession> open_session(const RunOptions& options) {
+  RunSession session;
+  auto opened = open_source(options.source, options.source_options);
+  if (!opened) return opened.error();
+  session.opened = std::move(*opened);
+  const FrameSource& source = *session.opened.source;
+  session.total = options.max_frames ? std::min(*options.max_frames, source.frame_count().value_or(*options.max_frames))
+                                     : source.frame_count();
+  session.depth_prior = std::make_unique<NoDepthPrior>();
+  if (!options.depth_prior_dir.empty()) {
+    auto folder = io::DepthFolderPrior::open(options.depth_prior_dir, source.camera().width(), source.camera().height(),
+                                             session.total);
+    if (!folder) return folder.error();
+    session.depth_prior = std::move(*folder);
+  }
+  std::unique_ptr<TrajectoryFileSink> file;
+  if (!options.out_path.empty()) {
+    auto sink = TrajectoryFileSink::open(options.out_path, options.format);
+    if (!sink) return sink.error();
+    file = std::move(*sink);
+  }
+  // No folder: a null prior, so the odometry runs exactly as without the option.
+  auto odometry = Odometry::create(source.camera(), options.config,
+                                   options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get());
+  if (!odometry) return odometry.error();
+  session.odometry = std::move(*odometry);
+  session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
+  return session;
+}
+
+struct TimedReport {
+  pipeline::PipelineReport report;
+  double elapsed_ms = 0;
+};
+
+// The frames through the pipeline, with the progress line on a terminal.
+Result<TimedReport> run_session(RunSession& session, const RunOptions& options, std::FILE* err) {
+  const bool progress = !options.quiet && isatty(fileno(err));
+  const auto start = std::chrono::steady_clock::now();
+  OdometryStage stage(*session.odometry, progress ? err : nullptr, session.total);
+  pipeline::PipelineOptions pipeline_options{options.config.threads, session.total};
+#ifdef UNO_HAVE_REALTIME
+  platform::LinuxRealtime realtime(err);
+  if (options.realtime) pipeline_options.stage_hook = &realtime;
+#else
+  if (options.realtime) std::fprintf(err, "uno run: warning: --realtime is not available on this platform; ignored\n");
+#endif
+  auto report = pipeline::run_pipeline(*session.opened.source, stage, *session.sink, pipeline_options);
+  if (!report) return report.error();
+  if (progress) std::fprintf(err, "\n");
+  return TimedReport{std::move(*report), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+}
+
+void print_summary(std::FILE* out, const RunSession& session, const RunOptions& options, const TimedReport& timed) {
+  const pipeline::PipelineReport& report = timed.report;
+  const std::uint64_t frames = report.frames_processed;
+  const OdometryStats& stats = session.odometry->stats();
+  std::fprintf(out, "frames %llu  with pose %llu  without pose %llu  keyframes %llu  re-initialisations %llu  %.2f ms/frame\n",
+               static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.with_pose),
+               static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
+               static_cast<unsigned long long>(stats.reinitialisations),
+               frames > 0 ? timed.elapsed_ms / static_cast<double>(frames) : 0.0);
+  if (!options.quiet) std::fprintf(out, "%s\n", session.odometry->summary().c_str());
+  if (!options.quiet || report.frames_dropped > 0) print_pipeline(out, report);
+  if (options.stats) std::fputs(pipeline::latency_table(report.latency).c_str(), out);
+  if (!options.quiet) std::fprintf(out, "depth prior: %s\n", session.depth_prior->describe().c_str());
+  const Trajectory& estimate = session.sink->trajectory();
+  if (session.opened.groundtruth && !estimate.empty()) print_evaluation(out, estimate, *session.opened.groundtruth);
+}
+
 }  // namespace
 
 int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* err) {
   auto options = parse_run_options(argc, argv);
   if (!options) return fail(err, options.error());
-
-  auto opened = open_source(options->source, options->source_options);
-  if (!opened) return fail(err, opened.error());
-  FrameSource& source = *opened->source;
-
-  const std::optional<std::uint64_t> total = options->max_frames ? std::min(*options->max_frames, source.frame_count().value_or(*options->max_frames)) : source.frame_count();
-  std::unique_ptr<DepthPrior> depth_prior = std::make_unique<NoDepthPrior>();
-  if (!options->depth_prior_dir.empty()) {
-    auto folder = io::DepthFolderPrior::open(options->depth_prior_dir, source.camera().width(), source.camera().height(), total);
-    if (!folder) return fail(err, folder.error());
-    depth_prior = std::move(*folder);
-  }
-  std::unique_ptr<TrajectoryFileSink> file;
-  if (!options->out_path.empty()) {
-    auto sink = TrajectoryFileSink::open(options->out_path, options->format);
-    if (!sink) return fail(err, sink.error());
-    file = std::move(*sink);
-  }
-  // No folder: a null prior, so the odometry runs exactly as without the option.
-  auto odometry = Odometry::create(source.camera(), options->config,
-                                   options->depth_prior_dir.empty() ? nullptr : depth_prior.get());
-  if (!odometry) return fail(err, odometry.error());
-
-  RunSink sink(std::move(file), total.value_or(0));
-  const bool progress = !options->quiet && isatty(fileno(err));
+  auto session = open_session(*options);
+  if (!session) return fail(err, session.error());
+  const FrameSource& source = *session->opened.source;
   if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
-
-  const auto start = std::chrono::steady_clock::now();
-  OdometryStage stage(**odometry, progress ? err : nullptr, total);
-  pipeline::PipelineOptions pipeline_options{options->config.threads, total};
-#ifdef UNO_HAVE_REALTIME
-  platform::LinuxRealtime realtime(err);
-  if (options->realtime) pipeline_options.stage_hook = &realtime;
-#else
-  if (options->realtime) std::fprintf(err, "uno run: warning: --realtime is not available on this platform; ignored\n");
-#endif
-  auto report = pipeline::run_pipeline(source, stage, sink, pipeline_options);
-  if (!report) return fail(err, report.error());
-  const std::uint64_t frames = report->frames_processed;
-  const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (progress) std::fprintf(err, "\n");
-
-  const OdometryStats& stats = (*odometry)->stats();
-  std::fprintf(out, "frames %llu  with pose %llu  without pose %llu  keyframes %llu  re-initialisations %llu  %.2f ms/frame\n",
-               static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.with_pose),
-               static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
-               static_cast<unsigned long long>(stats.reinitialisations), frames > 0 ? elapsed_ms / static_cast<double>(frames) : 0.0);
-  if (!options->quiet) std::fprintf(out, "%s\n", (*odometry)->summary().c_str());
-  if (!options->quiet || report->frames_dropped > 0) print_pipeline(out, *report);
-  if (options->stats) std::fputs(pipeline::latency_table(report->latency).c_str(), out);
-  if (!options->quiet) std::fprintf(out, "depth prior: %s\n", depth_prior->describe().c_str());
-  if (opened->groundtruth && !sink.trajectory().empty()) print_evaluation(out, sink.trajectory(), *opened->groundtruth);
-  if (report->input_failure) return fail(err, *report->input_failure);
+  auto timed = run_session(*session, *options, err);
+  if (!timed) return fail(err, timed.error());
+  print_summary(out, *session, *options, *timed);
+  // The run ends cleanly on an input failure (the trajectory so far is
+  // written); the exit code still says what went wrong.
+  if (timed->report.input_failure) return fail(err, *timed->report.input_failure);
   return 0;
 }
 
