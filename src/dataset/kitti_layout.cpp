@@ -31,7 +31,7 @@ Result<fs::path> find_poses_file(const fs::path& dir, const DatasetOptions& opti
 }
 
 // KITTI poses carry no times: they take the frames' (times.txt), pose i for frame i.
-Status attach_kitti_groundtruth(const fs::path& poses_path, const std::vector<ImageEntry>& frames, Dataset* dataset) {
+Result<Trajectory> read_kitti_groundtruth(const fs::path& poses_path, const std::vector<ImageEntry>& frames) {
   auto trajectory = read_trajectory(poses_path.string(), TrajectoryFormat::kKitti);
   if (!trajectory) return trajectory.error();
   if (trajectory->size() != frames.size()) {
@@ -39,9 +39,7 @@ Status attach_kitti_groundtruth(const fs::path& poses_path, const std::vector<Im
                        " poses but the sequence has " + std::to_string(frames.size()) + " frames (one pose per frame)");
   }
   for (std::size_t i = 0; i < frames.size(); ++i) (*trajectory)[i].t_ns = frames[i].t_ns;
-  dataset->groundtruth = std::move(*trajectory);
-  dataset->groundtruth_path = poses_path.string();
-  return ok_status();
+  return trajectory;
 }
 
 Result<Camera> kitti_camera(const fs::path& dir, const DatasetOptions& options, const std::string& first_image) {
@@ -65,10 +63,18 @@ Result<Dataset> open_kitti_layout(const fs::path& dir, const DatasetOptions& opt
   auto poses_path = find_poses_file(dir, options);
   if (!poses_path) return poses_path.error();
 
-  const std::vector<ImageEntry> frame_times = *frames;
+  std::optional<Trajectory> groundtruth;
+  if (!poses_path->empty()) {
+    auto poses = read_kitti_groundtruth(*poses_path, *frames);
+    if (!poses) return poses.error();
+    groundtruth = std::move(*poses);
+  }
   auto dataset = make_dataset(DatasetLayout::kKitti, dir, *camera, std::move(*frames));
   if (!dataset) return dataset.error();
-  if (!poses_path->empty()) UNO_TRY(attach_kitti_groundtruth(*poses_path, frame_times, &*dataset));
+  if (groundtruth) {
+    dataset->groundtruth = std::move(*groundtruth);
+    dataset->groundtruth_path = poses_path->string();
+  }
   return dataset;
 }
 
