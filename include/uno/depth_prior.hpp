@@ -3,7 +3,9 @@
 // network) reaches the back-end. The odometry samples it at the tracked
 // pixels of each keyframe; the window bundle adjustment fits and refines a
 // per-keyframe map  metric depth = A * prior + B  (UNO.md, "Back-end"), so
-// the prior's own units, scale and shift do not matter.
+// the prior's own units, scale and shift do not matter. A prior whose map is
+// the same in every frame can have it held for the run instead
+// (OdometryConfig::depth_prior_one_map), which carries the scale.
 //
 // Ownership: the caller owns the prior and keeps it alive for as long as
 // the Odometry it was handed to (Odometry::create takes a non-owning

@@ -23,6 +23,14 @@ struct OdometryConfig {
   // 0.1 the synthetic drone's ATE gets worse, at 0.01 no sequence does and
   // TartanAir's improves most (README). Without a prior: no effect.
   double depth_prior_weight = 0.01;
+  // How the prior's affine map (metric = A * prior + B) varies. false: one
+  // map per keyframe, estimated in the window BA, as an affine-invariant
+  // monocular depth network needs. true: the prior has one map for the whole
+  // run (a folder of ground-truth, stereo or otherwise consistently scaled
+  // depth): the map fitted at the first keyframe with a prior is held fixed
+  // until the next re-initialisation, so the prior carries the initial scale
+  // forward and holds back scale drift.
+  bool depth_prior_one_map = false;
 };
 
 Result<OdometryConfig> load_odometry_config(const std::string& path);

@@ -25,6 +25,7 @@ struct WindowKeyframe {
   double affine_scale = 1.0;    // A, metres per prior unit
   double affine_shift_m = 0.0;  // B
   double prior_sigma_rel = 0.0;  // robust relative scatter of the fit (weighs the prior)
+  bool affine_held = false;     // (A, B) is the run's one map: a constant in the BA, not an unknown
 };
 
 using KeyframeWindow = ObservationRing<WindowKeyframe, kWindowKeyframes>;

@@ -31,6 +31,19 @@ constexpr IntKey kIntKeys[] = {
 // Beyond this the prior would drown the reprojection terms entirely.
 constexpr double kMaxDepthPriorWeight = 1000.0;
 
+Status read_bool(const cv::FileNode& node, const std::string& path, bool* value) {
+  // FileStorage hands YAML's true/false over as strings.
+  const std::string text = node.isString() ? static_cast<std::string>(node) : std::string();
+  if (node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1)) {
+    *value = static_cast<int>(node) == 1;
+  } else if (text == "true" || text == "false") {
+    *value = text == "true";
+  } else {
+    return usage_error(path + ": '" + node.name() + "' must be true or false");
+  }
+  return ok_status();
+}
+
 Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfig* config) {
   const std::string key = node.name();
   if (key == "ransac_seed") {
@@ -38,18 +51,8 @@ Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfi
     config->ransac_seed = static_cast<std::uint64_t>(static_cast<double>(node));
     return ok_status();
   }
-  if (key == "bundle_adjustment") {
-    // FileStorage hands YAML's true/false over as strings.
-    const std::string text = node.isString() ? static_cast<std::string>(node) : std::string();
-    if (node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1)) {
-      config->bundle_adjustment = static_cast<int>(node) == 1;
-    } else if (text == "true" || text == "false") {
-      config->bundle_adjustment = text == "true";
-    } else {
-      return usage_error(path + ": 'bundle_adjustment' must be true or false");
-    }
-    return ok_status();
-  }
+  if (key == "bundle_adjustment") return read_bool(node, path, &config->bundle_adjustment);
+  if (key == "depth_prior_one_map") return read_bool(node, path, &config->depth_prior_one_map);
   if (key == "depth_prior_weight") {
     if (!node.isInt() && !node.isReal()) return usage_error(path + ": 'depth_prior_weight' must be a number");
     const double value = static_cast<double>(node);

@@ -469,6 +469,24 @@ void VisualOdometry::fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* key
   keyframe->affine_shift_m = fit.affine_shift_m;
   keyframe->prior_sigma_rel = fit.sigma_rel;
   ++prior_keyframes_;
+  if (!config_.depth_prior_one_map) return;
+  // One map for the run, fitted once at a keyframe whose points have had
+  // some baseline: the first keyframes after initialisation triangulate
+  // from the shortest baselines (a homography start, worst), and a map held
+  // from them biased the synthetic drone's scale by 2-3 % (measured). Until
+  // then the keyframes carry no prior. Later keyframes take the held map
+  // instead of their own fit, which would absorb the scale drift built up
+  // since.
+  if (held_map_skipped_ < vo_params::kHeldMapSkipKeyframes) {
+    ++held_map_skipped_;
+    keyframe->has_affine = false;
+    return;
+  }
+  if (!held_map_) held_map_ = HeldAffineMap{fit.affine_scale, fit.affine_shift_m, fit.sigma_rel};
+  keyframe->affine_scale = held_map_->affine_scale;
+  keyframe->affine_shift_m = held_map_->affine_shift_m;
+  keyframe->prior_sigma_rel = held_map_->prior_sigma_rel;
+  keyframe->affine_held = true;
 }
 
 bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
@@ -478,6 +496,9 @@ bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
 
 void VisualOdometry::lose_tracking() {
   ++stats_.reinitialisations;
+  // The re-initialisation sets a new scale: the map is fitted again.
+  held_map_.reset();
+  held_map_skipped_ = 0;
   recovering_ = true;
   recovery_step_m_ = have_velocity_ ? T_prev_prevprev_.translation().norm() : 0.0;
 }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,14 @@ class VisualOdometry {
   int homography_inits_ = 0;
   int bundle_solves_ = 0;
   int prior_keyframes_ = 0;  // keyframes whose affine depth map was fitted
+  // depth_prior_one_map: the run's map (the first fit since initialisation).
+  struct HeldAffineMap {
+    double affine_scale;
+    double affine_shift_m;
+    double prior_sigma_rel;
+  };
+  std::optional<HeldAffineMap> held_map_;
+  int held_map_skipped_ = 0;  // keyframes since initialisation left without a prior
 };
 
 }  // namespace uno

@@ -44,6 +44,11 @@ constexpr int kKeyframeMaxGap = 10;
 constexpr double kBundleHuberPx = 0.5;
 // Image noise the depth prior's weight is balanced against (window_bundle.hpp).
 constexpr double kPriorPixelSigmaPx = 1.0;
+// depth_prior_one_map: keyframes after (re-)initialisation before the run's
+// affine map is fitted and held (measured on the synthetic sequences with
+// an affine-corrupted ground-truth prior, weight 0.1: skipping 0 biased the
+// drone's scale, 6 left too long a stretch unanchored; 3 helped all three).
+constexpr int kHeldMapSkipKeyframes = 3;
 
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;

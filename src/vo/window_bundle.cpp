@@ -49,10 +49,12 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
   report.landmarks = add_landmarks(window, tracks);
   report.observations = problem.num_observations();
   // Only keyframes that host a prior get (A, B) unknowns: an affine map no
-  // residual touches would make the system singular.
+  // residual touches would make the system singular. A held map stays a
+  // constant, so that the prior pins the landmarks' metric depths.
   for (int l = 0; l < problem.num_landmarks(); ++l) {
     if (!problem.landmark(l).has_prior()) continue;
-    problem.keyframe(problem.landmark(l).host_keyframe).has_affine = true;
+    const int host = problem.landmark(l).host_keyframe;
+    if (!window.record(host).affine_held) problem.keyframe(host).has_affine = true;
     ++report.priors;
   }
   if (report.landmarks == 0) return report;

@@ -54,7 +54,14 @@ struct Outcome {
   std::vector<PoseEstimate> estimates;
 };
 
-Outcome run_synthetic(MotionProfile profile, bool with_prior) {
+// depth_prior_one_map with a prior that has one map (ground truth under one
+// affine corruption): measured (weight 0.1) ATE car 0.0467 -> 0.0253 m,
+// drone 0.0062 -> 0.0051, handheld 0.0052 -> 0.0016; scale drift 1.0003 ->
+// 0.9993, 1.0016 -> 1.0012, 1.0198 -> 1.0009. The bound: at least this gain.
+constexpr double kOneMapAteFactor = 0.9;
+constexpr double kOneMapWeight = 0.1;
+
+Outcome run_synthetic(MotionProfile profile, bool with_prior, const OdometryConfig& config = {}) {
   SyntheticConfig sequence_config;
   sequence_config.profile = profile;
   sequence_config.render_depth = true;
@@ -62,7 +69,7 @@ Outcome run_synthetic(MotionProfile profile, bool with_prior) {
   EXPECT_TRUE(sequence.ok());
   if (!sequence.ok()) return {};
   GtDepthPrior prior(**sequence, AffineCorruption{});
-  auto run = run_vo(**sequence, OdometryConfig{}, with_prior ? &prior : nullptr);
+  auto run = run_vo(**sequence, config, with_prior ? &prior : nullptr);
   EXPECT_TRUE(run.ok()) << run.error().message;
   if (!run.ok()) return {};
   if (with_prior) {
@@ -78,17 +85,30 @@ Outcome run_synthetic(MotionProfile profile, bool with_prior) {
   return outcome;
 }
 
+// Per-keyframe maps (the default) must not make things worse; the prior's
+// one map, held (depth_prior_one_map), must carry the initial scale: the
+// ATE falls and the scale drift does not grow. Without a prior both
+// configurations are the same odometry, so one run serves as the reference.
 void expect_prior_helps(MotionProfile profile) {
   const Outcome without = run_synthetic(profile, false);
   const Outcome with = run_synthetic(profile, true);
-  std::printf("[ synthetic %s ] ATE without prior %.5f m, with prior %.5f m; scale drift %.4f -> %.4f  (%s)\n",
-              to_string(profile), without.ate_m, with.ate_m, without.drift, with.drift, with.summary.c_str());
+  OdometryConfig one_map;
+  one_map.depth_prior_one_map = true;
+  one_map.depth_prior_weight = kOneMapWeight;
+  const Outcome held = run_synthetic(profile, true, one_map);
+  std::printf("[ synthetic %s ] ATE without prior %.5f m, with prior %.5f m, with one held map %.5f m; "
+              "scale drift %.4f -> %.4f, %.4f  (%s)\n",
+              to_string(profile), without.ate_m, with.ate_m, held.ate_m, without.drift, with.drift, held.drift,
+              with.summary.c_str());
   ASSERT_GT(without.ate_m, 0.0);
   ASSERT_GT(with.ate_m, 0.0);
+  ASSERT_GT(held.ate_m, 0.0);
   EXPECT_NE(with.summary.find("depth prior fitted on"), std::string::npos) << with.summary;
   EXPECT_EQ(with.summary.find("depth prior fitted on 0 "), std::string::npos) << with.summary;
   EXPECT_LE(with.ate_m, kNotWorseFactor * without.ate_m) << to_string(profile);
   EXPECT_LE(std::abs(std::log(with.drift)), std::abs(std::log(without.drift)) + kDriftTolerance) << to_string(profile);
+  EXPECT_LE(held.ate_m, kOneMapAteFactor * without.ate_m) << to_string(profile);
+  EXPECT_LE(std::abs(std::log(held.drift)), std::abs(std::log(without.drift)) + kDriftTolerance) << to_string(profile);
 }
 
 TEST(VoDepthPrior, GroundTruthUnderAffineMapCar) { expect_prior_helps(MotionProfile::kCar); }

@@ -1,4 +1,4 @@
-// OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and their errors.
+// OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and map mode, and their errors.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -35,6 +35,18 @@ TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
   ASSERT_FALSE(config.ok());
   EXPECT_EQ(config.error().code, ErrorCode::kUsage);
   EXPECT_NE(config.error().message.find("bundle_adjustment"), std::string::npos);
+}
+
+TEST(OdometryConfig, DepthPriorOneMapSwitch) {
+  const ScratchDir dir("config");
+  EXPECT_FALSE(OdometryConfig{}.depth_prior_one_map);
+  auto on = load(dir, "depth_prior_one_map: true\n");
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  EXPECT_TRUE(on->depth_prior_one_map);
+  auto bad = load(dir, "depth_prior_one_map: sometimes\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, ErrorCode::kUsage);
+  EXPECT_NE(bad.error().message.find("depth_prior_one_map"), std::string::npos) << bad.error().message;
 }
 
 TEST(OdometryConfig, DepthPriorWeight) {
