@@ -74,6 +74,37 @@ Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfi
   return usage_error(path + ": unknown key '" + key + "'");
 }
 
+// Removes YAML comments: from a '#' at the start of a line or after white
+// space, outside quotes, to the end of the line. OpenCV 4.6's FileStorage
+// keeps a comment after a plain string as part of the value ("true    #
+// ..."), or reads it as a nested mapping when the comment has a colon in it;
+// after numbers it drops them. Stripping them first treats every key alike.
+std::string strip_comments(const std::string& yaml) {
+  std::string out;
+  out.reserve(yaml.size());
+  char quote = 0;
+  bool in_comment = false;
+  char previous = '\n';
+  for (const char c : yaml) {
+    if (c == '\n') {
+      in_comment = false;
+      quote = 0;
+    } else if (in_comment) {
+      continue;
+    } else if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#' && (previous == '\n' || previous == ' ' || previous == '\t')) {
+      in_comment = true;
+      continue;
+    }
+    out.push_back(c);
+    previous = c;
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<OdometryConfig> load_odometry_config(const std::string& path) {
@@ -81,7 +112,7 @@ Result<OdometryConfig> load_odometry_config(const std::string& path) {
   if (!in) return usage_error("cannot open config file '" + path + "'");
   std::stringstream text;
   text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = strip_comments(text.str());
   // FileStorage wants the YAML directive; hand-written configs rarely have it.
   if (yaml.rfind("%YAML", 0) != 0) yaml = "%YAML:1.0\n---\n" + yaml;
 

@@ -18,7 +18,10 @@ Result<OdometryConfig> load(const ScratchDir& dir, const std::string& text) {
 TEST(OdometryConfig, BundleAdjustmentSwitch) {
   const ScratchDir dir("config");
   EXPECT_TRUE(OdometryConfig{}.bundle_adjustment);
-  for (const char* off : {"bundle_adjustment: false\n", "bundle_adjustment: 0\n"}) {
+  // With a trailing comment too, as in the README's example and platform/deploy/uno.yaml.
+  for (const char* off : {"bundle_adjustment: false\n", "bundle_adjustment: 0\n",
+                          "bundle_adjustment: false    # front-end only\n",
+                          "# a comment line\nbundle_adjustment: false  # false: no window BA\n"}) {
     auto config = load(dir, off);
     ASSERT_TRUE(config.ok()) << config.error().message;
     EXPECT_FALSE(config->bundle_adjustment) << off;
