@@ -1,0 +1,12 @@
+# Example configuration for `uno run --config FILE` (installed as
+# share/uno/uno.yaml; the systemd unit uses it unless /etc/default/uno sets
+# UNO_CONFIG). Keys are the members of uno::OdometryConfig
+# (include/uno/odometry_config.hpp); unknown keys and out-of-range values are
+# errors. The values below are the defaults, except threads.
+max_features: 400          # tracked corners per frame [16, 2048]
+pyramid_levels: 4          # KLT pyramid depth [1, 6]
+grid_cell_px: 32           # corner detection grid cell [8, 256]
+ransac_seed: 24301         # RANSAC PRNG seed (with the frame index)
+threads: 3                 # capture | VO | output, one thread per stage (--threads overrides)
+bundle_adjustment: true    # false: front-end poses only (no window BA)
+depth_prior_weight: 0.01   # with --depth-prior: x the balanced prior weight [0, 1000]
