@@ -19,6 +19,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
@@ -28,9 +29,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # SIMD-width-dependent reduction order inside Eigen. These are interface
 # settings: code that includes uno's headers must see the same Eigen ABI.
 add_library(uno_build_flags INTERFACE)
-target_compile_options(uno_build_flags INTERFACE -ffp-contract=off -fno-fast-math -Wall -Wextra)
+# Warnings are the build's own business, not its users' (BUILD_INTERFACE:
+# not exported by find_package(uno)); the rest is.
+target_compile_options(uno_build_flags INTERFACE -ffp-contract=off -fno-fast-math "$<BUILD_INTERFACE:-Wall;-Wextra>")
+target_compile_features(uno_build_flags INTERFACE cxx_std_20)
 if(UNO_WERROR)
-  target_compile_options(uno_build_flags INTERFACE -Werror)
+  target_compile_options(uno_build_flags INTERFACE $<BUILD_INTERFACE:-Werror>)
 endif()
 target_compile_definitions(uno_build_flags INTERFACE EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=0)
 if(UNO_SANITIZE)
@@ -64,6 +68,10 @@ endforeach()
 if(UNO_BUILD_TRAINING)
   message(FATAL_ERROR "UNO_BUILD_TRAINING: the training tools are not in this tree yet.")
 endif()
+
+# ---- install (find_package(uno)) and the .deb packages ------------------------
+include(cmake/uno_install.cmake)
+include(cmake/uno_package.cmake)
 
 if(UNO_BUILD_TESTS)
   enable_testing()
