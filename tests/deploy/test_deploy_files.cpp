@@ -1,7 +1,7 @@
 // platform/deploy: the example config parses (through load_odometry_config,
 // the parser `uno run --config` uses) and the example systemd unit's
 // ExecStart is a valid `uno run` command line, run here on a few synthetic
-// frames instead of /dev/video0.
+// frames instead of /dev/video0 (and without --realtime).
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -59,42 +59,67 @@ TEST(DeployFiles, UnitHasTheRealTimeSettings) {
   EXPECT_NE(unit_value(unit, "ExecStart").find("--realtime"), std::string::npos);
 }
 
-TEST(DeployFiles, UnitCommandLineRuns) {
+// The unit's `uno run` arguments, with the camera, the config and the output
+// replaced by `camera`, the example config and `out`; without --realtime
+// when `realtime` is false.
+std::vector<std::string> unit_run_args(const std::string& camera, const std::string& out, bool realtime) {
   const std::string unit = read_text(kDeployDir + "/uno.service.in");
   std::istringstream exec(unit_value(unit, "ExecStart"));
   std::vector<std::string> words;
   for (std::string w; exec >> w;) words.push_back(w);
-  ASSERT_GE(words.size(), 3u);
+  EXPECT_GE(words.size(), 3u);
+  if (words.size() < 3) return {};
   EXPECT_EQ(words[0], "@UNO_BINDIR@/uno");
-  ASSERT_EQ(words[1], "run");
-
-  ScratchDir dir("deploy");
-  const std::string out = (dir / "trajectory.txt").string();
+  EXPECT_EQ(words[1], "run");
   std::vector<std::string> args;  // argv of run_command: "run" first
-  bool saw_camera = false, saw_out = false;
+  bool saw_camera = false, saw_config = false, saw_out = false;
   for (std::size_t i = 1; i < words.size(); ++i) {
     std::string w = words[i];
+    if (w == "--realtime" && !realtime) continue;
     if (w == "/dev/video0") {
-      w = "synthetic:drone";
+      w = camera;
       saw_camera = true;
     } else if (w == "${UNO_CONFIG}") {
       w = kDeployDir + "/uno.yaml";
+      saw_config = true;
     } else if (w == "/var/lib/uno/trajectory.txt") {
       w = out;
       saw_out = true;
     }
     args.push_back(w);
   }
-  EXPECT_TRUE(saw_camera);
-  EXPECT_TRUE(saw_out);
-  args.insert(args.end(), {"--max-frames", "20"});
+  EXPECT_TRUE(saw_camera && saw_config && saw_out);
+  return args;
+}
 
+int run(const std::vector<std::string>& args) {
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   std::FILE* sink = std::fopen("/dev/null", "w");
   const int rc = cli::run_command(static_cast<int>(argv.size()), argv.data(), sink, sink);
   std::fclose(sink);
-  EXPECT_EQ(rc, 0);
+  return rc;
+}
+
+// Every option of the unit's command line is one `uno run` takes: with a
+// camera that is not there the run gets past option parsing and the config
+// (exit 2 otherwise) and stops at the source (exit 3), before --realtime
+// would touch this process (mlockall under a sanitizer's shadow memory).
+TEST(DeployFiles, UnitCommandLineParses) {
+  ScratchDir dir("deploy");
+  const auto args = unit_run_args((dir / "no-camera").string(), (dir / "trajectory.txt").string(), true);
+  ASSERT_FALSE(args.empty());
+  EXPECT_EQ(run(args), 3);
+}
+
+// And it runs: 20 synthetic frames instead of the camera, without --realtime.
+TEST(DeployFiles, UnitCommandLineRuns) {
+  ScratchDir dir("deploy");
+  const std::string out = (dir / "trajectory.txt").string();
+  auto args = unit_run_args("synthetic:drone", out, false);
+  ASSERT_FALSE(args.empty());
+  args.insert(args.end(), {"--max-frames", "20"});
+  EXPECT_EQ(run(args), 0);
   EXPECT_FALSE(read_text(out).empty());
 }
 
