@@ -46,6 +46,7 @@ TEST(DeployFiles, ExampleConfigParses) {
   EXPECT_EQ(config->threads, 3);
   EXPECT_TRUE(config->bundle_adjustment);
   EXPECT_EQ(config->depth_prior_weight, defaults.depth_prior_weight);
+  EXPECT_EQ(config->depth_prior_one_map, defaults.depth_prior_one_map);
 }
 
 TEST(DeployFiles, UnitHasTheRealTimeSettings) {
