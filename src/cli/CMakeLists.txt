@@ -1,13 +1,21 @@
 # The subcommands as a library, so that tests can call `uno run` / `uno
 # record` in-process (the golden replay test runs under qemu-user, where a
 # child process of another architecture could not be started).
-add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp)
+add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp
+            camera_source.cpp cameras_command.cpp)
 target_include_directories(uno_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(uno_cli_commands PUBLIC uno)
 # --realtime (platform/realtime) where the platform has it.
 if(TARGET uno_platform_realtime)
   target_link_libraries(uno_cli_commands PRIVATE uno_platform_realtime)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_REALTIME=1)
+endif()
+
+# Cameras (platform/v4l2) where built: its headers the CLI includes are
+# free of Linux headers.
+if(TARGET uno_platform_v4l2)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_v4l2)
+  target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_V4L2=1)
 endif()
 
 add_executable(uno_cli main.cpp)

@@ -1,11 +1,13 @@
 // uno: the command-line front door. Subcommands:
 //   uno run [SOURCE] [options]   odometry on a dataset, synthetic sequence, ...
 //   uno record [SOURCE] OUT.unolog [options]   a source into a replay log
+//   uno cameras                  the attached cameras and their formats
 //   uno eval EST GT [options]    trajectory accuracy (ATE, RPE, KITTI)
 //   uno --version | --help
 #include <cstdio>
 #include <cstring>
 
+#include "cli/cameras_command.hpp"
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
 #include "eval/eval_command.hpp"
@@ -18,16 +20,20 @@ constexpr const char* kUsage =
     "commands:\n"
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
     "      [--threads N] [--config FILE] [--depth-prior FOLDER] [--quiet] [--stats] [--realtime]\n"
-    "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog)\n"
-    "      or synthetic:car|drone|handheld; none: the built-in synthetic sequence.\n"
+    "      [--pixel-format GREY|YUYV|NV12|MJPG] [--size WxH] [--fps N]\n"
+    "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog),\n"
+    "      synthetic:car|drone|handheld or a camera /dev/videoN; none: the built-in synthetic sequence.\n"
+    "      --pixel-format, --size, --fps: camera capture format (default: the cheapest to convert, 640x480).\n"
     "      --threads 1: every stage inline; 2: capture | VO + output; 3: capture | VO | output\n"
     "      (one thread per stage; N > 3 behaves as 3). --stats: per-stage latency table.\n"
     "      --realtime: SCHED_FIFO, CPU affinity and mlockall for the stage threads (warns if not permitted).\n"
-    "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet]\n"
+    "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet] [--pixel-format F] [--size WxH] [--fps N]\n"
     "      writes the frames of SOURCE (as for run) into a replay log that `uno run OUT.unolog` replays.\n"
+    "  cameras\n"
+    "      lists the attached cameras (V4L2) with their pixel formats and sizes.\n"
     "  eval EST GT [--format tum|kitti] [--no-scale] [--rpe-delta N] [--max-dt S] [--plot FILE.svg]\n"
     "\n"
-    "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure\n";
+    "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure (camera busy, lost mid-stream, ...)\n";
 
 }  // namespace
 
@@ -47,6 +53,7 @@ int main(int argc, char** argv) {
   }
   if (std::strcmp(command, "run") == 0) return uno::cli::run_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "record") == 0) return uno::cli::record_command(argc - 1, argv + 1, stdout, stderr);
+  if (std::strcmp(command, "cameras") == 0) return uno::cli::cameras_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "eval") == 0) return uno::eval_command(argc - 1, argv + 1, stdout, stderr);
   std::fprintf(stderr, "uno: unknown command '%s'\n\n%s", command, kUsage);
   return 2;

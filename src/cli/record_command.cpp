@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/camera_source.hpp"
 #include "cli/source_factory.hpp"
 #include "io/unolog_format.hpp"
 #include "io/unolog_writer.hpp"
@@ -21,6 +22,9 @@ const std::vector<OptionSpec> kRecordOptions = {
     {"--calib", true},
     {"--max-frames", true},
     {"--quiet", false},
+    {"--pixel-format", true},
+    {"--size", true},
+    {"--fps", true},
 };
 
 constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
@@ -57,6 +61,7 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
     return usage_error("the output '" + options.out_path + "' is the source itself");
   }
   options.source_options.calib_path = parsed->get("--calib").value_or("");
+  read_camera_options(*parsed, options.source_options);
   options.quiet = parsed->has("--quiet");
   if (auto n = parsed->get("--max-frames")) {
     auto count = parse_count("--max-frames", *n);
@@ -86,6 +91,7 @@ int record_command(int argc, const char* const* argv, std::FILE* out, std::FILE*
   auto opened = open_source(options->source, options->source_options);
   if (!opened) return fail(err, opened.error());
   FrameSource& source = *opened->source;
+  if (!opened->warning.empty()) std::fprintf(err, "uno record: warning: %s\n", opened->warning.c_str());
 
   auto writer = io::UnologWriter::create(options->out_path, source.camera(), source.describe());
   if (!writer) return fail(err, writer.error());

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/args.hpp"
+#include "cli/camera_source.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
@@ -28,6 +29,7 @@ const std::vector<OptionSpec> kRunOptions = {
     {"--threads", true}, {"--config", true},  {"--quiet", false},
     {"--stats", false},  {"--realtime", false},
     {"--threads", true}, {"--config", true},  {"--quiet", false},  {"--depth-prior", true},
+    {"--pixel-format", true}, {"--size", true}, {"--fps", true},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -79,6 +81,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   if (parsed->positional.size() > 1) return usage_error("run takes at most one SOURCE, got " + std::to_string(parsed->positional.size()));
   if (!parsed->positional.empty()) options.source = parsed->positional[0];
   options.source_options.calib_path = parsed->get("--calib").value_or("");
+  read_camera_options(*parsed, options.source_options);
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");
   options.stats = parsed->has("--stats");
@@ -164,6 +167,7 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   auto opened = open_source(options->source, options->source_options);
   if (!opened) return fail(err, opened.error());
   FrameSource& source = *opened->source;
+  if (!opened->warning.empty()) std::fprintf(err, "uno run: warning: %s\n", opened->warning.c_str());
 
   const std::optional<std::uint64_t> total = options->max_frames ? std::min(*options->max_frames, source.frame_count().value_or(*options->max_frames)) : source.frame_count();
   std::unique_ptr<DepthPrior> depth_prior = std::make_unique<NoDepthPrior>();

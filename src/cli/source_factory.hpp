@@ -4,6 +4,7 @@
 //   DIR                   a dataset folder (shared, TUM, EuRoC or KITTI layout)
 //   FILE                  a replay log (.unolog), told by its extension or its
 //                         magic bytes
+//   /dev/videoN           a V4L2 camera (camera_source.hpp), where built
 #pragma once
 
 #include <memory>
@@ -16,13 +17,24 @@
 
 namespace uno::cli {
 
+// Camera-only options, as typed (cameras parse them; others reject them).
+struct CameraOptions {
+  std::string pixel_format;  // --pixel-format GREY|YUYV|NV12|MJPG
+  std::string size;          // --size WxH
+  std::string fps;           // --fps N
+
+  bool any() const { return !pixel_format.empty() || !size.empty() || !fps.empty(); }
+};
+
 struct SourceOptions {
   std::string calib_path;  // overrides the dataset's or the replay log's calibration
+  CameraOptions camera;
 };
 
 struct OpenedSource {
   std::unique_ptr<FrameSource> source;
   std::optional<Trajectory> groundtruth;
+  std::string warning;  // for the user before the run (e.g. a guessed calibration); empty: none
 };
 
 Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& options);

@@ -1,4 +1,4 @@
-uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp)
+uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp)
 add_dependencies(test_cli uno_cli)
 # In-process `uno run`, every malloc of the process counted (own binary: the
 # interposed malloc must not change what the other CLI tests measure).

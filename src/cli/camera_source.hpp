@@ -1,0 +1,20 @@
+// The camera SOURCEs of `uno run` / `uno record`: /dev/videoN through the
+// V4L2 adapter (platform/v4l2) where the build has it. Without --calib the
+// camera runs on a documented pinhole guess, with a warning (README,
+// "Cameras (V4L2)").
+#pragma once
+
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/source_factory.hpp"
+
+namespace uno::cli {
+
+bool is_camera_spec(const std::string& spec);
+Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions& options);
+
+// --pixel-format, --size and --fps into options.camera (run and record share them).
+void read_camera_options(const ParsedArgs& parsed, SourceOptions& options);
+
+}  // namespace uno::cli

@@ -1,0 +1,11 @@
+// `uno cameras`: lists the attached cameras with their pixel formats and
+// sizes (V4L2 where built). Exit 0 with "no cameras found" when none are.
+#pragma once
+
+#include <cstdio>
+
+namespace uno::cli {
+
+int cameras_command(int argc, const char* const* argv, std::FILE* out, std::FILE* err);
+
+}  // namespace uno::cli
