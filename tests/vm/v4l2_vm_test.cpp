@@ -1,0 +1,194 @@
+// The V4L2 adapter against a real kernel driver (vivid), inside the VM that
+// tests/vm/run_vm_tests.sh boots. Not run on the host (no vivid there): the
+// VM script runs this binary; ctest runs the script (label vm).
+//
+// The tests run in file order and the disconnect test comes last: after
+// it, vivid's device stays gone until every handle on it is closed.
+#include <gtest/gtest.h>
+
+#include <time.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "cli/cli_runner.hpp"
+#include "support/allocation_counter.hpp"
+#include "v4l2/v4l2_source.hpp"
+#include "vm/vivid_device.hpp"
+
+namespace uno::platform {
+namespace {
+
+constexpr int kWidth = 320;  // a vivid webcam size; small, for TCG's ~5 fps
+constexpr int kHeight = 180;
+constexpr int kFrames = 5;
+// How far a frame time may be from CLOCK_MONOTONIC at dequeue: vivid stamps
+// the frame's ideal time (stream start + n x period), which runs ahead of
+// the clock when TCG emulation makes it late; another clock (realtime: ~1.8e18
+// ns) would be decades off.
+constexpr TimeNs kMaxClockOffsetNs = 10 * kNsPerSecond;
+
+class VividTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    device_ = test::find_vivid_capture();
+    if (device_.empty()) GTEST_SKIP() << "no vivid capture device (run inside tests/vm/run_vm_tests.sh)";
+  }
+  V4l2Request request(std::optional<CapturePixelFormat> format) const {
+    V4l2Request r;
+    r.device = device_;
+    r.format = format;
+    r.size = ImageSize{kWidth, kHeight};
+    return r;
+  }
+  std::string device_;
+};
+
+TimeNs monotonic_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<TimeNs>(ts.tv_sec) * kNsPerSecond + ts.tv_nsec;
+}
+
+bool has_texture(const ImageView& image) {
+  int lo = 255, hi = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      lo = std::min<int>(lo, image.at(x, y));
+      hi = std::max<int>(hi, image.at(x, y));
+    }
+  }
+  return hi - lo > 50;  // vivid's colour bars, in grey
+}
+
+void expect_streams(V4l2Source& source) {
+  TimeNs previous_ns = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    auto frame = source.next();
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    ASSERT_TRUE(frame->has_value());
+    const Frame& f = **frame;
+    EXPECT_EQ(f.index, static_cast<std::uint64_t>(i));
+    EXPECT_EQ(f.image.width, kWidth);
+    EXPECT_EQ(f.image.height, kHeight);
+    EXPECT_GT(f.t_ns, previous_ns) << "timestamps must increase";
+    const TimeNs now_ns = monotonic_now_ns();
+    EXPECT_LT(std::llabs(f.t_ns - now_ns), kMaxClockOffsetNs) << "a CLOCK_MONOTONIC time";
+    EXPECT_TRUE(has_texture(f.image));
+    previous_ns = f.t_ns;
+  }
+}
+
+TEST_F(VividTest, GreyYuyvAndNv12EachNegotiateAndStream) {
+  for (CapturePixelFormat format : {CapturePixelFormat::kGrey, CapturePixelFormat::kYuyv, CapturePixelFormat::kNv12}) {
+    SCOPED_TRACE(to_string(format));
+    auto source = V4l2Source::open(request(format));
+    ASSERT_TRUE(source.ok()) << source.error().message;
+    EXPECT_EQ((*source)->format().format, format);
+    EXPECT_EQ((*source)->format().width, kWidth);
+    EXPECT_EQ((*source)->format().height, kHeight);
+    EXPECT_EQ((*source)->mode(), SourceMode::kLive);
+    expect_streams(**source);
+  }
+}
+
+TEST_F(VividTest, PreferredFormatIsGreyWithoutARequest) {
+  auto source = V4l2Source::open(request(std::nullopt));
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  EXPECT_EQ((*source)->format().format, CapturePixelFormat::kGrey);
+}
+
+TEST_F(VividTest, ConversionMakesNoHeapAllocationPerFrame) {
+  auto source = V4l2Source::open(request(CapturePixelFormat::kYuyv));
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  ASSERT_TRUE((*source)->next().ok());  // warm-up
+  const std::size_t before = test::allocation_count();
+  for (int i = 0; i < kFrames; ++i) ASSERT_TRUE((*source)->next().ok());
+  EXPECT_EQ(test::allocation_count(), before);
+}
+
+TEST_F(VividTest, UnsupportedFormatListsWhatTheDeviceOffers) {
+  auto source = V4l2Source::open(request(CapturePixelFormat::kMjpeg));
+  ASSERT_FALSE(source.ok());
+  EXPECT_EQ(source.error().code, ErrorCode::kUsage);
+  const std::string& message = source.error().message;
+  EXPECT_NE(message.find("does not offer the pixel format MJPG; it offers: "), std::string::npos) << message;
+  for (const char* offered : {"YUYV", "GREY", "NV12"}) EXPECT_NE(message.find(offered), std::string::npos) << message;
+}
+
+TEST_F(VividTest, UnofferedSizeIsAUsageError) {
+  V4l2Request r = request(CapturePixelFormat::kYuyv);
+  r.size = ImageSize{333, 222};
+  auto source = V4l2Source::open(r);
+  ASSERT_FALSE(source.ok());
+  EXPECT_EQ(source.error().code, ErrorCode::kUsage);
+  EXPECT_NE(source.error().message.find("does not offer 333x222"), std::string::npos) << source.error().message;
+}
+
+TEST_F(VividTest, ABusyDeviceSaysSo) {
+  auto first = V4l2Source::open(request(CapturePixelFormat::kYuyv));
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  auto second = V4l2Source::open(request(CapturePixelFormat::kYuyv));
+  ASSERT_FALSE(second.ok());
+  EXPECT_EQ(second.error().code, ErrorCode::kRuntime);
+  EXPECT_NE(second.error().message.find("is busy"), std::string::npos) << second.error().message;
+}
+
+TEST_F(VividTest, UnoCamerasListsVividWithItsFormats) {
+  const auto result = test::run_uno("cameras");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find(device_ + "  vivid"), std::string::npos) << result.output;
+  for (const char* format : {"* GREY", "* YUYV", "* NV12"}) EXPECT_NE(result.output.find(format), std::string::npos) << result.output;
+}
+
+TEST_F(VividTest, RecordThenReplay) {
+  const std::string log = "/tmp/uno_vm_vivid.unolog";
+  const auto recorded = test::run_uno("record " + device_ + " " + log + " --max-frames 10 --size 320x180 --quiet");
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
+  EXPECT_NE(recorded.output.find("recorded 10 frames (320x180"), std::string::npos) << recorded.output;
+  EXPECT_NE(recorded.output.find("warning: no --calib for " + device_), std::string::npos) << recorded.output;
+  const auto replayed = test::run_uno("run " + log + " --quiet");
+  EXPECT_EQ(replayed.exit_code, 0) << replayed.output;
+  EXPECT_NE(replayed.output.find("frames 10 "), std::string::npos) << replayed.output;
+}
+
+std::size_t line_count(const std::string& text) {
+  std::size_t lines = 0;
+  for (char c : text) lines += c == '\n' ? 1 : 0;
+  return lines;
+}
+
+// Last: vivid's node is gone after this until the module is reloaded.
+TEST_F(VividTest, ZzUnpluggedMidStreamEndsTheRunWithExit4AndKeepsTheTrajectory) {
+  const std::string trajectory = "/tmp/uno_vm_unplug.txt";
+  std::filesystem::remove(trajectory);
+  std::string press_error = "not pressed";
+  std::thread unplug([&] {
+    // ~5 fps under TCG: several seconds make a few dozen frames.
+    std::this_thread::sleep_for(std::chrono::seconds(8));
+    press_error = test::press_vivid_disconnect(device_);
+  });
+  const auto result = test::run_uno("run " + device_ + " --size 320x180 --out " + trajectory + " --max-frames 100000 --threads 2");
+  unplug.join();
+  EXPECT_EQ(press_error, "");
+  EXPECT_EQ(result.exit_code, 4) << result.output;
+  EXPECT_NE(result.output.find("was lost mid-stream"), std::string::npos) << result.output;
+  unsigned long long frames = 0, with_pose = 0;
+  // The summary line; stderr (the error) may come before it in the output.
+  bool found = false;
+  for (auto at = result.output.find("frames "); at != std::string::npos && !found; at = result.output.find("frames ", at + 1)) {
+    found = std::sscanf(result.output.c_str() + at, "frames %llu with pose %llu", &frames, &with_pose) == 2;
+  }
+  ASSERT_TRUE(found) << result.output;
+  EXPECT_GT(frames, 0U);
+  ASSERT_TRUE(std::filesystem::exists(trajectory)) << "the trajectory file is kept";
+  EXPECT_EQ(line_count(test::read_file(trajectory)), with_pose) << "every pose so far is in the file";
+  std::printf("unplug run: %llu frames, %llu with pose\n", frames, with_pose);
+}
+
+}  // namespace
+}  // namespace uno::platform

@@ -1,0 +1,42 @@
+#include "vm/vivid_device.hpp"
+
+#include <fcntl.h>
+#include <linux/videodev2.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "v4l2/camera_list.hpp"
+
+namespace uno::test {
+
+std::string find_vivid_capture() {
+  for (const auto& camera : platform::list_v4l2_cameras()) {
+    if (camera.driver == "vivid") return camera.path;
+  }
+  return "";
+}
+
+std::string press_vivid_disconnect(const std::string& device) {
+  const int fd = ::open(device.c_str(), O_RDWR | O_NONBLOCK);
+  if (fd < 0) return "open " + device + ": " + std::strerror(errno);
+  v4l2_queryctrl query{};
+  query.id = V4L2_CTRL_FLAG_NEXT_CTRL;
+  std::string result = "no 'Disconnect' control on " + device;
+  while (ioctl(fd, VIDIOC_QUERYCTRL, &query) == 0) {
+    if (std::strcmp(reinterpret_cast<const char*>(query.name), "Disconnect") == 0) {
+      v4l2_control control{};
+      control.id = query.id;
+      control.value = 1;
+      result = ioctl(fd, VIDIOC_S_CTRL, &control) == 0 ? "" : std::string("VIDIOC_S_CTRL: ") + std::strerror(errno);
+      break;
+    }
+    query.id |= V4L2_CTRL_FLAG_NEXT_CTRL;
+  }
+  ::close(fd);
+  return result;
+}
+
+}  // namespace uno::test

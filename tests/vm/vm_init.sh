@@ -1,0 +1,33 @@
+#!/bin/busybox sh
+# /init of the VM tests' initramfs (run_vm_tests.sh builds it): load the
+# modules, mount the host root read-only, run the test command in it, print
+# its status on the console, power off.
+/bin/busybox --install -s /bin
+export PATH=/bin
+mount -t proc proc /proc
+mount -t sysfs sysfs /sys
+mount -t devtmpfs devtmpfs /dev
+
+status=1
+run() {
+  for ko in $(cat /modules/order); do
+    case "$ko" in
+      # One small capture-only vivid instance: no output, VBI, radio, SDR
+      # or touch nodes (bit 0: video capture); and its test controls.
+      vivid.ko) insmod /modules/vivid.ko n_devs=1 node_types=0x1 || return ;;
+      *) insmod "/modules/$ko" || return ;;
+    esac
+  done
+  # msize: 9p's default 8 KiB messages make loading host binaries slow.
+  mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=262144,cache=loose hostroot /host || return
+  for d in proc sys dev; do mount --bind /$d /host/$d || return; done
+  # The host root is read-only: what the tests write goes to tmpfs.
+  mount -t tmpfs tmpfs /host/tmp || return
+  mount -t tmpfs tmpfs /host/run || return
+  echo "vm: kernel $(uname -r), modules loaded, running: $(cat /test_command)"
+  chroot /host /bin/sh -c "cd /tmp && HOME=/tmp $(cat /test_command)"
+  status=$?
+}
+run
+echo "UNO_VM_STATUS=$status"
+poweroff -f
