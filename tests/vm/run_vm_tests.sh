@@ -55,8 +55,16 @@ add_module() {
   for dep in ${deps//,/ }; do add_module "$dep"; done
   order+=("$ko")
 }
-# virtio-9p for the host root; vivid for the camera.
+# virtio-9p for the host root; vivid for the camera; v4l2loopback (MJPEG
+# frames from the test), when build_v4l2loopback.sh built it.
 for m in virtio_pci 9pnet_virtio 9p vivid; do add_module "$m"; done
+loopback="$vm/v4l2loopback/v4l2loopback.ko"
+if [ -f "$loopback" ] && [ "$(cat "$vm/v4l2loopback/version")" = "$version" ]; then
+  add_module videodev
+  order+=("$loopback")
+else
+  echo "vm tests: no v4l2loopback for $version (tests/vm/build_v4l2loopback.sh $vm): the MJPEG test will skip" >&2
+fi
 
 # ---- the initramfs -------------------------------------------------------------
 initramfs="$vm/initramfs"

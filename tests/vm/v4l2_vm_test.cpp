@@ -18,6 +18,8 @@
 #include "cli/cli_runner.hpp"
 #include "support/allocation_counter.hpp"
 #include "v4l2/v4l2_source.hpp"
+#include "v4l2/test_jpeg.hpp"
+#include "vm/loopback_producer.hpp"
 #include "vm/vivid_device.hpp"
 
 namespace uno::platform {
@@ -154,6 +156,36 @@ TEST_F(VividTest, RecordThenReplay) {
   const auto replayed = test::run_uno("run " + log + " --quiet");
   EXPECT_EQ(replayed.exit_code, 0) << replayed.output;
   EXPECT_NE(replayed.output.find("frames 10 "), std::string::npos) << replayed.output;
+}
+
+// MJPEG through v4l2loopback: this test writes JPEG frames into the
+// loopback's output side, the adapter captures and decodes them.
+TEST(LoopbackTest, MjpegFramesAreDecodedToTheirLuma) {
+  const std::string device = test::find_loopback();
+  if (device.empty()) GTEST_SKIP() << "no v4l2loopback device (tests/vm/build_v4l2loopback.sh)";
+  constexpr int kJpegWidth = 320;
+  constexpr int kJpegHeight = 240;
+  const std::vector<std::uint8_t> jpeg = test::encode_test_jpeg(kJpegWidth, kJpegHeight);
+  test::LoopbackProducer producer;
+  ASSERT_EQ(producer.start(device, fourcc_of(CapturePixelFormat::kMjpeg), kJpegWidth, kJpegHeight, jpeg), "");
+  V4l2Request r;
+  r.device = device;
+  r.format = CapturePixelFormat::kMjpeg;
+  r.size = ImageSize{kJpegWidth, kJpegHeight};
+  auto source = V4l2Source::open(r);
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  TimeNs previous_ns = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    auto frame = (*source)->next();
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    ASSERT_TRUE(frame->has_value());
+    const ImageView& image = (**frame).image;
+    ASSERT_EQ(image.width, kJpegWidth);
+    ASSERT_EQ(image.height, kJpegHeight);
+    EXPECT_LE(test::worst_luma_error(image.data, image.stride_bytes, kJpegWidth, kJpegHeight), test::kJpegMaxLumaError);
+    EXPECT_GT((**frame).t_ns, previous_ns);
+    previous_ns = (**frame).t_ns;
+  }
 }
 
 std::size_t line_count(const std::string& text) {

@@ -15,6 +15,8 @@ run() {
       # One small capture-only vivid instance: no output, VBI, radio, SDR
       # or touch nodes (bit 0: video capture); and its test controls.
       vivid.ko) insmod /modules/vivid.ko n_devs=1 node_types=0x1 || return ;;
+      # A node both sides open (exclusive_caps=0), told apart by its label.
+      v4l2loopback.ko) insmod /modules/v4l2loopback.ko devices=1 exclusive_caps=0 card_label=uno-loopback || return ;;
       *) insmod "/modules/$ko" || return ;;
     esac
   done
