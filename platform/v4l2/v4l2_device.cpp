@@ -20,6 +20,7 @@
 #include "v4l2/format_negotiation.hpp"
 #include "v4l2/grey_conversion.hpp"
 #include "v4l2/mjpeg_decoder.hpp"
+#include "v4l2/stop_signals.hpp"
 #include "v4l2/v4l2_ioctl.hpp"
 #include "v4l2/v4l2_source.hpp"
 
@@ -41,6 +42,7 @@ struct V4l2Source::Device {
   bool streaming = false;
   Image grey;                   // the frame next() returns, allocated at open
   std::unique_ptr<MjpegDecoder> mjpeg;  // MJPG only
+  std::unique_ptr<StopSignals> stop;    // with stop_on_signals only
   std::uint64_t frames = 0;
 
   ~Device() {
@@ -217,23 +219,33 @@ TimeNs frame_time_ns(const v4l2_buffer& buf) {
   return now_monotonic_ns();
 }
 
-// Waits for a filled buffer: Ok(true) with buf filled, Ok(false) for a
-// buffer to skip (the driver flagged it corrupt), or the error.
-Result<bool> dequeue(V4l2Source::Device& d, v4l2_buffer& buf) {
+enum class Dequeued {
+  kFrame,  // buf holds a filled buffer
+  kSkip,   // the driver flagged the buffer corrupt; it is queued again
+  kStop,   // a stop signal came: the clean end of the stream
+};
+
+// Waits (bounded by kFrameTimeoutMs) for a filled buffer or a stop signal.
+Result<Dequeued> dequeue(V4l2Source::Device& d, v4l2_buffer& buf) {
   for (;;) {
-    pollfd p{d.fd, POLLIN, 0};
-    const int ready = poll(&p, 1, kFrameTimeoutMs);
+    std::array<pollfd, 2> fds = {{{d.fd, POLLIN, 0}, {d.stop ? d.stop->fd() : -1, POLLIN, 0}}};
+    const int ready = poll(fds.data(), fds.size(), kFrameTimeoutMs);
+    const pollfd& p = fds[0];
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0) return runtime_error("camera " + d.path + ": poll: " + errno_text(errno));
     if (ready == 0) {
       return runtime_error("camera " + d.path + " delivered no frame within " + std::to_string(kFrameTimeoutMs) +
                            " ms (poll timeout)");
     }
+    if ((fds[1].revents & POLLIN) != 0 && d.stop->take()) return Dequeued::kStop;
+    if ((p.revents & (POLLIN | POLLERR | POLLHUP)) == 0) continue;
     buf = {};
     buf.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buf.memory = V4L2_MEMORY_MMAP;
     if (xioctl(d.fd, VIDIOC_DQBUF, &buf) == 0) break;
-    if (errno == EAGAIN) continue;  // woken without a buffer: wait again
+    // Woken without a buffer: wait again (unless the driver reported an
+    // error, which repeats at once: that would spin).
+    if (errno == EAGAIN && (p.revents & (POLLERR | POLLHUP)) == 0) continue;
     if (errno == ENODEV || errno == EIO || errno == EPIPE || (p.revents & (POLLERR | POLLHUP)) != 0) {
       return lost_error(d.path, errno);
     }
@@ -241,9 +253,9 @@ Result<bool> dequeue(V4l2Source::Device& d, v4l2_buffer& buf) {
   }
   if ((buf.flags & V4L2_BUF_FLAG_ERROR) != 0 || buf.index >= static_cast<std::uint32_t>(d.buffer_count)) {
     UNO_TRY(queue_buffer(d, buf.index));
-    return false;
+    return Dequeued::kSkip;
   }
-  return true;
+  return Dequeued::kFrame;
 }
 
 Status convert(V4l2Source::Device& d, const std::uint8_t* data, std::size_t bytes) {
@@ -267,6 +279,11 @@ Status convert(V4l2Source::Device& d, const std::uint8_t* data, std::size_t byte
 Result<std::unique_ptr<V4l2Source>> V4l2Source::open(const V4l2Request& request) {
   auto d = std::make_unique<Device>();
   d->path = request.device;
+  if (request.stop_on_signals) {
+    auto stop = StopSignals::install();
+    if (!stop) return stop.error();
+    d->stop = std::move(*stop);
+  }
   UNO_TRY(open_node(*d));
   UNO_TRY(query_capabilities(*d));
   auto offered = enumerate_formats(d->fd);
@@ -312,7 +329,8 @@ Result<std::optional<Frame>> V4l2Source::next() {
   for (int corrupt = 0;; ++corrupt) {
     auto got = dequeue(d, buf);
     if (!got) return got.error();
-    if (!*got) continue;
+    if (*got == Dequeued::kStop) return std::optional<Frame>();
+    if (*got == Dequeued::kSkip) continue;
     const MappedBuffer& m = d.buffers[buf.index];
     const Status converted = convert(d, static_cast<const std::uint8_t*>(m.start), std::min<std::size_t>(buf.bytesused, m.length));
     // Back to the driver at once, converted or not: it must never run dry.

@@ -5,7 +5,7 @@
 // kMmapBuffers driver buffers and starts streaming; next() waits (poll, with
 // kFrameTimeoutMs) for the driver's next buffer, converts it to grey into a
 // buffer allocated at open, and gives the buffer straight back to the
-// driver. Frame times are the driver's CLOCK_MONOTONIC timestamps in ns,
+// driver; with stop_on_signals, Ctrl-C is the end of the stream. Frame times are the driver's CLOCK_MONOTONIC timestamps in ns,
 // the clock of the pipeline (steady_clock is CLOCK_MONOTONIC on Linux).
 //
 // This header names no Linux header (the device lives behind a pimpl), so
@@ -46,6 +46,9 @@ struct V4l2Request {
   std::optional<CapturePixelFormat> format;     // none: the preferred offered one
   std::optional<ImageSize> size;                // none: kDefaultCapture*, adjusted by the driver
   std::optional<int> frames_per_second;         // none: the driver's current rate
+  // SIGINT/SIGTERM end the stream cleanly (stop_signals.hpp); open() must
+  // then be called from the main thread before any other thread starts.
+  bool stop_on_signals = false;
 };
 
 struct NegotiatedFormat {

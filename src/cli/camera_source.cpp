@@ -29,6 +29,7 @@ Result<ImageSize> parse_size(const std::string& text) {
 Result<platform::V4l2Request> v4l2_request(const std::string& spec, const CameraOptions& camera) {
   platform::V4l2Request request;
   request.device = spec;
+  request.stop_on_signals = true;  // Ctrl-C ends a camera run cleanly; open_source runs before any thread
   if (!camera.pixel_format.empty()) {
     request.format = platform::parse_pixel_format(camera.pixel_format);
     if (!request.format) return usage_error("option '--pixel-format' expects GREY, YUYV, NV12 or MJPG, got '" + camera.pixel_format + "'");
