@@ -20,9 +20,13 @@ std::string find_loopback() {
   return "";
 }
 
-LoopbackProducer::~LoopbackProducer() {
+void LoopbackProducer::pause() {
   stop_.store(true);
   if (writer_.joinable()) writer_.join();
+}
+
+LoopbackProducer::~LoopbackProducer() {
+  pause();
   if (fd_ >= 0) ::close(fd_);
 }
 

@@ -18,9 +18,13 @@ std::string find_loopback();
 class LoopbackProducer {
  public:
   static constexpr int kFramePeriodMs = 50;
+  // Frames written but not yet read that a consumer may still get after pause().
+  static constexpr int kMaxBuffered = 8;
   ~LoopbackProducer();
   // "" on success, else what failed.
   std::string start(const std::string& device, std::uint32_t fourcc, int width, int height, std::vector<std::uint8_t> frame);
+  // No more frames (the device stays open): the consumer's next poll times out.
+  void pause();
 
  private:
   int fd_ = -1;

@@ -161,13 +161,14 @@ TEST_F(VividTest, RecordThenReplay) {
 
 // MJPEG through v4l2loopback: this test writes JPEG frames into the
 // loopback's output side, the adapter captures and decodes them.
-TEST(LoopbackTest, MjpegFramesAreDecodedToTheirLuma) {
+TEST(LoopbackTest, MjpegFramesAreDecodedToTheirLumaThenAStallTimesOut) {
   const std::string device = test::find_loopback();
   if (device.empty()) GTEST_SKIP() << "no v4l2loopback device (tests/vm/build_v4l2loopback.sh)";
   constexpr int kJpegWidth = 320;
   constexpr int kJpegHeight = 240;
   const std::vector<std::uint8_t> jpeg = test::encode_test_jpeg(kJpegWidth, kJpegHeight);
   test::LoopbackProducer producer;
+  using test::LoopbackProducer;
   ASSERT_EQ(producer.start(device, fourcc_of(CapturePixelFormat::kMjpeg), kJpegWidth, kJpegHeight, jpeg), "");
   V4l2Request r;
   r.device = device;
@@ -187,6 +188,14 @@ TEST(LoopbackTest, MjpegFramesAreDecodedToTheirLuma) {
     EXPECT_GT((**frame).t_ns, previous_ns);
     previous_ns = (**frame).t_ns;
   }
+  // A camera that stops sending: the poll timeout, an error (exit 4).
+  producer.pause();
+  Result<std::optional<Frame>> stalled = std::optional<Frame>();
+  for (int i = 0; i < LoopbackProducer::kMaxBuffered && stalled.ok(); ++i) stalled = (*source)->next();
+  ASSERT_FALSE(stalled.ok());
+  EXPECT_EQ(stalled.error().code, ErrorCode::kRuntime);
+  EXPECT_NE(stalled.error().message.find("delivered no frame within 5000 ms (poll timeout)"), std::string::npos)
+      << stalled.error().message;
 }
 
 std::size_t line_count(const std::string& text) {
