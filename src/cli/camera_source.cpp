@@ -1,6 +1,7 @@
 #include "cli/camera_source.hpp"
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "uno/calibration_io.hpp"
 #ifdef UNO_HAVE_V4L2
@@ -51,7 +52,12 @@ Result<platform::V4l2Request> v4l2_request(const std::string& spec, const Camera
 
 }  // namespace
 
-bool is_camera_spec(const std::string& spec) { return spec.rfind(kV4l2Prefix, 0) == 0; }
+bool is_camera_spec(const std::string& spec) {
+  // A character device too: udev's stable names (/dev/v4l/by-id/...) are
+  // symlinks to the videoN nodes.
+  std::error_code ec;
+  return spec.rfind(kV4l2Prefix, 0) == 0 || (!spec.empty() && std::filesystem::is_character_file(spec, ec));
+}
 
 void read_camera_options(const ParsedArgs& parsed, SourceOptions& options) {
   options.camera.pixel_format = parsed.get("--pixel-format").value_or("");

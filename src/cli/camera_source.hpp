@@ -11,6 +11,7 @@
 
 namespace uno::cli {
 
+// /dev/videoN, or any character device (e.g. /dev/v4l/by-id/... links).
 bool is_camera_spec(const std::string& spec);
 Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions& options);
 

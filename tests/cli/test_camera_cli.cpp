@@ -18,6 +18,12 @@ TEST(CameraCli, AMissingCameraIsAnInputErrorNamingIt) {
   EXPECT_EQ(run_uno("record /dev/video-uno-missing out.unolog").exit_code, 3);
 }
 
+TEST(CameraCli, ACharacterDeviceThatIsNoCameraSaysSo) {
+  const auto result = run_uno("run /dev/null");
+  EXPECT_EQ(result.exit_code, 3) << result.output;
+  EXPECT_NE(result.output.find("/dev/null is not a V4L2 device"), std::string::npos) << result.output;
+}
+
 TEST(CameraCli, CameraOptionsAreCheckedAndOnlyForCameras) {
   EXPECT_EQ(run_uno("run synthetic:car --size 640x480").exit_code, 2);
   EXPECT_EQ(run_uno("run /dev/video-uno-missing --size 640").exit_code, 2);
