@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/args.hpp"
+#include "cli/camera_source.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
@@ -25,8 +26,9 @@ namespace uno::cli {
 namespace {
 
 const std::vector<OptionSpec> kRunOptions = {
-    {"--calib", true},   {"--out", true},    {"--format", true}, {"--max-frames", true}, {"--threads", true},
-    {"--config", true},  {"--quiet", false}, {"--stats", false}, {"--realtime", false},  {"--depth-prior", true},
+    {"--calib", true},        {"--out", true},    {"--format", true}, {"--max-frames", true}, {"--threads", true},
+    {"--config", true},       {"--quiet", false}, {"--stats", false}, {"--realtime", false},  {"--depth-prior", true},
+    {"--pixel-format", true}, {"--size", true},   {"--fps", true},
 };
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -78,6 +80,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   if (parsed->positional.size() > 1) return usage_error("run takes at most one SOURCE, got " + std::to_string(parsed->positional.size()));
   if (!parsed->positional.empty()) options.source = parsed->positional[0];
   options.source_options.calib_path = parsed->get("--calib").value_or("");
+  read_camera_options(*parsed, options.source_options);
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");
   options.stats = parsed->has("--stats");
@@ -242,6 +245,7 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   auto session = open_session(*options);
   if (!session) return fail(err, session.error());
   const FrameSource& source = *session->opened.source;
+  if (!session->opened.warning.empty()) std::fprintf(err, "uno run: warning: %s\n", session->opened.warning.c_str());
   if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
   auto timed = run_session(*session, *options, err);
   if (!timed) return fail(err, timed.error());
