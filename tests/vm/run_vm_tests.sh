@@ -79,6 +79,7 @@ done
 # The command run in the host root: the test binary from the host's build
 # tree (same path inside, the root is the host's), in a writable /tmp.
 printf '%q ' "$test_binary" "$@" > "$initramfs/test_command"
+printf '%s' "$build" > "$initramfs/build_dir"
 cp "$here/vm_init.sh" "$initramfs/init"
 chmod +x "$initramfs/init"
 (cd "$initramfs" && find . | "$busybox" cpio -o -H newc 2>/dev/null | gzip -1) > "$vm/initramfs.cpio.gz"
@@ -92,6 +93,7 @@ timeout 900 "$qemu" -machine q35 -cpu max -m 1024 -smp 1 -nographic -no-reboot -
   -kernel "$root/boot/vmlinuz-$version" -initrd "$vm/initramfs.cpio.gz" \
   -append "console=ttyS0 panic=-1 quiet loglevel=4" \
   -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap \
+  -virtfs "local,path=$build,mount_tag=build,security_model=none,readonly=on,multidevs=remap" \
   < /dev/null 2>&1 | tee "$log" | sed -u 's/\r$//'
 status=$(sed -n 's/^.*UNO_VM_STATUS=\([0-9]*\).*$/\1/p' "$log" | tail -n1)
 [ -n "$status" ] || { echo "vm tests: the VM ended without a test status (see $log)" >&2; exit 1; }

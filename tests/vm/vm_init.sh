@@ -26,6 +26,11 @@ run() {
   # The host root is read-only: what the tests write goes to tmpfs.
   mount -t tmpfs tmpfs /host/tmp || return
   mount -t tmpfs tmpfs /host/run || return
+  # The build tree has its own share: under /tmp (a CI clone, say) the
+  # tmpfs above would hide it. Its path is the same inside.
+  build=$(cat /build_dir)
+  mkdir -p "/host$build" 2>/dev/null
+  mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=262144,cache=loose build "/host$build" || return
   echo "vm: kernel $(uname -r), modules loaded, running: $(cat /test_command)"
   chroot /host /bin/sh -c "cd /tmp && HOME=/tmp $(cat /test_command)"
   status=$?
