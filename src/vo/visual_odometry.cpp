@@ -464,29 +464,28 @@ void VisualOdometry::fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* key
                                               std::span<const int>(fit_index_.data(), m));
   // A non-positive scale means prior and geometry disagree on which points are near.
   if (!fit.ok || !(fit.affine_scale > 0.0)) return;
-  keyframe->has_affine = true;
-  keyframe->affine_scale = fit.affine_scale;
-  keyframe->affine_shift_m = fit.affine_shift_m;
-  keyframe->prior_sigma_rel = fit.sigma_rel;
-  ++prior_keyframes_;
-  if (!config_.depth_prior_one_map) return;
-  // One map for the run, fitted once at a keyframe whose points have had
-  // some baseline: the first keyframes after initialisation triangulate
-  // from the shortest baselines (a homography start, worst), and a map held
-  // from them biased the synthetic drone's scale by 2-3 % (measured). Until
-  // then the keyframes carry no prior. Later keyframes take the held map
-  // instead of their own fit, which would absorb the scale drift built up
-  // since.
-  if (held_map_skipped_ < vo_params::kHeldMapSkipKeyframes) {
-    ++held_map_skipped_;
-    keyframe->has_affine = false;
-    return;
+  HeldAffineMap map{fit.affine_scale, fit.affine_shift_m, fit.sigma_rel};
+  if (config_.depth_prior_one_map) {
+    // One map for the run, fitted once at a keyframe whose points have had
+    // some baseline: the first keyframes after initialisation triangulate
+    // from the shortest baselines (a homography start, worst), and a map
+    // held from them biased the synthetic drone's scale by 2-3 % (measured).
+    // Until then the keyframes carry no prior. Later keyframes take the held
+    // map instead of their own fit, which would absorb the scale drift
+    // built up since.
+    if (held_map_skipped_ < vo_params::kHeldMapSkipKeyframes) {
+      ++held_map_skipped_;
+      return;
+    }
+    if (!held_map_) held_map_ = map;
+    map = *held_map_;
+    keyframe->affine_held = true;
   }
-  if (!held_map_) held_map_ = HeldAffineMap{fit.affine_scale, fit.affine_shift_m, fit.sigma_rel};
-  keyframe->affine_scale = held_map_->affine_scale;
-  keyframe->affine_shift_m = held_map_->affine_shift_m;
-  keyframe->prior_sigma_rel = held_map_->prior_sigma_rel;
-  keyframe->affine_held = true;
+  keyframe->has_affine = true;
+  keyframe->affine_scale = map.affine_scale;
+  keyframe->affine_shift_m = map.affine_shift_m;
+  keyframe->prior_sigma_rel = map.prior_sigma_rel;
+  ++prior_keyframes_;
 }
 
 bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
