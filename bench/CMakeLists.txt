@@ -3,9 +3,10 @@ find_package(benchmark REQUIRED)
 # uno_add_bench(NAME source...): a Google Benchmark program in bin/.
 function(uno_add_bench name)
   add_executable(${name} ${ARGN})
-  # tests/support: the data-directory lookup the tests use too (data_dir.hpp).
+  # tests/support: the data-directory lookup the tests use too (data_dir.hpp);
+  # tests/: the scenes' random draws (support/random_draws.hpp).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support
-                                             ${PROJECT_SOURCE_DIR}/tests/support)
+                                             ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests)
   # Real frames when the shared data is there ($UNO_DATA_DIR overrides).
   target_compile_definitions(${name} PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   target_link_libraries(${name} PRIVATE uno benchmark::benchmark benchmark::benchmark_main)

@@ -12,6 +12,7 @@
 #include "geometry/five_point.hpp"
 #include "geometry/geometric_expert.hpp"
 #include "geometry/homography_ransac.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno {
 namespace {
@@ -26,12 +27,6 @@ struct Pair {
   std::vector<Vec3> ref_h, cur_h;
 };
 
-double gaussian(Prng& prng) {
-  const double u1 = 1.0 - prng.uniform01();
-  const double u2 = prng.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
 // Points 4-12 m ahead, a sideways-and-forward step with a few degrees of turn.
 Pair make_pair(std::uint64_t seed) {
   Prng prng(seed);
@@ -41,14 +36,15 @@ Pair make_pair(std::uint64_t seed) {
   const double sigma = kNoisePx / kFocalPx;
   Pair p;
   while (static_cast<int>(p.ref.size()) < kPoints) {
-    const Vec3 X = uniform(4, 12) * Vec3(uniform(-0.6, 0.6), uniform(-0.6, 0.6), 1.0);
+    const double depth_m = uniform(4, 12);
+    const Vec3 X = depth_m * test::uniform_vec2(prng, -0.6, 0.6).homogeneous();
     const Vec3 Xc = R * X + t;
     if (Xc.z() < 0.1) continue;
-    p.ref.push_back(X.hnormalized() + sigma * Vec2(gaussian(prng), gaussian(prng)));
-    p.cur.push_back(Xc.hnormalized() + sigma * Vec2(gaussian(prng), gaussian(prng)));
+    p.ref.push_back(X.hnormalized() + sigma * test::gaussian_vec2(prng));
+    p.cur.push_back(Xc.hnormalized() + sigma * test::gaussian_vec2(prng));
   }
   for (int i = 0; i < kPoints; ++i) {
-    if (uniform(0, 1) < kOutlierFraction) p.cur[i] = Vec2(uniform(-0.6, 0.6), uniform(-0.6, 0.6));
+    if (uniform(0, 1) < kOutlierFraction) p.cur[i] = test::uniform_vec2(prng, -0.6, 0.6);
     p.ref_h.emplace_back(p.ref[i].x(), p.ref[i].y(), 1.0);
     p.cur_h.emplace_back(p.cur[i].x(), p.cur[i].y(), 1.0);
   }

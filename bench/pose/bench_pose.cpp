@@ -123,7 +123,7 @@ void BM_TriangulateMultiView(benchmark::State& state) {
   for (int v = 0; v < n_views; ++v) {
     T_cam_world.push_back(SE3(Mat3::Identity(), Vec3(-0.2 * v, 0.05 * v, 0.0)));
     xy.push_back(project_normalized(T_cam_world.back() * p_world) +
-                 (kNoise_px / test::kSceneFocal_px) * Vec2(test::gaussian(prng), test::gaussian(prng)));
+                 (kNoise_px / test::kSceneFocal_px) * test::gaussian_vec2(prng));
   }
   for (auto _ : state) {
     Vec3 p;

@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "uno/det_math.hpp"
+
 namespace uno {
 
 using Vec2 = Eigen::Vector2d;
@@ -42,16 +44,27 @@ inline Mat3 so3_exp(const Vec3& phi) {
     b = 0.5 - theta2 / 24.0;
   } else {
     const double theta = std::sqrt(theta2);
-    a = std::sin(theta) / theta;
-    b = (1.0 - std::cos(theta)) / theta2;
+    double sin_theta, cos_theta;
+    det_sincos(theta, &sin_theta, &cos_theta);
+    a = sin_theta / theta;
+    b = (1.0 - cos_theta) / theta2;
   }
   return Mat3::Identity() + a * K + b * K * K;
 }
 
 // Inverse of so3_exp for a proper rotation; the angle is in [0, pi].
+// Through the unit quaternion (w, v) = (cos(theta/2), sin(theta/2) axis),
+// which Eigen takes from R with sqrt alone: theta = 2 atan2(|v|, |w|),
+// with det_atan2 rather than Eigen::AngleAxis' libm calls (same bits on
+// every platform), and phi = theta / sin(theta/2) * v, by its series near 0.
 inline Vec3 so3_log(const Mat3& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
+  const Quat q = Quat(R).normalized();
+  const Vec3 v = q.w() < 0.0 ? Vec3(-q.vec()) : Vec3(q.vec());  // w >= 0: theta in [0, pi]
+  const double w = std::abs(q.w());
+  const double sin_half = v.norm();
+  constexpr double kSeriesBelowSinHalf = 1e-8;  // theta / sin(theta/2) = 2 + theta^2 / 12 + ...
+  if (sin_half < kSeriesBelowSinHalf) return (2.0 / w) * v;  // 2 atan(s/w)/s = (2/w)(1 - s^2/(3w^2)): s^2 < 1e-16
+  return (2.0 * det_atan2(sin_half, w) / sin_half) * v;
 }
 
 class SE3 {
@@ -78,9 +91,9 @@ class SE3 {
       // (1 - cos) / theta^2 by the half-angle identity: 1 - cos(theta)
       // cancels to a 1e-4 relative error near theta = 1e-6, and b scales
       // the first-order term of V (the translation would be 1e-10 off).
-      const double sinc_half = std::sin(0.5 * theta) / (0.5 * theta);
+      const double sinc_half = det_sin(0.5 * theta) / (0.5 * theta);
       b = 0.5 * sinc_half * sinc_half;
-      c = (theta - std::sin(theta)) / (theta2 * theta);
+      c = (theta - det_sin(theta)) / (theta2 * theta);
     }
     const Mat3 V = Mat3::Identity() + b * K + c * K * K;
     return SE3(so3_exp(phi), V * rho);
@@ -121,7 +134,7 @@ class SE3 {
 // as 0, 1e-7 rad is 1% off).
 inline double rotation_angle_rad(const Mat3& R) {
   const Vec3 two_sin_axis(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
-  return std::atan2(0.5 * two_sin_axis.norm(), 0.5 * (R.trace() - 1.0));
+  return det_atan2(0.5 * two_sin_axis.norm(), 0.5 * (R.trace() - 1.0));
 }
 
 }  // namespace uno

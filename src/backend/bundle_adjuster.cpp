@@ -482,7 +482,8 @@ BundleReport BundleAdjuster::solve(BundleProblem& problem) {
     if (std::isfinite(trial_cost) && actual > 0.0 && predicted > 0.0) {
       // Nielsen's damping update: shrink lambda the more the model is trusted.
       const double rho = actual / predicted;
-      lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+      const double centred = 2.0 * rho - 1.0;
+      lambda *= std::max(1.0 / 3.0, 1.0 - centred * centred * centred);
       nu = 2.0;
       state_ = trial_;
       ++report.accepted_steps;

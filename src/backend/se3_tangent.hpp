@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "uno/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {
@@ -26,7 +27,9 @@ inline Mat3 so3_left_jacobian_inverse(const Vec3& phi) {
     c = 1.0 / 12.0 + theta2 / 720.0;
   } else {
     const double theta = std::sqrt(theta2);
-    c = 1.0 / theta2 - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+    double s, cos_theta;
+    det_sincos(theta, &s, &cos_theta);
+    c = 1.0 / theta2 - (1.0 + cos_theta) / (2.0 * theta * s);
   }
   return Mat3::Identity() - 0.5 * K + c * K * K;
 }
@@ -64,7 +67,8 @@ inline Mat3 se3_left_jacobian_q(const Vec3& rho, const Vec3& phi) {
     c3 = 1.0 / 120.0 - theta2 / 2520.0;
   } else {
     const double theta = std::sqrt(theta2);
-    const double s = std::sin(theta), c = std::cos(theta);
+    double s, c;
+    det_sincos(theta, &s, &c);
     c1 = (theta - s) / (theta2 * theta);
     c2 = (theta2 + 2.0 * c - 2.0) / (2.0 * theta2 * theta2);
     c3 = (2.0 * theta - 3.0 * s + theta * c) / (2.0 * theta2 * theta2 * theta);

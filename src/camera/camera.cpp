@@ -9,6 +9,7 @@
 #include "camera/kannala_brandt_model.hpp"
 #include "camera/pinhole_model.hpp"
 #include "camera/radtan_model.hpp"
+#include "uno/det_math.hpp"
 
 namespace uno {
 namespace {
@@ -192,7 +193,7 @@ bool Camera::undistort(const Vec2& uv, Vec2* xy) const {
       }
       // Rays at or beyond 90 degrees have no point on the plane z = 1.
       if (!(theta < 0.5 * std::numbers::pi)) return false;
-      *xy = theta_d == 0.0 ? Vec2::Zero() : Vec2(xy_d * (std::tan(theta) / theta_d));
+      *xy = theta_d == 0.0 ? Vec2::Zero() : Vec2(xy_d * (det_tan(theta) / theta_d));
       return std::isfinite(xy->x()) && std::isfinite(xy->y());
     }
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "uno/det_math.hpp"
+
 namespace uno::camera {
 namespace {
 
@@ -80,7 +82,7 @@ bool kb_distort_ray(const KannalaBrandtCoeffs& c, double max_theta_rad, const Ve
   const double z = p_cam.z();
   const double r2 = x * x + y * y;
   const double r = std::sqrt(r2);
-  const double theta = std::atan2(r, z);
+  const double theta = det_atan2(r, z);
   if (!(theta < max_theta_rad) || !std::isfinite(r2 + z * z)) return false;
 
   if (r == 0.0) {
@@ -154,8 +156,10 @@ bool kb_unproject_plane(const KannalaBrandtCoeffs& c, double max_theta_rad, cons
     *bearing = Vec3(0.0, 0.0, 1.0);
     return true;
   }
-  const double radial = std::sin(theta) / theta_d;
-  *bearing = Vec3(xy_d.x() * radial, xy_d.y() * radial, std::cos(theta));
+  double sin_theta, cos_theta;
+  det_sincos(theta, &sin_theta, &cos_theta);
+  const double radial = sin_theta / theta_d;
+  *bearing = Vec3(xy_d.x() * radial, xy_d.y() * radial, cos_theta);
   return true;
 }
 

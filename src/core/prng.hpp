@@ -4,7 +4,10 @@
 // is not: its algorithm is implementation-defined, so uno draws its own.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+
+#include "uno/det_math.hpp"
 
 namespace uno {
 
@@ -46,6 +49,17 @@ class Prng {
   // Uniform double in [0, 1) from the top 53 bits (exact, portable).
   double uniform01() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
+  // Uniform double in [lo, hi).
+  double uniform_in(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+
+  // Standard normal sample by Box-Muller, with det_log / det_cos: the same
+  // bits on every platform (std::normal_distribution's are not).
+  double gaussian() {
+    const double u1 = 1.0 - uniform01();  // (0, 1]: the log stays finite
+    const double u2 = uniform01();
+    return std::sqrt(-2.0 * det_log(u1)) * det_cos(2.0 * kPi * u2);
+  }
+
   std::uint32_t next_u32() { return static_cast<std::uint32_t>(next_u64() >> 32); }
 
   // Mixes two values into a seed, e.g. (config seed, frame index).
@@ -55,6 +69,7 @@ class Prng {
   }
 
  private:
+  static constexpr double kPi = 3.14159265358979323846;
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);

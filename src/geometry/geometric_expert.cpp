@@ -17,6 +17,7 @@
 #include "geometry/planar_pose.hpp"
 #include "geometry/rotation_fit.hpp"
 #include "geometry/triangulation.hpp"
+#include "uno/det_math.hpp"
 
 namespace uno {
 namespace {
@@ -310,7 +311,7 @@ RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<c
     return rotation_only(R_rot, parallax,
                          format_reason("rotation only: parallax %.3f deg, no translation detected", parallax));
   }
-  const double tan_min_parallax = std::tan(params_.min_parallax_deg * kDegToRad);
+  const double tan_min_parallax = det_tan(params_.min_parallax_deg * kDegToRad);
   auto parallax_trust = [&](double parallax_deg) {
     if (params_.min_parallax_deg <= 0) return 1.0;
     return std::min(1.0, parallax_deg / (kFullTrustParallaxMultiple * params_.min_parallax_deg));

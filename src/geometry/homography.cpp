@@ -32,7 +32,7 @@ Normaliser hartley_normaliser(ForEachPoint for_each_point) {
   cx /= count;
   cy /= count;
   double spread = 0;
-  for_each_point([&](const Vec3& p) { spread += std::hypot(p.x() - cx, p.y() - cy); });
+  for_each_point([&](const Vec3& p) { spread += std::sqrt((p.x() - cx) * (p.x() - cx) + (p.y() - cy) * (p.y() - cy)); });
   spread /= count;
   if (!(spread > kMinSpread)) return out;
   const double s = std::sqrt(2.0) / spread;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "uno/det_math.hpp"
+
 namespace uno {
 namespace {
 
@@ -117,7 +119,7 @@ class TransferProblem {
   }
 
  private:
-  double loss(double r2) const { return c2_ > 0 ? c2_ * std::log1p(r2 / c2_) : r2; }
+  double loss(double r2) const { return c2_ > 0 ? c2_ * det_log1p(r2 / c2_) : r2; }
   double weight(double r2) const { return c2_ > 0 ? 1.0 / (1.0 + r2 / c2_) : 1.0; }
 
   std::span<const Vec3> x_ref_;

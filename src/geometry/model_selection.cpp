@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "uno/det_math.hpp"
+
 namespace uno {
 namespace {
 
@@ -35,8 +37,8 @@ GricScore compute_gric(const GricModel& model, std::span<const double> err2, std
     ++out.points;
   }
   const double n = out.points;
-  const double lambda1 = std::log(kDataDim);
-  const double lambda2 = std::log(kDataDim * std::max(n, 1.0));
+  const double lambda1 = det_log(kDataDim);
+  const double lambda2 = det_log(kDataDim * std::max(n, 1.0));
   out.score += lambda1 * model.manifold_dim * n + lambda2 * model.params;
   return out;
 }

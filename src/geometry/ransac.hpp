@@ -9,6 +9,7 @@
 #include <span>
 
 #include "core/prng.hpp"
+#include "uno/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {
@@ -35,12 +36,14 @@ void draw_sample(Prng& prng, int n, int (&out)[K]) {
 // Draws needed to see one all-inlier sample with probability `confidence`
 // when a fraction `inlier_ratio` of the data are inliers.
 inline int adaptive_iterations(double inlier_ratio, int sample_size, const RansacParams& params) {
-  const double p_good_sample = std::pow(std::clamp(inlier_ratio, 0.0, 1.0), sample_size);
+  const double ratio = std::clamp(inlier_ratio, 0.0, 1.0);
+  double p_good_sample = 1.0;
+  for (int i = 0; i < sample_size; ++i) p_good_sample *= ratio;
   int needed = params.max_iterations;
   if (p_good_sample >= 1.0) {
     needed = 1;
   } else if (p_good_sample > 0.0) {
-    const double n = std::log(1.0 - params.confidence) / std::log1p(-p_good_sample);
+    const double n = det_log1p(-params.confidence) / det_log1p(-p_good_sample);
     if (n < static_cast<double>(params.max_iterations)) needed = static_cast<int>(std::ceil(n));
   }
   return std::clamp(needed, std::min(params.min_iterations, params.max_iterations), params.max_iterations);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "uno/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {
@@ -42,7 +43,7 @@ inline RayDepths triangulate_depths(const Mat3& R_cur_ref, const Vec3& t_cur_ref
 // viewing rays at the point, radians. Scale-free: it needs no translation.
 inline double ray_angle_rad(const Mat3& R_cur_ref, const Vec3& x_ref, const Vec3& x_cur) {
   const Vec3 a = R_cur_ref * x_ref;
-  return std::atan2(a.cross(x_cur).norm(), a.dot(x_cur));
+  return det_atan2(a.cross(x_cur).norm(), a.dot(x_cur));
 }
 
 }  // namespace uno

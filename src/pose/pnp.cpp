@@ -8,6 +8,7 @@
 #include "pose/p3p.hpp"
 #include "pose/point_set_geometry.hpp"
 #include "pose/reprojection_jacobian.hpp"
+#include "uno/det_math.hpp"
 
 namespace uno {
 namespace {
@@ -38,9 +39,9 @@ int adaptive_iterations(int inliers, int n, double confidence, int max_iteration
   const double w = static_cast<double>(inliers) / n;
   const double p_good_sample = w * w * w;
   if (p_good_sample >= 1.0) return 1;
-  const double denom = std::log1p(-p_good_sample);
+  const double denom = det_log1p(-p_good_sample);
   if (!(denom < 0.0)) return max_iterations;
-  const double k = std::ceil(std::log1p(-confidence) / denom);
+  const double k = std::ceil(det_log1p(-confidence) / denom);
   return static_cast<int>(std::clamp(k, 1.0, static_cast<double>(max_iterations)));
 }
 

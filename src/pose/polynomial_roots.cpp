@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "uno/det_math.hpp"
+
 namespace uno {
 namespace {
 
@@ -65,7 +67,7 @@ int solve_cubic_real(double c3, double c2, double c1, double c0, double (&roots)
   int n = 0;
   if (disc > 0.0) {
     // One real root (Cardano), arranged to avoid cancellation.
-    const double u = std::cbrt(-0.5 * q - std::copysign(std::sqrt(disc), q));
+    const double u = det_cbrt(-0.5 * q - std::copysign(std::sqrt(disc), q));
     const double v = (u == 0.0) ? 0.0 : -p / (3.0 * u);
     roots[n++] = u + v - shift;
   } else if (p == 0.0) {
@@ -74,8 +76,8 @@ int solve_cubic_real(double c3, double c2, double c1, double c0, double (&roots)
     // Three real roots (trigonometric form).
     const double r = std::sqrt(-p / 3.0);
     const double arg = std::clamp(1.5 * q / (p * r), -1.0, 1.0);
-    const double phi = std::acos(arg) / 3.0;
-    for (int k = 0; k < 3; ++k) roots[n++] = 2.0 * r * std::cos(phi - 2.0 * std::numbers::pi * k / 3.0) - shift;
+    const double phi = det_acos(arg) / 3.0;
+    for (int k = 0; k < 3; ++k) roots[n++] = 2.0 * r * det_cos(phi - 2.0 * std::numbers::pi * k / 3.0) - shift;
   }
   for (int i = 0; i < n; ++i) roots[i] = polish_cubic_root(a, b, c, roots[i]);
   std::sort(roots, roots + n, [](double x, double y) { return std::abs(x) > std::abs(y); });

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "pose/reprojection_jacobian.hpp"
+#include "uno/det_math.hpp"
 
 namespace uno {
 namespace {
@@ -24,7 +25,7 @@ constexpr double kRelativeStepTolerance = 1e-12;
 double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 // atan2 of |a x b| and a . b stays accurate for nearly parallel rays, where acos loses half the digits.
-double ray_angle_deg(const Vec3& a, const Vec3& b) { return rad_to_deg(std::atan2(a.cross(b).norm(), a.dot(b))); }
+double ray_angle_deg(const Vec3& a, const Vec3& b) { return rad_to_deg(det_atan2(a.cross(b).norm(), a.dot(b))); }
 
 // Sum of squared reprojection errors; +inf if the point is behind a camera.
 double reprojection_cost(std::span<const SE3> T_cam_world, std::span<const Vec2> xy, const Vec3& p_world) {

@@ -12,24 +12,20 @@
 
 #include "backend/bundle_problem.hpp"
 #include "core/prng.hpp"
+#include "uno/det_math.hpp"
 #include "uno/se3.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno::test {
 
 constexpr double kBundleFocal_px = 500.0;
 constexpr double kBundleHalfFov_norm = 0.6;
 
-inline double uniform_in(Prng& prng, double lo, double hi) { return lo + (hi - lo) * prng.uniform01(); }
-
-inline double normal(Prng& prng) {
-  const double u1 = 1.0 - prng.uniform01();
-  const double u2 = prng.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
+inline double uniform_in(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
 
 inline Vec3 unit_vector(Prng& prng) {
   for (;;) {
-    const Vec3 v(uniform_in(prng, -1, 1), uniform_in(prng, -1, 1), uniform_in(prng, -1, 1));
+    const Vec3 v = uniform_vec3(prng, -1.0, 1.0);
     if (v.squaredNorm() > 1e-4 && v.squaredNorm() <= 1.0) return v.normalized();
   }
 }
@@ -65,13 +61,14 @@ inline BundleScene make_bundle_scene(std::uint64_t seed, const BundleSceneSpec& 
   BundleScene scene;
   scene.noise_norm = spec.noise_px / kBundleFocal_px;
   for (int k = 0; k < spec.keyframes; ++k) {
-    const Vec3 c_world(spec.step_m * 0.8 * k, 0.05 * std::sin(0.9 * k), spec.step_m * 0.6 * k);
+    const Vec3 c_world(spec.step_m * 0.8 * k, 0.05 * det_sin(0.9 * k), spec.step_m * 0.6 * k);
     const Mat3 R_world_cam = so3_exp(Vec3(0.01 * k, 0.03 * k, -0.005 * k));
     scene.T_cam_world.push_back(SE3(R_world_cam, c_world).inverse());
   }
   while (static_cast<int>(scene.landmarks.size()) < spec.landmarks) {
     const int host = static_cast<int>(prng.uniform(static_cast<std::uint32_t>(spec.keyframes)));
-    const Vec2 xy_true(uniform_in(prng, -0.5, 0.5), uniform_in(prng, -0.4, 0.4));
+    const double x_true = uniform_in(prng, -0.5, 0.5);
+    const Vec2 xy_true(x_true, uniform_in(prng, -0.4, 0.4));
     const double depth_m = uniform_in(prng, spec.depth_min_m, spec.depth_max_m);
     const Vec3 p_world = scene.T_cam_world[static_cast<std::size_t>(host)].inverse() *
                          (depth_m * Vec3(xy_true.x(), xy_true.y(), 1.0));
@@ -83,10 +80,10 @@ inline BundleScene make_bundle_scene(std::uint64_t seed, const BundleSceneSpec& 
       const Vec2 xy = p_cam.head<2>() / p_cam.z();
       if (std::abs(xy.x()) > kBundleHalfFov_norm || std::abs(xy.y()) > kBundleHalfFov_norm) continue;
       seen.push_back({static_cast<int>(scene.landmarks.size()), k,
-                      xy + scene.noise_norm * Vec2(normal(prng), normal(prng))});
+                      xy + scene.noise_norm * gaussian_vec2(prng)});
     }
     if (seen.size() < 2) continue;
-    scene.landmarks.push_back({host, xy_true + scene.noise_norm * Vec2(normal(prng), normal(prng)), 1.0 / depth_m, depth_m});
+    scene.landmarks.push_back({host, xy_true + scene.noise_norm * gaussian_vec2(prng), 1.0 / depth_m, depth_m});
     scene.observations.insert(scene.observations.end(), seen.begin(), seen.end());
   }
   return scene;

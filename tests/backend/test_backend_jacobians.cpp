@@ -28,12 +28,12 @@ TEST(BackendJacobians, InverseDepthReprojectionMatchesNumeric) {
     xi_w.tail<3>() = 0.2 * test::unit_vector(prng);
     const SE3 T_host_world = SE3::exp(xi_w);
     Vec6 xi_rel;
-    xi_rel.head<3>() = Vec3(test::uniform_in(prng, -0.4, 0.4), test::uniform_in(prng, -0.2, 0.2), test::uniform_in(prng, -0.3, 0.3));
+    xi_rel.head<3>() = test::uniform_vec3(prng, Vec3(-0.4, -0.2, -0.3), Vec3(0.4, 0.2, 0.3));
     xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
     const SE3 T_target_world = SE3::exp(xi_rel) * T_host_world;
-    const Vec2 xy_host(test::uniform_in(prng, -0.5, 0.5), test::uniform_in(prng, -0.5, 0.5));
+    const Vec2 xy_host = test::uniform_vec2(prng, -0.5, 0.5);
     const double inv_depth = test::uniform_in(prng, 0.1, 0.5);
-    const Vec2 xy_obs(test::uniform_in(prng, -0.5, 0.5), test::uniform_in(prng, -0.5, 0.5));
+    const Vec2 xy_obs = test::uniform_vec2(prng, -0.5, 0.5);
 
     auto residual = [&](const SE3& T_tw, const SE3& T_hw, double rho) {
       Vec2 r;

@@ -1,4 +1,5 @@
 uno_add_test(test_core
+  det_math_test.cpp
   se3_test.cpp
   prng_test.cpp
   result_test.cpp

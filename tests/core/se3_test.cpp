@@ -8,6 +8,7 @@
 
 #include "core/prng.hpp"
 #include "uno/se3.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno {
 namespace {
@@ -46,7 +47,7 @@ Mat4 twist_hat(const Vec6& xi) {
 
 Vec3 random_unit(Prng& prng) {
   while (true) {
-    const Vec3 v(2.0 * prng.uniform01() - 1.0, 2.0 * prng.uniform01() - 1.0, 2.0 * prng.uniform01() - 1.0);
+    const Vec3 v = test::uniform_vec3(prng, -1.0, 1.0);
     if (v.norm() > 0.1 && v.norm() < 1.0) return v.normalized();
   }
 }
@@ -54,7 +55,8 @@ Vec3 random_unit(Prng& prng) {
 SE3 random_pose(Prng& prng) {
   Vec6 xi;
   xi.head<3>() = 5.0 * random_unit(prng);
-  xi.tail<3>() = (kPi * prng.uniform01()) * random_unit(prng);
+  const double angle_rad = kPi * prng.uniform01();
+  xi.tail<3>() = angle_rad * random_unit(prng);
   return SE3::exp(xi);
 }
 
@@ -103,7 +105,8 @@ TEST(So3, LogInvertsExpAtSmallAndLargeAngles) {
 TEST(So3, LogOfRandomRotationsStaysInTheBall) {
   Prng prng(kSeed);
   for (int i = 0; i < kRandomTrials; ++i) {
-    const Vec3 phi = (kPi * prng.uniform01()) * random_unit(prng);
+    const double angle_rad = kPi * prng.uniform01();
+    const Vec3 phi = angle_rad * random_unit(prng);
     const Vec3 phi_back = so3_log(so3_exp(phi));
     EXPECT_LE(phi_back.norm(), kPi + 1e-15);
     EXPECT_LT((phi_back - phi).norm(), 1e-9);

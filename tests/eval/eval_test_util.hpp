@@ -13,20 +13,19 @@
 #include "core/prng.hpp"
 #include "uno/eval.hpp"
 #include "uno/trajectory.hpp"
+#include "support/random_draws.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno::test {
 
-inline double uniform(Prng& prng, double lo, double hi) { return lo + (hi - lo) * prng.uniform01(); }
-
-inline Vec3 uniform_vec3(Prng& prng, double lo, double hi) {
-  return Vec3(uniform(prng, lo, hi), uniform(prng, lo, hi), uniform(prng, lo, hi));
-}
+inline double uniform(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
 
 // A wandering 6-DoF trajectory (not planar, not collinear), t0 + i * dt.
 inline Trajectory random_walk(std::uint64_t seed, int n, TimeNs t0_ns, TimeNs dt_ns) {
   Prng prng(seed);
   Trajectory trajectory;
-  SE3 T = SE3(so3_exp(uniform_vec3(prng, -1, 1)), uniform_vec3(prng, -5, 5));
+  const Vec3 phi = uniform_vec3(prng, -1, 1);
+  SE3 T = SE3(so3_exp(phi), uniform_vec3(prng, -5, 5));
   for (int i = 0; i < n; ++i) {
     trajectory.push_back({t0_ns + i * dt_ns, T});
     Vec6 xi;

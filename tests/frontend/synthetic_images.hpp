@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/prng.hpp"
+#include "uno/det_math.hpp"
 #include "uno/image.hpp"
 
 namespace uno::test {
@@ -25,15 +26,17 @@ class SmoothTexture {
   explicit SmoothTexture(std::uint64_t seed) {
     Prng prng(seed);
     for (Wave& w : waves_) {
-      const double wavelength_px = kMinWavelengthPx * std::pow(kMaxWavelengthPx / kMinWavelengthPx, prng.uniform01());
+      const double wavelength_px = kMinWavelengthPx * det_exp(prng.uniform01() * det_log(kMaxWavelengthPx / kMinWavelengthPx));
       const double angle = 2.0 * M_PI * prng.uniform01();
       const double k = 2.0 * M_PI / wavelength_px;
-      w = Wave{k * std::cos(angle), k * std::sin(angle), 2.0 * M_PI * prng.uniform01()};
+      double sin_angle, cos_angle;
+      det_sincos(angle, &sin_angle, &cos_angle);
+      w = Wave{k * cos_angle, k * sin_angle, 2.0 * M_PI * prng.uniform01()};
     }
   }
   double operator()(double x, double y) const {
     double v = 0.0;
-    for (const Wave& w : waves_) v += std::sin(w.kx * x + w.ky * y + w.phase);
+    for (const Wave& w : waves_) v += det_sin(w.kx * x + w.ky * y + w.phase);  // the same images on every platform
     return 128.0 + kAmplitude * v;
   }
   // Image with pixel (x, y) = f(x - shift_x, y - shift_y) + offset: the

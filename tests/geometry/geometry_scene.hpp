@@ -11,6 +11,7 @@
 #include "core/prng.hpp"
 #include "geometry/essential.hpp"
 #include "uno/se3.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno::test {
 
@@ -46,18 +47,17 @@ struct Scene {
 class SceneRng {
  public:
   explicit SceneRng(std::uint64_t seed) : prng_(seed) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * prng_.uniform01(); }
-  // Box-Muller on the portable uniforms.
-  double gaussian() {
-    const double u1 = 1.0 - prng_.uniform01();  // (0, 1]
-    const double u2 = prng_.uniform01();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  double uniform(double lo, double hi) { return prng_.uniform_in(lo, hi); }
+  double gaussian() { return prng_.gaussian(); }
+  // Vectors in a fixed draw order (support/random_draws.hpp says why).
+  Vec2 uniform2(double lo, double hi) { return uniform_vec2(prng_, lo, hi); }
+  Vec2 gaussian2() { return gaussian_vec2(prng_); }
+  Vec3 uniform3(const Vec3& lo, const Vec3& hi) { return uniform_vec3(prng_, lo, hi); }
+  Vec3 unit_vector() { return gaussian_vec3(prng_).normalized(); }
+  Mat3 rotation(double max_angle_rad) {
+    const Vec3 axis = unit_vector();
+    return so3_exp(axis * uniform(0.0, max_angle_rad));
   }
-  Vec3 unit_vector() {
-    Vec3 v(gaussian(), gaussian(), gaussian());
-    return v.normalized();
-  }
-  Mat3 rotation(double max_angle_rad) { return so3_exp(unit_vector() * uniform(0.0, max_angle_rad)); }
 
  private:
   Prng prng_;
@@ -75,7 +75,7 @@ inline Scene make_scene(const SceneSpec& spec) {
     return X.z() > 0.1 && std::abs(X.x() / X.z()) <= w && std::abs(X.y() / X.z()) <= w;
   };
   while (static_cast<int>(scene.xy_ref.size()) < spec.points) {
-    const Vec3 ray(rng.uniform(-w, w), rng.uniform(-w, w), 1.0);
+    const Vec3 ray = rng.uniform2(-w, w).homogeneous();
     double depth = rng.uniform(spec.depth_min_m, spec.depth_max_m);
     const bool on_plane = spec.planar && rng.uniform(0.0, 1.0) >= spec.off_plane_fraction;
     if (on_plane) {
@@ -87,8 +87,8 @@ inline Scene make_scene(const SceneSpec& spec) {
     const Vec3 X_ref = depth * ray;
     const Vec3 X_cur = spec.R_cur_ref * X_ref + spec.t_cur_ref;
     if (!in_view(X_cur)) continue;
-    Vec2 ref = X_ref.hnormalized() + sigma * Vec2(rng.gaussian(), rng.gaussian());
-    Vec2 cur = X_cur.hnormalized() + sigma * Vec2(rng.gaussian(), rng.gaussian());
+    Vec2 ref = X_ref.hnormalized() + sigma * rng.gaussian2();
+    Vec2 cur = X_cur.hnormalized() + sigma * rng.gaussian2();
     scene.xy_ref.push_back(ref);
     scene.xy_cur.push_back(cur);
     scene.is_inlier.push_back(1);
@@ -106,7 +106,7 @@ inline Scene make_scene(const SceneSpec& spec) {
       const Vec3 xr(scene.xy_ref[i].x(), scene.xy_ref[i].y(), 1.0);
       bool placed = false;
       for (int attempt = 0; attempt < kTriesPerPoint && !placed; ++attempt) {
-        const Vec2 cur(rng.uniform(-w, w), rng.uniform(-w, w));
+        const Vec2 cur = rng.uniform2(-w, w);
         const Vec3 xc(cur.x(), cur.y(), 1.0);
         const bool far_from_epipolar =
             spec.t_cur_ref.norm() == 0 || essential_sampson_sq(E, xr, xc) > min_error * min_error;

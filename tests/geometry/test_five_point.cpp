@@ -22,7 +22,7 @@ FivePointCase random_case(test::SceneRng& rng) {
   const Vec3 t = rng.unit_vector();
   int k = 0;
   while (k < kFivePointSampleSize) {
-    const Vec3 X_ref(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(2, 10));
+    const Vec3 X_ref = rng.uniform3(Vec3(-3, -3, 2), Vec3(3, 3, 10));
     const Vec3 X_cur = R * X_ref + t;
     if (X_cur.z() < 0.5) continue;
     c.x_ref[k] = X_ref / X_ref.z();
@@ -85,7 +85,7 @@ TEST(FivePoint, SidewaysAndForwardMotionAreSolved) {
     const Mat3 R = so3_exp(Vec3(0.01, -0.02, 0.005));
     FivePointCase c;
     for (int k = 0; k < kFivePointSampleSize; ++k) {
-      const Vec3 X_ref(rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(5, 15));
+      const Vec3 X_ref = rng.uniform3(Vec3(-3, -2, 5), Vec3(3, 2, 15));
       c.x_ref[k] = X_ref / X_ref.z();
       const Vec3 X_cur = R * X_ref + t;
       c.x_cur[k] = X_cur / X_cur.z();

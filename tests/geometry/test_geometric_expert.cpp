@@ -11,6 +11,12 @@ namespace uno {
 namespace {
 
 constexpr double kFocalPx = 500.0;
+// The noise floor of noisy_scene's data (0.5 px, 300 points, 30 %
+// outliers): over 40 scenes x 3 RANSAC seeds per motion of kMotions the
+// rotation error is 0.035-0.045 deg at the median, 0.07-0.18 deg at the
+// 99th percentile and 0.22 deg at worst, and every seed reaches the same
+// optimum (the error is the data's, not the search's).
+constexpr double kRotationToleranceDeg = 0.25;
 
 RelativePoseParams default_params() {
   RelativePoseParams params;
@@ -90,7 +96,7 @@ TEST(GeometricExpert, RecoversMotionWithThirtyPercentOutliersAndHalfPixelNoise) 
       const test::Scene scene = test::make_scene(noisy_scene(so3_exp(m.rotation_vector), m.translation_m, scene_seed));
       const Outcome r = solve(scene, 1234);
       ASSERT_EQ(r.pose.model, RelativePoseModel::kEssential) << r.reason;
-      EXPECT_LT(test::rotation_error_deg(r.pose.R_cur_ref, scene.R_cur_ref), 0.1);
+      EXPECT_LT(test::rotation_error_deg(r.pose.R_cur_ref, scene.R_cur_ref), kRotationToleranceDeg);
       EXPECT_LT(test::direction_error_deg(r.pose.t_cur_ref, scene.t_cur_ref), 1.0);
       EXPECT_NEAR(r.pose.t_cur_ref.norm(), 1.0, 1e-12);
       const MaskQuality q = compare_mask(r, scene);
@@ -137,10 +143,12 @@ TEST(GeometricExpert, SameSeedGivesTheSameBits) {
   }
   expect_identical(first, solve(scene, 99));
 
-  // Another seed draws other samples but must still be right.
+  // Another seed draws other samples but must still be right: at the
+  // same optimum, which is within the noise floor of the truth.
   const Outcome reseeded = solve(expert, scene, 100);
   ASSERT_EQ(reseeded.pose.model, RelativePoseModel::kEssential);
-  EXPECT_LT(test::rotation_error_deg(reseeded.pose.R_cur_ref, scene.R_cur_ref), 0.1);
+  EXPECT_LT(test::rotation_error_deg(reseeded.pose.R_cur_ref, first.pose.R_cur_ref), 1e-3);
+  EXPECT_LT(test::rotation_error_deg(reseeded.pose.R_cur_ref, scene.R_cur_ref), kRotationToleranceDeg);
   EXPECT_LT(test::direction_error_deg(reseeded.pose.t_cur_ref, scene.t_cur_ref), 1.0);
 }
 
@@ -271,8 +279,8 @@ TEST(GeometricExpert, AllOutliersFailWithAReason) {
     test::SceneRng rng(n);
     std::vector<Vec2> ref(n), cur(n);
     for (int i = 0; i < n; ++i) {
-      ref[i] = Vec2(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
-      cur[i] = Vec2(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
+      ref[i] = rng.uniform2(-0.6, 0.6);
+      cur[i] = rng.uniform2(-0.6, 0.6);
     }
     GeometricExpert expert;
     ASSERT_TRUE(expert.configure(kMaxGeometryPoints, default_params()).ok());

@@ -30,7 +30,7 @@ TEST(GeometryAllocation, EstimateDoesNotAllocateAfterConfigure) {
   const test::Scene scenes[] = {test::make_scene(general), test::make_scene(rotation), test::make_scene(planar)};
   std::vector<Vec2> noise(300);
   test::SceneRng rng(5);
-  for (auto& p : noise) p = Vec2(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
+  for (auto& p : noise) p = rng.uniform2(-0.6, 0.6);
 
   GeometricExpert expert;
   ASSERT_TRUE(expert.configure(kMaxGeometryPoints, RelativePoseParams{}).ok());

@@ -31,8 +31,9 @@ struct PlaneCase {
 PlaneCase random_plane_case(test::SceneRng& rng) {
   PlaneCase c;
   c.R = rng.rotation(0.3);
-  c.t = rng.unit_vector() * rng.uniform(0.2, 1.5);
-  c.n = (Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 1.0)).normalized();
+  c.t = rng.unit_vector();
+  c.t *= rng.uniform(0.2, 1.5);
+  c.n = rng.uniform2(-0.5, 0.5).homogeneous().normalized();
   c.d = rng.uniform(3, 10);
   return c;
 }
@@ -40,7 +41,7 @@ PlaneCase random_plane_case(test::SceneRng& rng) {
 std::vector<Vec3> points_on_plane(const PlaneCase& c, test::SceneRng& rng, int count, std::vector<Vec3>& x_cur) {
   std::vector<Vec3> x_ref;
   while (static_cast<int>(x_ref.size()) < count) {
-    const Vec3 ray(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), 1.0);
+    const Vec3 ray = rng.uniform2(-0.6, 0.6).homogeneous();
     const double depth = c.d / c.n.dot(ray);
     const Vec3 X_cur = c.R * (depth * ray) + c.t;
     if (depth <= 0 || X_cur.z() <= 0.1) continue;
@@ -79,7 +80,7 @@ TEST(Homography, LeastSquaresDltAndRefinementFitNoisyPlanes) {
   std::vector<Vec3> cur;
   std::vector<Vec3> ref = points_on_plane(c, rng, 200, cur);
   const double sigma = 0.5 / 500.0;
-  for (auto& p : cur) p += sigma * Vec3(rng.gaussian(), rng.gaussian(), 0.0);
+  for (auto& p : cur) p.head<2>() += sigma * rng.gaussian2();
   const std::vector<std::uint8_t> all(ref.size(), 1);
   Mat3 H;
   ASSERT_TRUE(fit_homography_dlt(ref, cur, all, H));
@@ -161,13 +162,17 @@ PlanarScene homogeneous_scene(const test::SceneSpec& spec) {
 
 test::SceneSpec slanted_wall() {
   // Seen while moving sideways and forward: the second decomposition that
-  // survives the sign test puts part of the wall behind the camera.
+  // survives the sign test puts part of the wall behind the camera. With
+  // the step mostly sideways (1.5 m against 0.4 m forward) that part is the
+  // left sixth of the view (n' = (0.91, 0.05, 0.42)), so every random draw
+  // of 150 points has a score of points in it; a 0.9 m step tilts n' until
+  // it only grazes the image corner and the test rests on a lucky draw.
   test::SceneSpec spec;
   spec.planar = true;
   spec.plane_normal_ref = Vec3(0.3, -0.2, 1.0).normalized();
   spec.plane_distance_m = 6.0;
   spec.R_cur_ref = so3_exp(Vec3(0.02, 0.08, -0.01));
-  spec.t_cur_ref = Vec3(0.9, 0.1, 0.4);
+  spec.t_cur_ref = Vec3(1.5, 0.1, 0.4);
   spec.points = 150;
   return spec;
 }

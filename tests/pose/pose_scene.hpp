@@ -10,6 +10,7 @@
 
 #include "core/prng.hpp"
 #include "uno/se3.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno::test {
 
@@ -32,18 +33,11 @@ struct PnpScene {
   std::vector<std::uint8_t> outlier;  // 1 where xy is a gross outlier
 };
 
-inline double uniform(Prng& prng, double lo, double hi) { return lo + (hi - lo) * prng.uniform01(); }
-
-// Box-Muller: a standard normal sample from two portable uniforms.
-inline double gaussian(Prng& prng) {
-  const double u1 = 1.0 - prng.uniform01();  // (0, 1]: log stays finite
-  const double u2 = prng.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
+inline double uniform(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
 
 inline Vec3 random_unit_vector(Prng& prng) {
   for (;;) {
-    const Vec3 v(uniform(prng, -1, 1), uniform(prng, -1, 1), uniform(prng, -1, 1));
+    const Vec3 v = uniform_vec3(prng, -1.0, 1.0);
     const double n2 = v.squaredNorm();
     if (n2 > 1e-4 && n2 <= 1.0) return v / std::sqrt(n2);
   }
@@ -51,16 +45,17 @@ inline Vec3 random_unit_vector(Prng& prng) {
 
 // Any orientation, camera centre within a few metres of the origin.
 inline SE3 random_pose(Prng& prng) {
-  const Mat3 R_world_cam = so3_exp(random_unit_vector(prng) * uniform(prng, 0.0, std::numbers::pi));
-  const Vec3 c_world(uniform(prng, -3, 3), uniform(prng, -3, 3), uniform(prng, -3, 3));
+  const Vec3 axis = random_unit_vector(prng);
+  const Mat3 R_world_cam = so3_exp(axis * uniform(prng, 0.0, std::numbers::pi));
+  const Vec3 c_world = uniform_vec3(prng, -3.0, 3.0);
   return SE3(R_world_cam, c_world).inverse();
 }
 
 inline Vec3 random_point_in_view(Prng& prng, const SE3& T_world_cam, double depth_min_m, double depth_max_m,
                                  double half_fov_norm = kSceneHalfFov_norm) {
   const double depth = uniform(prng, depth_min_m, depth_max_m);
-  const Vec3 p_cam(uniform(prng, -half_fov_norm, half_fov_norm) * depth,
-                   uniform(prng, -half_fov_norm, half_fov_norm) * depth, depth);
+  const Vec2 xy = uniform_vec2(prng, -half_fov_norm, half_fov_norm);
+  const Vec3 p_cam(xy.x() * depth, xy.y() * depth, depth);
   return T_world_cam * p_cam;
 }
 
@@ -74,12 +69,11 @@ inline PnpScene make_scene(std::uint64_t seed, const SceneSpec& spec) {
   for (int i = 0; i < spec.n_points; ++i) {
     const Vec3 p_world = random_point_in_view(prng, T_world_cam, spec.depth_min_m, spec.depth_max_m, spec.half_fov_norm);
     const Vec3 p_cam = scene.T_cam_world * p_world;
-    Vec2 xy = p_cam.head<2>() / p_cam.z() + sigma_norm * Vec2(gaussian(prng), gaussian(prng));
+    Vec2 xy = p_cam.head<2>() / p_cam.z() + sigma_norm * gaussian_vec2(prng);
     // Outliers are spread through the point list, not bunched at its start.
     const bool outlier = (i * n_outliers) / spec.n_points != ((i + 1) * n_outliers) / spec.n_points;
     if (outlier) {
-      xy = Vec2(uniform(prng, -spec.half_fov_norm, spec.half_fov_norm),
-                uniform(prng, -spec.half_fov_norm, spec.half_fov_norm));
+      xy = uniform_vec2(prng, -spec.half_fov_norm, spec.half_fov_norm);
     }
     scene.p_world.push_back(p_world);
     scene.xy.push_back(xy);

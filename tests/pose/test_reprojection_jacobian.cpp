@@ -21,7 +21,7 @@ TEST(ReprojectionJacobian, PoseJacobianMatchesCentralDifferences) {
   for (int k = 0; k < kSamples; ++k) {
     const SE3 T = test::random_pose(prng);
     const Vec3 p_world = test::random_point_in_view(prng, T.inverse(), 0.5, 20.0);
-    const Vec2 xy_obs(test::uniform(prng, -0.5, 0.5), test::uniform(prng, -0.5, 0.5));
+    const Vec2 xy_obs = test::uniform_vec2(prng, -0.5, 0.5);
     Vec2 r;
     Mat26 J;
     ASSERT_TRUE(linearize_reprojection(T, p_world, xy_obs, &r, &J));

@@ -16,8 +16,10 @@ double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 // A second camera displaced by a random 0.2-1 m baseline and rotated by up to ~10 degrees.
 SE3 random_relative_motion(Prng& prng) {
-  const Vec3 phi = test::random_unit_vector(prng) * test::uniform(prng, 0.0, 0.17);
-  const Vec3 c_ref = test::random_unit_vector(prng) * test::uniform(prng, 0.2, 1.0);
+  const Vec3 rotation_axis = test::random_unit_vector(prng);
+  const Vec3 phi = rotation_axis * test::uniform(prng, 0.0, 0.17);
+  const Vec3 baseline_direction = test::random_unit_vector(prng);
+  const Vec3 c_ref = baseline_direction * test::uniform(prng, 0.2, 1.0);
   const SE3 T_ref_cur(so3_exp(phi), c_ref);
   return T_ref_cur.inverse();
 }
@@ -89,8 +91,8 @@ TEST(TwoViewTriangulation, NoisyObservationsGiveAPlausibleDepth) {
   constexpr int kTrials = 400;
   for (int k = 0; k < kTrials; ++k) {
     const Vec3 p_ref = test::random_point_in_view(prng, SE3(), 4.0, 6.0);
-    const Vec2 n_ref = sigma_norm * Vec2(test::gaussian(prng), test::gaussian(prng));
-    const Vec2 n_cur = sigma_norm * Vec2(test::gaussian(prng), test::gaussian(prng));
+    const Vec2 n_ref = sigma_norm * test::gaussian_vec2(prng);
+    const Vec2 n_cur = sigma_norm * test::gaussian_vec2(prng);
     const Triangulated t =
         triangulate_two_view(T_cur_ref, project(SE3(), p_ref) + n_ref, project(T_cur_ref, p_ref) + n_cur);
     ASSERT_TRUE(t.valid);
@@ -110,10 +112,11 @@ struct MultiViewCase {
 
 MultiViewCase random_multi_view(Prng& prng, int n_views, double sigma_norm) {
   MultiViewCase c;
-  c.p_world = Vec3(test::uniform(prng, -2, 2), test::uniform(prng, -2, 2), test::uniform(prng, -2, 2));
+  c.p_world = test::uniform_vec3(prng, -2.0, 2.0);
   for (int v = 0; v < n_views; ++v) {
     // Cameras on a ~1.5 m arc around a point 5 m in front of them, all looking at it.
-    const Vec3 c_world = c.p_world + Vec3(test::uniform(prng, -1.5, 1.5), test::uniform(prng, -1.5, 1.5), -5.0);
+    const Vec2 offset = test::uniform_vec2(prng, -1.5, 1.5);
+    const Vec3 c_world = c.p_world + Vec3(offset.x(), offset.y(), -5.0);
     const Vec3 z = (c.p_world - c_world).normalized();
     const Vec3 x = Vec3::UnitY().cross(z).normalized();
     Mat3 R_world_cam;
@@ -121,7 +124,7 @@ MultiViewCase random_multi_view(Prng& prng, int n_views, double sigma_norm) {
     const SE3 T_cam_world = SE3(so3_exp(test::random_unit_vector(prng) * 0.05) * R_world_cam.transpose(), Vec3::Zero()) *
                             SE3(Mat3::Identity(), -c_world);
     c.T_cam_world.push_back(T_cam_world);
-    c.xy.push_back(project(T_cam_world, c.p_world) + sigma_norm * Vec2(test::gaussian(prng), test::gaussian(prng)));
+    c.xy.push_back(project(T_cam_world, c.p_world) + sigma_norm * test::gaussian_vec2(prng));
   }
   return c;
 }

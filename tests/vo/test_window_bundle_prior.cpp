@@ -8,6 +8,7 @@
 
 #include "core/prng.hpp"
 #include "vo/window_bundle.hpp"
+#include "support/random_draws.hpp"
 
 namespace uno {
 namespace {
@@ -32,7 +33,7 @@ struct Scene {
 void build(Scene* scene, bool with_prior) {
   Prng prng(11);
   for (Vec3& p : scene->p_world) {
-    p = Vec3(-3.0 + 6.0 * prng.uniform01(), -2.0 + 4.0 * prng.uniform01(), 4.0 + 8.0 * prng.uniform01());
+    p = test::uniform_vec3(prng, Vec3(-3.0, -2.0, 4.0), Vec3(3.0, 2.0, 12.0));
   }
   scene->window.configure(kLandmarks, with_prior);
   scene->tracks.configure(kLandmarks);
@@ -50,7 +51,7 @@ void build(Scene* scene, bool with_prior) {
     const SE3 T_cam_world = keyframe.T_world_cam.inverse();
     for (int l = 0; l < kLandmarks; ++l) {
       const Vec3 p_cam = T_cam_world * scene->p_world[static_cast<std::size_t>(l)];
-      const Vec2 noise(kPixelNoiseNorm * (2.0 * prng.uniform01() - 1.0), kPixelNoiseNorm * (2.0 * prng.uniform01() - 1.0));
+      const Vec2 noise = kPixelNoiseNorm * test::uniform_vec2(prng, -1.0, 1.0);
       ids[static_cast<std::size_t>(l)] = static_cast<std::uint32_t>(l);
       xy[static_cast<std::size_t>(l)] = p_cam.head<2>() / p_cam.z() + (k == 0 ? Vec2::Zero() : noise);
       samples[static_cast<std::size_t>(l)] = static_cast<float>(kPriorScale * p_cam.z() + kPriorShift);
