@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "uno/image.hpp"
-#include "v4l2/default_camera.hpp"
+#include "capture/default_camera.hpp"
 #include "v4l2/format_negotiation.hpp"
-#include "v4l2/grey_conversion.hpp"
+#include "capture/grey_conversion.hpp"
 #include "v4l2/mjpeg_decoder.hpp"
-#include "v4l2/stop_signals.hpp"
+#include "capture/stop_signals.hpp"
 #include "v4l2/v4l2_ioctl.hpp"
 #include "v4l2/v4l2_source.hpp"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "v4l2/default_camera.hpp"
+#include "capture/default_camera.hpp"
 #include "v4l2/v4l2_source.hpp"
 
 namespace uno::platform {

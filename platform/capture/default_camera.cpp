@@ -1,4 +1,4 @@
-#include "v4l2/default_camera.hpp"
+#include "capture/default_camera.hpp"
 
 namespace uno::platform {
 

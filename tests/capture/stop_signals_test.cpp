@@ -1,4 +1,4 @@
-#include "v4l2/stop_signals.hpp"
+#include "capture/stop_signals.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "v4l2/stop_signals.hpp"
+#include "capture/stop_signals.hpp"
 
 #include <pthread.h>
 #include <signal.h>

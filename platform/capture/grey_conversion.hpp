@@ -1,4 +1,5 @@
-// Raw camera buffers -> 8-bit grey (the luma only: VO needs no colour).
+// Raw camera buffers -> 8-bit grey (the luma only: VO needs no colour),
+// shared by the V4L2 and the libcamera adapters.
 // Each function writes width x height pixels into dst (stride = width),
 // reads bytes_per_line per source row (the driver's padding included), and
 // never allocates: they run per frame on the capture thread.
@@ -13,6 +14,13 @@ namespace uno::platform {
 void grey_from_grey(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 // YUYV (Y0 U Y1 V): the even bytes.
 void grey_from_yuyv(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
+// UYVY (U Y0 V Y1): the odd bytes.
+void grey_from_uyvy(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
+// 24-bit colour, bytes R, G, B (libcamera's BGR888) or B, G, R (its RGB888):
+// BT.601 luma with integer weights, Y = (77 R + 150 G + 29 B + 128) >> 8
+// (the weights sum to 256, so white stays 255; no float per pixel).
+void grey_from_rgb_bytes(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
+void grey_from_bgr_bytes(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 // NV12: the Y plane is the first `height` rows; the UV plane is ignored.
 void grey_from_nv12(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 

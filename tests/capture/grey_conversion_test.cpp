@@ -1,7 +1,8 @@
-#include "v4l2/grey_conversion.hpp"
+#include "capture/grey_conversion.hpp"
 
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 namespace uno::platform {
@@ -54,6 +55,52 @@ TEST(GreyConversion, GreyCopiesRowsWithoutThePadding) {
     for (int x = 0; x < kWidth; ++x) EXPECT_EQ(grey[y * kWidth + x], luma(x, y));
   }
   EXPECT_EQ(grey_source_bytes(line, kHeight), line * kHeight);
+}
+
+TEST(GreyConversion, UyvyTakesTheOddBytesOfEachLine) {
+  const std::size_t line = 2 * kWidth + kPadding;
+  std::vector<std::uint8_t> uyvy(line * kHeight, 0xEE);
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      uyvy[y * line + 2 * x] = static_cast<std::uint8_t>(200 + x);  // U or V: must be ignored
+      uyvy[y * line + 2 * x + 1] = luma(x, y);
+    }
+  }
+  std::vector<std::uint8_t> grey(kWidth * kHeight);
+  grey_from_uyvy(uyvy.data(), line, kWidth, kHeight, grey.data());
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) EXPECT_EQ(grey[y * kWidth + x], luma(x, y)) << x << "," << y;
+  }
+}
+
+// One line of pixels in R, G, B byte order: white, black, pure red, green, blue, mid grey.
+std::vector<std::uint8_t> rgb_line(std::size_t line) {
+  const std::uint8_t pixels[kWidth][3] = {{255, 255, 255}, {0, 0, 0}, {255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {128, 128, 128}};
+  std::vector<std::uint8_t> bytes(line, 0xEE);
+  for (int x = 0; x < kWidth; ++x) {
+    for (int c = 0; c < 3; ++c) bytes[3 * x + c] = pixels[x][c];
+  }
+  return bytes;
+}
+
+// (77 R + 150 G + 29 B + 128) >> 8 for the pixels above.
+constexpr std::uint8_t kRgbLuma[kWidth] = {255, 0, 77, 150, 29, 128};
+
+TEST(GreyConversion, RgbBytesGiveIntegerBt601Luma) {
+  const std::size_t line = 3 * kWidth + kPadding;
+  std::vector<std::uint8_t> rgb = rgb_line(line);
+  std::vector<std::uint8_t> grey(kWidth);
+  grey_from_rgb_bytes(rgb.data(), line, kWidth, 1, grey.data());
+  for (int x = 0; x < kWidth; ++x) EXPECT_EQ(grey[x], kRgbLuma[x]) << x;
+}
+
+TEST(GreyConversion, BgrBytesSwapRedAndBlue) {
+  const std::size_t line = 3 * kWidth + kPadding;
+  std::vector<std::uint8_t> bgr = rgb_line(line);
+  for (int x = 0; x < kWidth; ++x) std::swap(bgr[3 * x], bgr[3 * x + 2]);
+  std::vector<std::uint8_t> grey(kWidth);
+  grey_from_bgr_bytes(bgr.data(), line, kWidth, 1, grey.data());
+  for (int x = 0; x < kWidth; ++x) EXPECT_EQ(grey[x], kRgbLuma[x]) << x;
 }
 
 }  // namespace
