@@ -7,7 +7,21 @@ option(UNO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(UNO_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(UNO_WERROR "Treat warnings as errors (CI sets this)" OFF)
 option(UNO_WITH_V4L2 "Build the V4L2 capture adapter (platform/v4l2; Linux only)" ON)
-option(UNO_WITH_LIBCAMERA "Build the libcamera capture adapter (platform/libcamera)" OFF)
+# libcamera: ON when pkg-config finds it (Debian: libcamera-dev), as V4L2 is
+# ON on Linux; ON without it is an error rather than a silent OFF.
+find_package(PkgConfig QUIET)
+# Not when cross-compiling: pkg-config would find the build machine's.
+if(PkgConfig_FOUND AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT CMAKE_CROSSCOMPILING)
+  pkg_check_modules(LIBCAMERA QUIET IMPORTED_TARGET libcamera)
+endif()
+set(uno_libcamera_default OFF)
+if(LIBCAMERA_FOUND)
+  set(uno_libcamera_default ON)
+endif()
+option(UNO_WITH_LIBCAMERA "Build the libcamera capture adapter (platform/libcamera; needs libcamera-dev)" ${uno_libcamera_default})
+if(UNO_WITH_LIBCAMERA AND NOT LIBCAMERA_FOUND)
+  message(FATAL_ERROR "UNO_WITH_LIBCAMERA=ON but pkg-config finds no libcamera (apt-get install libcamera-dev, or -DUNO_WITH_LIBCAMERA=OFF)")
+endif()
 option(UNO_BUILD_TRAINING "Build the offline training tools (libtorch)" OFF)
 set(UNO_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
 
@@ -60,9 +74,6 @@ set_target_properties(uno_opencv_core PROPERTIES IMPORTED_LOCATION ${OPENCV_CORE
 add_subdirectory(platform)
 add_subdirectory(src)
 
-if(UNO_WITH_LIBCAMERA)
-  message(FATAL_ERROR "UNO_WITH_LIBCAMERA: the libcamera adapter is not in this tree yet (issue #6).")
-endif()
 if(UNO_BUILD_TRAINING)
   message(FATAL_ERROR "UNO_BUILD_TRAINING: the training tools are not in this tree yet.")
 endif()
