@@ -18,6 +18,16 @@ if(TARGET uno_platform_v4l2)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_V4L2=1)
 endif()
 
+# libcamera cameras (platform/libcamera) where built: likewise free of
+# libcamera's headers.
+if(TARGET uno_platform_libcamera)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_libcamera)
+  target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_LIBCAMERA=1)
+endif()
+if(TARGET uno_platform_capture)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_capture)
+endif()
+
 add_executable(uno_cli main.cpp)
 set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
 target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")

@@ -4,19 +4,29 @@
 #include <filesystem>
 
 #include "uno/calibration_io.hpp"
+#if defined(UNO_HAVE_V4L2) || defined(UNO_HAVE_LIBCAMERA)
+#include "capture/default_camera.hpp"
+#endif
 #ifdef UNO_HAVE_V4L2
-#include "v4l2/default_camera.hpp"
 #include "v4l2/v4l2_source.hpp"
+#endif
+#ifdef UNO_HAVE_LIBCAMERA
+#include "libcamera/libcamera_source.hpp"
 #endif
 
 namespace uno::cli {
 namespace {
 
 constexpr const char* kV4l2Prefix = "/dev/video";
+// Kept here too (not only in platform/libcamera), so that a build without
+// libcamera still recognises the spec and says what it lacks.
+constexpr const char* kLibcameraSpecPrefix = "libcamera:";
 // A frame rate above this is a typo, not a camera.
 constexpr long kMaxFramesPerSecond = 1000;
 
-#ifdef UNO_HAVE_V4L2
+bool is_libcamera_spec(const std::string& spec) { return spec.rfind(kLibcameraSpecPrefix, 0) == 0; }
+
+#if defined(UNO_HAVE_V4L2) || defined(UNO_HAVE_LIBCAMERA)
 Result<ImageSize> parse_size(const std::string& text) {
   const auto x = text.find('x');
   char* end = nullptr;
@@ -26,6 +36,26 @@ Result<ImageSize> parse_size(const std::string& text) {
   if (!w_ok || *end != '\0' || w <= 0 || h <= 0) return usage_error("option '--size' expects WIDTHxHEIGHT (e.g. 640x480), got '" + text + "'");
   return ImageSize{static_cast<int>(w), static_cast<int>(h)};
 }
+
+// The calibration of a camera source: --calib (which must be of the
+// delivered size) or the pinhole guess with its warning.
+template <typename Source>
+Result<OpenedSource> with_calibration(std::unique_ptr<Source> source, const std::string& spec, const SourceOptions& options) {
+  OpenedSource opened;
+  if (options.calib_path.empty()) {
+    opened.warning = platform::default_camera_warning(spec);
+  } else {
+    const auto& format = source->format();
+    auto camera = load_calibration(options.calib_path, ImageSize{format.width, format.height});
+    if (!camera) return camera.error();
+    UNO_TRY(source->use_calibration(*camera));
+  }
+  opened.source = std::move(source);
+  return opened;
+}
+#endif
+
+#ifdef UNO_HAVE_V4L2
 
 Result<platform::V4l2Request> v4l2_request(const std::string& spec, const CameraOptions& camera) {
   platform::V4l2Request request;
@@ -48,6 +78,49 @@ Result<platform::V4l2Request> v4l2_request(const std::string& spec, const Camera
   }
   return request;
 }
+
+Result<OpenedSource> open_v4l2(const std::string& spec, const SourceOptions& options) {
+  auto request = v4l2_request(spec, options.camera);
+  if (!request) return request.error();
+  auto source = platform::V4l2Source::open(*request);
+  if (!source) return source.error();
+  return with_calibration(std::move(*source), spec, options);
+}
+#else
+Result<OpenedSource> open_v4l2(const std::string& spec, const SourceOptions&) {
+  return usage_error("camera source '" + spec + "': this build of uno has no V4L2 support (Linux, -DUNO_WITH_V4L2=ON)");
+}
+#endif
+
+#ifdef UNO_HAVE_LIBCAMERA
+Result<OpenedSource> open_libcamera(const std::string& spec, const SourceOptions& options) {
+  platform::LibcameraRequest request;
+  request.camera = spec.substr(std::string(kLibcameraSpecPrefix).size());
+  if (request.camera.empty()) return usage_error("camera source 'libcamera:' names no camera (libcamera:0, or libcamera:ID; `uno cameras`)");
+  request.pixel_format = options.camera.pixel_format;  // libcamera's names; the adapter checks them
+  request.stop_on_signals = true;  // Ctrl-C ends a camera run cleanly; open_source runs before any thread
+  if (!options.camera.size.empty()) {
+    auto size = parse_size(options.camera.size);
+    if (!size) return size.error();
+    request.size = *size;
+  }
+  if (!options.camera.fps.empty()) return usage_error("option '--fps' is for V4L2 cameras only (libcamera picks the rate)");
+  auto source = platform::LibcameraSource::open(request);
+  if (!source) return source.error();
+  // Say so when grey is computed rather than read out: a camera with a
+  // luma format would be cheaper, and colour weights are a choice.
+  const auto& format = (*source)->format();
+  const std::string note = format.computed_grey ? "camera " + spec + " offers no luma format, uno computes grey from " +
+                                                      format.pixel_format + " (integer BT.601 weights)"
+                                                : std::string();
+  auto opened = with_calibration(std::move(*source), spec, options);
+  if (opened && !note.empty()) opened->warning = opened->warning.empty() ? note : note + "; " + opened->warning;
+  return opened;
+}
+#else
+Result<OpenedSource> open_libcamera(const std::string& spec, const SourceOptions&) {
+  return usage_error("camera source '" + spec + "': this build of uno has no libcamera support (-DUNO_WITH_LIBCAMERA=ON, libcamera-dev)");
+}
 #endif
 
 }  // namespace
@@ -56,7 +129,7 @@ bool is_camera_spec(const std::string& spec) {
   // A character device too: udev's stable names (/dev/v4l/by-id/...) are
   // symlinks to the videoN nodes.
   std::error_code ec;
-  return spec.rfind(kV4l2Prefix, 0) == 0 || (!spec.empty() && std::filesystem::is_character_file(spec, ec));
+  return spec.rfind(kV4l2Prefix, 0) == 0 || is_libcamera_spec(spec) || (!spec.empty() && std::filesystem::is_character_file(spec, ec));
 }
 
 void read_camera_options(const ParsedArgs& parsed, SourceOptions& options) {
@@ -65,28 +138,9 @@ void read_camera_options(const ParsedArgs& parsed, SourceOptions& options) {
   options.camera.fps = parsed.get("--fps").value_or("");
 }
 
-#ifdef UNO_HAVE_V4L2
 Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions& options) {
-  auto request = v4l2_request(spec, options.camera);
-  if (!request) return request.error();
-  auto source = platform::V4l2Source::open(*request);
-  if (!source) return source.error();
-  OpenedSource opened;
-  if (options.calib_path.empty()) {
-    opened.warning = platform::default_camera_warning(spec);
-  } else {
-    const auto& format = (*source)->format();
-    auto camera = load_calibration(options.calib_path, ImageSize{format.width, format.height});
-    if (!camera) return camera.error();
-    UNO_TRY((*source)->use_calibration(*camera));
-  }
-  opened.source = std::move(*source);
-  return opened;
+  if (is_libcamera_spec(spec)) return open_libcamera(spec, options);
+  return open_v4l2(spec, options);
 }
-#else
-Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions&) {
-  return usage_error("camera source '" + spec + "': this build of uno has no V4L2 support (Linux, -DUNO_WITH_V4L2=ON)");
-}
-#endif
 
 }  // namespace uno::cli

@@ -1,5 +1,6 @@
 // The camera SOURCEs of `uno run` / `uno record`: /dev/videoN through the
-// V4L2 adapter (platform/v4l2) where the build has it. Without --calib the
+// V4L2 adapter (platform/v4l2), libcamera:INDEX or libcamera:ID through the
+// libcamera adapter (platform/libcamera), where the build has them. Without --calib the
 // camera runs on a documented pinhole guess, with a warning (README,
 // "Cameras (V4L2)").
 #pragma once
@@ -11,7 +12,9 @@
 
 namespace uno::cli {
 
-// /dev/videoN, or any character device (e.g. /dev/v4l/by-id/... links).
+// /dev/videoN, any character device (e.g. /dev/v4l/by-id/... links), or
+// libcamera:... (recognised even in a build without libcamera, which then
+// says so instead of looking for a file of that name).
 bool is_camera_spec(const std::string& spec);
 Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions& options);
 

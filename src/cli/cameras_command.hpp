@@ -1,5 +1,5 @@
 // `uno cameras`: lists the attached cameras with their pixel formats and
-// sizes (V4L2 where built). Exit 0 with "no cameras found" when none are.
+// sizes (V4L2, then libcamera, where built). Exit 0 when none are found.
 #pragma once
 
 #include <cstdio>

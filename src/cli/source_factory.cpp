@@ -52,7 +52,7 @@ Result<OpenedSource> open_replay_log(const std::string& path, const SourceOption
 
 Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& options) {
   if (is_camera_spec(spec)) return open_camera(spec, options);
-  if (options.camera.any()) return usage_error("--pixel-format, --size and --fps are for cameras (/dev/videoN) only");
+  if (options.camera.any()) return usage_error("--pixel-format, --size and --fps are for cameras (/dev/videoN, libcamera:ID) only");
   if (spec.empty()) return open_synthetic(kDefaultProfile);
   if (spec.rfind(kSyntheticPrefix, 0) == 0) {
     auto profile = parse_motion_profile(spec.substr(std::string(kSyntheticPrefix).size()));
@@ -74,7 +74,7 @@ Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& o
   // magic, so that a log renamed on its way still replays.
   if (has_unolog_extension(spec) || io::looks_like_unolog(spec)) return open_replay_log(spec, options);
   return input_error("source '" + spec +
-                     "' is neither a dataset folder, a replay log (.unolog) nor synthetic:PROFILE nor a camera (/dev/videoN)");
+                     "' is neither a dataset folder, a replay log (.unolog) nor synthetic:PROFILE nor a camera (/dev/videoN, libcamera:ID)");
 }
 
 }  // namespace uno::cli

@@ -5,6 +5,7 @@
 //   FILE                  a replay log (.unolog), told by its extension or its
 //                         magic bytes
 //   /dev/videoN           a V4L2 camera (camera_source.hpp), where built
+//   libcamera:ID          a libcamera camera (camera_source.hpp), where built
 #pragma once
 
 #include <memory>
