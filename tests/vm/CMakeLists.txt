@@ -11,3 +11,16 @@ if(TARGET uno_platform_v4l2)
   add_test(NAME vm.v4l2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_tests.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(vm.v4l2 PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# The libcamera adapter against vimc, run by the same script in the same
+# boot (after test_v4l2_vm): run_vm_tests.sh loads vimc and writes the udev
+# database entries libcamera needs. The ctest entry is vm.v4l2's (one boot).
+if(TARGET uno_platform_libcamera)
+  add_executable(test_libcamera_vm libcamera_vm_test.cpp)
+  target_link_libraries(test_libcamera_vm PRIVATE uno_platform_libcamera uno_test_support uno_allocation_counter
+                        GTest::gtest GTest::gtest_main)
+  add_dependencies(test_libcamera_vm uno_cli)
+  if(TARGET test_v4l2_vm)
+    add_dependencies(test_v4l2_vm test_libcamera_vm)
+  endif()
+endif()

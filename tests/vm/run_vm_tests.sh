@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Runs the V4L2 adapter's tests against real kernel drivers: boots the
+# Runs the camera adapters' tests against real kernel drivers: boots the
 # Debian kernel that fetch_kernel.sh unpacked (BUILD/vm/kernel) under
 # qemu-system-x86_64 (TCG: no KVM needed) with a busybox initramfs, loads
-# vivid, mounts the host's root read-only over virtio-9p, chroots into it
-# and runs BUILD/bin/test_v4l2_vm there (host-built binaries, unchanged).
+# vivid (and v4l2loopback, vimc where built), mounts the host's root
+# read-only over virtio-9p, chroots into it and runs BUILD/bin/test_v4l2_vm
+# and, where built, BUILD/bin/test_libcamera_vm there, in the same boot
+# (host-built binaries, unchanged).
 #   tests/vm/run_vm_tests.sh BUILD [gtest args...]
 # Exit: the tests' status; 77 (ctest: skipped) when qemu, busybox, the
 # kernel or the test binary is missing, with the reason on stderr (1 with
@@ -31,6 +33,9 @@ root="$vm/kernel/root"
 modules="$root/lib/modules/$version"
 test_binary="$build/bin/test_v4l2_vm"
 [ -x "$test_binary" ] || skip "no $test_binary (cmake --build $build --target test_v4l2_vm uno_cli)"
+# The libcamera adapter's tests, when the build has them, against vimc.
+libcamera_binary="$build/bin/test_libcamera_vm"
+[ -x "$libcamera_binary" ] || libcamera_binary=""
 
 # ---- modules, in dependency order (read from each .ko's .modinfo) -----------
 # The initramfs loads them with busybox insmod: no depmod, no modules.dep.
@@ -43,17 +48,20 @@ done < <(find "$modules/kernel" -name '*.ko')
 
 declare -A loaded=()
 order=()
+# A module file (the kernel's or one built out of tree), after its dependencies.
+add_module_file() {
+  local ko=$1 deps dep
+  deps=$(objcopy -O binary --only-section=.modinfo "$ko" /dev/stdout | tr '\0' '\n' | sed -n 's/^depends=//p')
+  for dep in ${deps//,/ }; do add_module "$dep"; done
+  order+=("$ko")
+}
 add_module() {
   local name=${1//-/_}
   [ -n "${loaded[$name]:-}" ] && return 0
   local ko=${module_path[$name]:-}
   [ -n "$ko" ] || return 0  # built into the kernel
   loaded[$name]=1
-  local deps
-  deps=$(objcopy -O binary --only-section=.modinfo "$ko" /dev/stdout | tr '\0' '\n' | sed -n 's/^depends=//p')
-  local dep
-  for dep in ${deps//,/ }; do add_module "$dep"; done
-  order+=("$ko")
+  add_module_file "$ko"
 }
 # virtio-9p for the host root; vivid for the camera; v4l2loopback (MJPEG
 # frames from the test), when build_v4l2loopback.sh built it.
@@ -64,6 +72,20 @@ if [ -f "$loopback" ] && [ "$(cat "$vm/v4l2loopback/version")" = "$version" ]; t
   order+=("$loopback")
 else
   echo "vm tests: no v4l2loopback for $version (tests/vm/build_v4l2loopback.sh $vm): the MJPEG test will skip" >&2
+fi
+# vimc (libcamera's virtual camera), last: vivid stays the first video
+# node. Without it, or without the libcamera tests, none of this.
+vimc="$vm/vimc/vimc.ko"
+if [ -n "$libcamera_binary" ]; then
+  if [ -f "$vimc" ] && [ "$(cat "$vm/vimc/version")" = "$version" ]; then
+    add_module_file "$vimc"
+  elif [ "${UNO_VM_REQUIRED:-0}" = 1 ]; then
+    echo "vm tests: no vimc for $version (tests/vm/build_vimc.sh $vm)" >&2
+    exit 1
+  else
+    echo "vm tests: no vimc for $version (tests/vm/build_vimc.sh $vm): the libcamera tests will not run" >&2
+    libcamera_binary=""
+  fi
 fi
 
 # ---- the initramfs -------------------------------------------------------------
@@ -76,9 +98,19 @@ for ko in "${order[@]}"; do
   cp "$ko" "$initramfs/modules/"
   echo "${ko##*/}" >> "$initramfs/modules/order"
 done
-# The command run in the host root: the test binary from the host's build
-# tree (same path inside, the root is the host's), in a writable /tmp.
-printf '%q ' "$test_binary" "$@" > "$initramfs/test_command"
+# The command run in the host root: the test binaries from the host's build
+# tree (same path inside, the root is the host's), in a writable /tmp; its
+# status is the first failure's (both run, so one log shows both).
+{
+  printf 'status=0; '
+  printf '%q ' "$test_binary" "$@"
+  printf '|| status=$?; '
+  if [ -n "$libcamera_binary" ]; then
+    printf '%q ' "$libcamera_binary" "$@"
+    printf '|| { [ $status -ne 0 ] || status=$?; }; '
+  fi
+  printf 'exit $status'
+} > "$initramfs/test_command"
 printf '%s' "$build" > "$initramfs/build_dir"
 cp "$here/vm_init.sh" "$initramfs/init"
 chmod +x "$initramfs/init"

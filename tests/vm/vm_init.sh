@@ -17,6 +17,8 @@ run() {
       vivid.ko) insmod /modules/vivid.ko n_devs=1 node_types=0x1 || return ;;
       # A node both sides open (exclusive_caps=0), told apart by its label.
       v4l2loopback.ko) insmod /modules/v4l2loopback.ko devices=1 exclusive_caps=0 card_label=uno-loopback || return ;;
+      # vimc's default topology: two sensors, debayers, a scaler, four capture nodes.
+      vimc.ko) insmod /modules/vimc.ko || return ;;
       *) insmod "/modules/$ko" || return ;;
     esac
   done
@@ -31,8 +33,14 @@ run() {
   build=$(cat /build_dir)
   mkdir -p "/host$build" 2>/dev/null
   mount -t 9p -o trans=virtio,version=9p2000.L,ro,msize=262144,cache=loose build "/host$build" || return
+  # No udevd here: libcamera (through libudev) takes a device only once udev
+  # has "initialised" it, i.e. once /run/udev/data/c<major>:<minor> exists.
+  mkdir -p /host/run/udev/data || return
+  for dev in /sys/class/video4linux/*/dev /sys/bus/media/devices/*/dev; do
+    [ -f "$dev" ] && echo "I:1" > "/host/run/udev/data/c$(cat "$dev")"
+  done
   echo "vm: kernel $(uname -r), modules loaded, running: $(cat /test_command)"
-  chroot /host /bin/sh -c "cd /tmp && HOME=/tmp $(cat /test_command)"
+  chroot /host /bin/sh -c "cd /tmp && export HOME=/tmp && $(cat /test_command)"
   status=$?
 }
 run
