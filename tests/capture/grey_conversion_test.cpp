@@ -84,7 +84,7 @@ std::vector<std::uint8_t> rgb_line(std::size_t line) {
 }
 
 // (77 R + 150 G + 29 B + 128) >> 8 for the pixels above.
-constexpr std::uint8_t kRgbLuma[kWidth] = {255, 0, 77, 150, 29, 128};
+constexpr std::uint8_t kRgbLuma[kWidth] = {255, 0, 77, 149, 29, 128};
 
 TEST(GreyConversion, RgbBytesGiveIntegerBt601Luma) {
   const std::size_t line = 3 * kWidth + kPadding;
