@@ -5,11 +5,13 @@
 // there): the VM script runs this binary; ctest runs the script (label vm).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <time.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli/cli_runner.hpp"
@@ -172,6 +174,36 @@ TEST_F(VimcTest, RecordThenReplay) {
   const auto replayed = test::run_uno("run " + log + " --quiet");
   EXPECT_EQ(replayed.exit_code, 0) << replayed.output;
   EXPECT_NE(replayed.output.find("frames 5 "), std::string::npos) << replayed.output;
+}
+
+// Ctrl-C ends a libcamera run cleanly too: the stop signals are blocked
+// before libcamera starts its threads, so none of them takes the signal.
+TEST_F(VimcTest, InterruptEndsTheRunCleanly) {
+  const std::string trajectory = "/tmp/uno_vm_libcamera_interrupt.txt";
+  std::filesystem::remove(trajectory);
+  // coreutils' timeout sends SIGINT after 5 s; --preserve-status: uno's own exit code.
+  const std::string command = "timeout --preserve-status -s INT 5 " + std::string(UNO_CLI_PATH) +
+                              " run libcamera:0 --threads 3 --out " + trajectory + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+  unsigned long long frames = 0, with_pose = 0;
+  bool found = false;
+  for (auto at = output.find("frames "); at != std::string::npos && !found; at = output.find("frames ", at + 1)) {
+    found = std::sscanf(output.c_str() + at, "frames %llu with pose %llu", &frames, &with_pose) == 2;
+  }
+  ASSERT_TRUE(found) << output;
+  EXPECT_GT(frames, 0U);
+  std::ifstream in(trajectory);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, with_pose);
+  std::printf("interrupted libcamera run: %llu frames, %llu with pose\n", frames, with_pose);
 }
 
 }  // namespace
