@@ -16,6 +16,12 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 set(CMAKE_IGNORE_PATH /usr/lib/x86_64-linux-gnu /usr/lib/x86_64-linux-gnu/cmake /usr/include/x86_64-linux-gnu)
 set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/${UNO_CROSS_TRIPLE}/pkgconfig:/usr/share/pkgconfig)
-# ctest (and gtest's test discovery) run target binaries through qemu-user;
-# -L points it at the target's dynamic loader and libraries.
-set(CMAKE_CROSSCOMPILING_EMULATOR ${UNO_CROSS_QEMU} -L /usr/${UNO_CROSS_TRIPLE})
+# ctest (and gtest's test discovery) run target binaries through qemu-user.
+# -L / : the target's loader and libraries from the multiarch tree
+# (/lib/ld-linux-*.so.*, /usr/lib/<triple>: libc6:<arch>, libstdc++6:<arch>,
+# installed with the :<arch> -dev packages). Not -L /usr/<triple>: that
+# loader is the cross package's (libc6-<arch>-cross, another glibc build)
+# while the libraries still come from the multiarch tree, and with ld.so
+# and libc from two builds every pthread_create hangs (single-threaded
+# programs happen to work).
+set(CMAKE_CROSSCOMPILING_EMULATOR ${UNO_CROSS_QEMU} -L /)

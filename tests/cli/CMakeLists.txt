@@ -1,5 +1,13 @@
 uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp)
 add_dependencies(test_cli uno_cli)
+# Cross builds: the CLI tests start the target's uno through the emulator
+# that runs the tests themselves (without binfmt_misc a shell cannot).
+set(uno_cli_launcher "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " uno_cli_launcher)
+  string(APPEND uno_cli_launcher " ")
+endif()
+target_compile_definitions(test_cli PRIVATE UNO_CLI_LAUNCHER="${uno_cli_launcher}")
 if(TARGET uno_platform_libcamera)
   target_compile_definitions(test_cli PRIVATE UNO_HAVE_LIBCAMERA=1)
 endif()

@@ -9,6 +9,12 @@
 #include <iterator>
 #include <string>
 
+// The cross build's emulator before the binary ("qemu-aarch64 -L / "; see
+// tests/cli/CMakeLists.txt); empty everywhere else.
+#ifndef UNO_CLI_LAUNCHER
+#define UNO_CLI_LAUNCHER ""
+#endif
+
 namespace uno::test {
 
 struct CommandResult {
@@ -17,7 +23,7 @@ struct CommandResult {
 };
 
 inline CommandResult run_uno(const std::string& args) {
-  const std::string command = std::string(UNO_CLI_PATH) + " " + args + " 2>&1";
+  const std::string command = std::string(UNO_CLI_LAUNCHER) + UNO_CLI_PATH + " " + args + " 2>&1";
   CommandResult result;
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "uno/result.hpp"
+#include "support/death_test_style.hpp"
 
 namespace uno {
 namespace {
@@ -101,6 +102,7 @@ TEST(Result, ArrowReachesTheValue) {
 TEST(Result, OkStatusIsOk) { EXPECT_TRUE(ok_status().ok()); }
 
 TEST(ResultDeathTest, ReadingTheValueOfAnErrorAborts) {
+  test::use_threadsafe_death_tests();
   const Result<int> r = parse_positive(0);
   EXPECT_DEATH({ [[maybe_unused]] const int v = r.value(); }, "");
 }

@@ -6,6 +6,7 @@
 #include "core/prng.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "synthetic_images.hpp"
+#include "support/death_test_style.hpp"
 
 namespace uno {
 namespace {
@@ -119,6 +120,7 @@ TEST(ImagePyramid, ConfigureRejectsBadSizes) {
 }
 
 TEST(ImagePyramidDeathTest, BuildWithTheWrongSizeAborts) {
+  test::use_threadsafe_death_tests();
   ImagePyramid pyramid;
   ASSERT_TRUE(pyramid.configure(64, 48, 2).ok());
   const Image wrong = test::constant_image(48, 64, 0);
