@@ -6,7 +6,8 @@ add_library(uno_pipeline STATIC
   pipeline_latency.cpp
   pipeline.cpp
   inline_pipeline.cpp
-  threaded_pipeline.cpp)
+  threaded_pipeline.cpp
+  stage_worker.cpp)
 target_include_directories(uno_pipeline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(uno_pipeline PUBLIC Eigen3::Eigen uno_build_flags Threads::Threads)

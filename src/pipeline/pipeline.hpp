@@ -2,7 +2,10 @@
 //
 //   --threads 1   every stage inline, in the calling thread
 //   --threads 2   capture in the calling thread | VO + output in a worker
-//   --threads 3   capture | VO | output, one thread each (more: as 3)
+//   --threads 3   capture | VO | output, one thread each
+//   --threads 4   as 3, and the VO's back-end (the window bundle
+//                 adjustment) on a fourth (more: as 4); see
+//                 vo/visual_odometry.hpp and pipeline/stage_worker.hpp
 //
 // Stages are linked by SlotChannels (lock-free SPSC rings of indices into
 // slots allocated once at start-up): capture copies each frame into a free

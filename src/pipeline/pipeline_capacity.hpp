@@ -21,7 +21,13 @@ inline constexpr std::size_t kFrameRingCapacity = 16;
 inline constexpr std::size_t kPoseSlots = 64;
 inline constexpr std::size_t kPoseRingCapacity = 128;
 
-// --threads N: one thread per stage at most.
-inline constexpr int kMaxStageThreads = 3;
+// --threads N: one thread per stage at most (capture, VO, output, and the
+// VO's back-end, which the Odometry runs on a thread of its own).
+inline constexpr int kMaxStageThreads = 4;
+// From this many threads the window bundle adjustment runs on its own
+// back-end thread (pipeline/stage_worker.hpp); below, inline in VO.
+inline constexpr int kBackendStageThreads = 4;
+// Threads of the pipeline's own stages (capture, VO, output).
+inline constexpr int kMaxPipelineStageThreads = 3;
 
 }  // namespace uno::pipeline

@@ -6,6 +6,7 @@
 
 #include "backend/affine_depth_fit.hpp"
 #include "core/prng.hpp"
+#include "pipeline/pipeline_capacity.hpp"
 #include "pose/triangulation.hpp"
 #include "vo/vo_params.hpp"
 
@@ -44,6 +45,7 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle_.configure(bundle);
+  UNO_TRY(backend_.start(bundle_, config.threads >= pipeline::kBackendStageThreads));
   guess_uv_.resize(n);
   klt_status_.resize(n);
   keep_.resize(n);
@@ -98,6 +100,7 @@ Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
   pyramids_[current_pyramid_].build(frame.image);
   if (have_previous_) track_features();
   have_previous_ = true;
+  UNO_TRY(collect_bundle(sink));
 
   switch (phase_) {
     case Phase::kWaitingForReference: return start_reference(frame, SE3::identity(), sink);
@@ -203,9 +206,8 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
     recovering_ = false;
     last_keyframe_index_ = frame.index;
     points_at_keyframe_ = tracks_.points();
-    const Result<SE3> T_world_keyframe = add_keyframe(frame, T_world_prev_);
-    if (!T_world_keyframe) return T_world_keyframe.error();
-    return emit(frame.index, frame.t_ns, state, *T_world_keyframe, true, sink);
+    UNO_TRY(add_keyframe(frame, T_world_prev_));
+    return emit_frame(frame, state, T_world_prev_, true, sink);
   }
 
   if (pending_.full()) UNO_TRY(flush_pending(sink, kMaxPendingFrames - 1));
@@ -360,11 +362,9 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
   // window keyframe whose pose the bundle adjustment keeps up to date.
   const bool keyframe = is_keyframe(frame.index) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
   if (keyframe) {
-    // The window adjusts the new keyframe first, so that the tracks born
-    // here start from its adjusted pose.
-    const Result<SE3> T_world_keyframe = add_keyframe(frame, T_world_cam);
-    if (!T_world_keyframe) return T_world_keyframe.error();
-    T_world_cam = *T_world_keyframe;
+    // The tracks born here start from the unrefined pose; collecting the
+    // window solve moves their origin with the keyframe.
+    UNO_TRY(add_keyframe(frame, T_world_cam));
     TrackOrigin origin;
     origin.frame_index = frame.index;
     origin.T_world_cam = T_world_cam;
@@ -372,7 +372,7 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
     last_keyframe_index_ = frame.index;
     points_at_keyframe_ = tracks_.points();
   }
-  return emit(frame.index, frame.t_ns, TrackingState::kTracking, T_world_cam, keyframe, sink);
+  return emit_frame(frame, TrackingState::kTracking, T_world_cam, keyframe, sink);
 }
 
 void VisualOdometry::triangulate_new_points(const SE3& T_world_cam) {
@@ -406,9 +406,9 @@ void VisualOdometry::start_window() {
   window_.push(reference, std::span<const std::uint32_t>(ids_.data(), n), std::span<const Vec2>(ref_xy_.data(), n));
 }
 
-// Adds the frame to the window (the oldest keyframe leaves when it is full),
-// runs the bundle adjustment and returns the frame's refined pose.
-Result<SE3> VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
+// Adds the frame to the window (the oldest keyframe leaves when it is full)
+// and hands the window's bundle adjustment to the back-end stage.
+Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
   if (window_.full()) window_.pop_front();
   const int n = tracks_.size();
   for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
@@ -423,14 +423,33 @@ Result<SE3> VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_
     samples = std::span<const float>(prior_samples_.data(), n);
   }
   window_.push(keyframe, std::span<const std::uint32_t>(ids_.data(), n), tracks_.xy_norm(), samples);
-  if (!config_.bundle_adjustment || window_.size() < 3) return T_world_cam;
-  const WindowBundleReport report = bundle_.optimise(window_, tracks_);
-  if (!report.solved) return T_world_cam;
-  ++bundle_solves_;
-  const SE3 T_world_refined = window_.record(window_.size() - 1).T_world_cam;
-  // The motion model continues from the refined pose with the same velocity.
-  T_world_prev_ = T_world_refined;
-  return T_world_refined;
+  if (!config_.bundle_adjustment || window_.size() < 3) return ok_status();
+  if (bundle_.prepare(window_, tracks_)) backend_.submit();
+  return ok_status();
+}
+
+// A keyframe whose window solve is in flight waits for it (collect_bundle).
+Status VisualOdometry::emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe,
+                                  PoseSink& sink) {
+  if (!backend_.in_flight()) return emit(frame.index, frame.t_ns, state, T_world_cam, keyframe, sink);
+  held_keyframe_ = HeldKeyframe{frame.index, frame.t_ns, state, T_world_cam};
+  return ok_status();
+}
+
+// Writes the window solve back (poses, points, track origins) and emits its
+// keyframe with the refined pose; the motion model continues from that pose
+// with the same velocity.
+Status VisualOdometry::collect_bundle(PoseSink& sink) {
+  if (!backend_.in_flight()) return ok_status();
+  backend_.wait();
+  const WindowBundleReport report = bundle_.apply(window_, tracks_);
+  if (report.solved) {
+    ++bundle_solves_;
+    held_keyframe_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;
+    T_world_prev_ = held_keyframe_.T_world_cam;
+  }
+  const HeldKeyframe& held = held_keyframe_;
+  return emit(held.index, held.t_ns, held.state, held.T_world_cam, true, sink);
 }
 
 Status VisualOdometry::sample_depth_prior(const Frame& frame) {
@@ -502,7 +521,10 @@ void VisualOdometry::lose_tracking() {
   recovery_step_m_ = have_velocity_ ? T_prev_prevprev_.translation().norm() : 0.0;
 }
 
-Status VisualOdometry::finish(PoseSink& sink) { return flush_pending(sink, 0); }
+Status VisualOdometry::finish(PoseSink& sink) {
+  UNO_TRY(collect_bundle(sink));
+  return flush_pending(sink, 0);
+}
 
 std::string VisualOdometry::summary() const {
   char line[256];

@@ -10,6 +10,14 @@
 // map, where chained five-point poses would need their scale re-estimated
 // every frame. The geometric expert initialises, recovers, and gives the
 // rotation of frames that have no parallax.
+//
+// Back-end stage: a keyframe's window bundle adjustment is handed to the
+// back-end (its own thread from --threads 4 on, else run at once) and
+// collected while the next frame is processed: after that frame's pyramid
+// and KLT tracking, before its PnP. The keyframe's pose is emitted then,
+// refined. The collection point is fixed, so the output is the same at
+// every thread count; what the lag changes is only KLT's start guesses for
+// the frame after a keyframe (predicted from the unrefined pose).
 #pragma once
 
 #include <cstdint>
@@ -21,6 +29,7 @@
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "geometry/geometric_expert.hpp"
+#include "pipeline/stage_worker.hpp"
 #include "pose/pnp.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/depth_prior.hpp"
@@ -59,7 +68,9 @@ class VisualOdometry {
   void triangulate_new_points(const SE3& T_world_cam);
   bool is_keyframe(std::uint64_t frame_index) const;
   void start_window();
-  Result<SE3> add_keyframe(const Frame& frame, const SE3& T_world_cam);
+  Status add_keyframe(const Frame& frame, const SE3& T_world_cam);
+  Status collect_bundle(PoseSink& sink);
+  Status emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe, PoseSink& sink);
   Status sample_depth_prior(const Frame& frame);
   void fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* keyframe);
   Status pose_pending_frames(PoseSink& sink);
@@ -86,6 +97,16 @@ class VisualOdometry {
   PendingFrames pending_;
   KeyframeWindow window_;
   WindowBundle bundle_;
+  // After bundle_: destroyed first, so its thread is joined before the job goes.
+  pipeline::StageWorker backend_;
+  // The keyframe whose window solve is in flight, emitted when it is collected.
+  struct HeldKeyframe {
+    std::uint64_t index = 0;
+    TimeNs t_ns = 0;
+    TrackingState state = TrackingState::kTracking;
+    SE3 T_world_cam;
+  };
+  HeldKeyframe held_keyframe_;
   std::uint32_t next_track_id_ = 0;
 
   // Scratch buffers, sized once in configure().

@@ -10,12 +10,19 @@ void WindowBundle::configure(const WindowBundleOptions& options) {
   options_ = options;
   problem_ = std::make_unique<BundleProblem>();
   adjuster_ = std::make_unique<BundleAdjuster>(options.adjuster);
-  landmark_track_ = std::make_unique<int[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
+  landmark_track_id_ = std::make_unique<std::uint32_t[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
 }
 
 WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& tracks) {
-  WindowBundleReport report;
-  if (window.size() < 2) return report;
+  if (!prepare(window, tracks)) return report_;
+  run();
+  return apply(window, tracks);
+}
+
+bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks) {
+  report_ = WindowBundleReport{};
+  WindowBundleReport& report = report_;
+  if (window.size() < 2) return false;
   BundleProblem& problem = *problem_;
   problem.clear();
   for (int k = 0; k < window.size(); ++k) {
@@ -24,7 +31,7 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
     keyframe.T_cam_world = record.T_world_cam.inverse();
     keyframe.affine_scale = record.affine_scale;
     keyframe.affine_shift_m = record.affine_shift_m;
-    if (!problem.add_keyframe(keyframe).ok()) return report;
+    if (!problem.add_keyframe(keyframe).ok()) return false;
   }
   // Gauge: the oldest keyframe is fixed by the adjuster; the monocular scale
   // is fixed by also holding the older keyframe farthest from it (never the
@@ -40,7 +47,7 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
       widest = k;
     }
   }
-  if (widest < 0) return report;  // all older keyframes share one centre: no scale to hold
+  if (widest < 0) return false;  // all older keyframes share one centre: no scale to hold
   problem.keyframe(widest).pose_fixed = true;
   ScaleGauge gauge;  // both ends fixed: the adjuster's soft distance term stays off
   gauge.keyframe_a = 0;
@@ -57,14 +64,20 @@ WindowBundleReport WindowBundle::optimise(KeyframeWindow& window, TrackSet& trac
     if (!window.record(host).affine_held) problem.keyframe(host).has_affine = true;
     ++report.priors;
   }
-  if (report.landmarks == 0) return report;
-  const BundleReport solved = adjuster_->solve(problem);
-  report.iterations = solved.iterations;
-  report.initial_cost = solved.initial_cost;
-  report.final_cost = solved.final_cost;
-  report.solved = solved.ok && solved.final_cost <= solved.initial_cost;
-  if (report.solved) write_back(window, tracks);
-  return report;
+  return report.landmarks > 0;
+}
+
+void WindowBundle::run() {
+  const BundleReport solved = adjuster_->solve(*problem_);
+  report_.iterations = solved.iterations;
+  report_.initial_cost = solved.initial_cost;
+  report_.final_cost = solved.final_cost;
+  report_.solved = solved.ok && solved.final_cost <= solved.initial_cost;
+}
+
+WindowBundleReport WindowBundle::apply(KeyframeWindow& window, TrackSet& tracks) const {
+  if (report_.solved) write_back(window, tracks);
+  return report_;
 }
 
 // One pass over the tracks (ascending ids) with a cursor into each
@@ -98,7 +111,7 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     if (!samples.empty()) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
     const Result<int> l = problem.add_landmark(landmark);
     if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
-    landmark_track_[static_cast<std::size_t>(*l)] = t;
+    landmark_track_id_[static_cast<std::size_t>(*l)] = id;
     for (int k = host + 1; k < window.size(); ++k) {
       if (seen_at[k] < 0) continue;
       (void)problem.add_observation(*l, k, window.xy_norm(k)[static_cast<std::size_t>(seen_at[k])]);
@@ -132,8 +145,13 @@ void WindowBundle::write_back(KeyframeWindow& window, TrackSet& tracks) const {
     record.affine_scale = problem.keyframe(k).affine_scale;
     record.affine_shift_m = problem.keyframe(k).affine_shift_m;
   }
+  // Both id lists ascend: a merge finds the tracks still alive.
+  int t = 0;
   for (int l = 0; l < problem.num_landmarks(); ++l) {
-    const int t = landmark_track_[static_cast<std::size_t>(l)];
+    const std::uint32_t id = landmark_track_id_[static_cast<std::size_t>(l)];
+    while (t < tracks.size() && tracks.id(t) < id) ++t;
+    if (t == tracks.size()) break;
+    if (tracks.id(t) != id || !tracks.has_point(t)) continue;
     tracks.set_point(t, problem.landmark_point_world(l), tracks.point_parallax_deg(t));
   }
   for (int t = 0; t < tracks.size(); ++t) {

@@ -10,6 +10,19 @@
 // window, the refined points into the tracks, and the track origins that sit
 // on a window keyframe move with it (later triangulations use them).
 //
+// Three steps, so that the solve can run on the back-end's stage thread
+// (pipeline/stage_worker.hpp) while the front-end tracks the next frame:
+//   prepare(window, tracks)  front-end thread: copies what the solve needs
+//                            into the problem (poses, bearings, inverse depths)
+//   run()                    any thread: solves the problem; reads and
+//                            writes nothing but the problem and the solver
+//   apply(window, tracks)    front-end thread, before anything reads the
+//                            window's poses or the tracks' points again: writes
+//                            the result back. Tracks are matched by id, so
+//                            tracks lost (and compacted away) in between are
+//                            simply skipped; the window must not have changed.
+// optimise() does the three in a row.
+//
 // Depth prior: a landmark whose host keyframe has an affine map and a prior
 // sample at the landmark's pixel gets a depth-prior residual, and that
 // keyframe's (A, B) become unknowns; samples the current map already
@@ -23,6 +36,7 @@
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_problem.hpp"
+#include "pipeline/stage_worker.hpp"
 #include "vo/keyframe_window.hpp"
 #include "vo/track_set.hpp"
 
@@ -56,13 +70,19 @@ struct WindowBundleReport {
   double final_cost = 0.0;
 };
 
-class WindowBundle {
+class WindowBundle final : public pipeline::StageJob {
  public:
   // Allocates the problem and the solver's scratch once (both are large
   // fixed-capacity objects).
   void configure(const WindowBundleOptions& options);
 
   WindowBundleReport optimise(KeyframeWindow& window, TrackSet& tracks);
+
+  // False: nothing to solve (too small a window, no landmark); run() and
+  // apply() must then not be called.
+  bool prepare(const KeyframeWindow& window, const TrackSet& tracks);
+  void run() override;
+  WindowBundleReport apply(KeyframeWindow& window, TrackSet& tracks) const;
 
  private:
   int add_landmarks(const KeyframeWindow& window, const TrackSet& tracks);
@@ -71,9 +91,10 @@ class WindowBundle {
 
   std::unique_ptr<BundleProblem> problem_;
   std::unique_ptr<BundleAdjuster> adjuster_;
-  // Track index of each problem landmark.
-  std::unique_ptr<int[]> landmark_track_;
+  // Track id of each problem landmark (ascending: added in track order).
+  std::unique_ptr<std::uint32_t[]> landmark_track_id_;
   WindowBundleOptions options_;
+  WindowBundleReport report_;  // of the problem prepared last
 };
 
 }  // namespace uno

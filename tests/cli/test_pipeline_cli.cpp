@@ -19,13 +19,14 @@ std::string sha256_hex_of(const std::filesystem::path& path) {
   return digest.ok() ? io::to_hex(*digest) : std::string();
 }
 
-TEST(CliPipeline, ReplayTrajectoryHasTheSameSha256WithOneAndThreeThreads) {
+TEST(CliPipeline, ReplayTrajectoryHasTheSameSha256WithOneThreeAndFourThreads) {
   ScratchDir dir("cli_pipeline");
   const auto log = dir / "drone.unolog";
   const auto recorded = run_uno("record synthetic:drone " + log.string() + " --max-frames 24 --quiet");
   ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
   std::vector<std::string> digests;
-  for (const char* threads : {"1", "3", "1", "3"}) {
+  // 4: the window bundle adjustment on its own back-end thread.
+  for (const char* threads : {"1", "3", "4", "1", "3", "4"}) {
     const auto out = dir / ("traj" + std::to_string(digests.size()) + ".txt");
     const auto r = run_uno("run " + log.string() + " --quiet --threads " + threads + " --out " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -33,16 +34,18 @@ TEST(CliPipeline, ReplayTrajectoryHasTheSameSha256WithOneAndThreeThreads) {
     digests.push_back(sha256_hex_of(out));
   }
   EXPECT_EQ(digests[0], digests[1]) << "--threads 1 vs 3";
-  EXPECT_EQ(digests[0], digests[2]) << "run after run, 1 thread";
-  EXPECT_EQ(digests[1], digests[3]) << "run after run, 3 threads";
+  EXPECT_EQ(digests[0], digests[2]) << "--threads 1 vs 4";
+  EXPECT_EQ(digests[0], digests[3]) << "run after run, 1 thread";
+  EXPECT_EQ(digests[1], digests[4]) << "run after run, 3 threads";
+  EXPECT_EQ(digests[2], digests[5]) << "run after run, 4 threads";
 }
 
 TEST(CliPipeline, SummaryReportsThreadsDropsAndLatency) {
   const auto r = run_uno("run synthetic:car --max-frames 6 --threads 8");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("frames 6 "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("pipeline: 3 threads (replay), 0 frames dropped; latency ms p50/p99/max:"), std::string::npos)
-      << "--threads 8 runs as 3\n" << r.output;
+  EXPECT_NE(r.output.find("pipeline: 4 threads (replay), 0 frames dropped; latency ms p50/p99/max:"), std::string::npos)
+      << "--threads 8 runs as 4\n" << r.output;
   EXPECT_NE(r.output.find(" vo "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" end-to-end "), std::string::npos) << r.output;
   EXPECT_EQ(last_line(r.output).rfind("ATE ", 0), 0u) << "the ATE line stays last\n" << r.output;

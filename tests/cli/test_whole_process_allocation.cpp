@@ -50,7 +50,7 @@ TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
   EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..119";
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3));
+INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));
 
 }  // namespace
 }  // namespace uno::test

@@ -35,12 +35,12 @@ std::string replay_digest(const std::string& source, int max_frames) {
 }
 
 TEST(GoldenReplay, SyntheticDrone) {
-  EXPECT_EQ(replay_digest("synthetic:drone", 60), "292386944d6e8e47a2c7fbb0b9e066f0724bd5253b1621035b00b63862637611");
+  EXPECT_EQ(replay_digest("synthetic:drone", 60), "6c8a5c5cfae740531a8d544280ba848de270a17172175d6f3aa44d3b9c2d44eb");
 }
 
 TEST(GoldenReplay, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
-  EXPECT_EQ(replay_digest(seq.string(), 51), "cd386dfaffbbfe8975665ee570b7b8132ac94a2e4793f7ccf89e2618b0ac5af7");
+  EXPECT_EQ(replay_digest(seq.string(), 51), "2da3b00af51134974e49a0eff9d31d2a402af5c07b2009a4078dbc1b4ff12432");
 }
 
 }  // namespace

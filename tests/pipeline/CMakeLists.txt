@@ -1,7 +1,7 @@
 # The pipeline's tests link uno_pipeline only (not all of uno), so that the
 # ThreadSanitizer stage of .ci/test builds just these:
 #   cmake --build build-tsan --target test_pipeline && ctest -R test_pipeline
-add_executable(test_pipeline spsc_ring_test.cpp latency_histogram_test.cpp pipeline_test.cpp
+add_executable(test_pipeline spsc_ring_test.cpp stage_worker_test.cpp latency_histogram_test.cpp pipeline_test.cpp
                pipeline_allocation_test.cpp pipeline_doubles.cpp
                # Camera::create, for the test source (uno_pipeline does not link all of uno).
                ${PROJECT_SOURCE_DIR}/src/camera/camera.cpp ${PROJECT_SOURCE_DIR}/src/camera/pinhole_model.cpp

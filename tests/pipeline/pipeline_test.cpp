@@ -206,7 +206,7 @@ TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
   EXPECT_EQ(hook.starts(Stage::kOutput), threads >= 3 ? 1 : 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 8));
+INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 4, 8));
 
 TEST(Pipeline, ZeroThreadsIsAUsageError) {
   DoublesRun doubles;

@@ -85,6 +85,39 @@ TEST(VoSynthetic, SameInputGivesTheSameBits) {
   }
 }
 
+// The back-end stage (threads >= 4: the window solve on its own thread,
+// collected at the next frame) gives the inline run's estimates bit for
+// bit; every frame comes out once, in index order, including a keyframe
+// whose solve is still in flight when the stream ends (finish() collects it).
+TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
+  SyntheticConfig sequence_config;
+  sequence_config.profile = MotionProfile::kCar;
+  sequence_config.frames = 30;
+  std::vector<PoseEstimate> inline_estimates;
+  for (const int threads : {1, 4}) {
+    auto sequence = SyntheticSequence::create(sequence_config);
+    ASSERT_TRUE(sequence.ok());
+    OdometryConfig config;
+    config.threads = threads;
+    auto run = run_vo(**sequence, config);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    const std::vector<PoseEstimate>& estimates = run->sink.estimates;
+    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(sequence_config.frames)) << "threads " << threads;
+    for (std::size_t i = 0; i < estimates.size(); ++i) EXPECT_EQ(estimates[i].index, i) << "threads " << threads;
+    EXPECT_TRUE(estimates.back().keyframe) << "car motion makes the last frame a keyframe: finish() must emit it";
+    EXPECT_NE(run->summary.find("window bundle adjustment"), std::string::npos);
+    if (threads == 1) {
+      inline_estimates = estimates;
+      continue;
+    }
+    for (std::size_t i = 0; i < estimates.size(); ++i) {
+      EXPECT_EQ(estimates[i].state, inline_estimates[i].state) << "frame " << i;
+      EXPECT_EQ(estimates[i].keyframe, inline_estimates[i].keyframe) << "frame " << i;
+      EXPECT_EQ(estimates[i].T_world_cam.matrix(), inline_estimates[i].T_world_cam.matrix()) << "frame " << i;
+    }
+  }
+}
+
 void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, std::uint64_t max_reinitialisations = 0) {
   auto dataset = open_dataset(dir.string());
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
