@@ -23,14 +23,20 @@ double ms(std::int64_t ns) { return static_cast<double>(ns) * kMsPerNs; }
 
 }  // namespace
 
+std::string latency_ms_triple(const LatencyHistogram& histogram) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f/%.2f/%.2f", ms(histogram.quantile_ns(0.50)), ms(histogram.quantile_ns(0.99)),
+                ms(histogram.max_ns()));
+  return text;
+}
+
 std::string latency_summary_line(const PipelineLatency& latency) {
   std::string line = "latency ms p50/p99/max:";
   const char* separator = " ";
   char field[96];
   for (const auto& [name, histogram] : stages_of(latency)) {
     if (histogram->count() == 0) continue;  // a stage that did not run here (slot-wait inline)
-    std::snprintf(field, sizeof field, "%s%s %.2f/%.2f/%.2f", separator, name, ms(histogram->quantile_ns(0.50)),
-                  ms(histogram->quantile_ns(0.99)), ms(histogram->max_ns()));
+    std::snprintf(field, sizeof field, "%s%s %s", separator, name, latency_ms_triple(*histogram).c_str());
     line += field;
     separator = "  ";
   }

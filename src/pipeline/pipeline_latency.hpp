@@ -15,6 +15,9 @@ struct PipelineLatency {
   LatencyHistogram end_to_end;  // capture start of a frame -> its estimates written
 };
 
+// "p50/p99/max" of one histogram, in ms with two decimals.
+std::string latency_ms_triple(const LatencyHistogram& histogram);
+
 // One line: p50/p99/max in ms of each stage, e.g.
 //   latency ms p50/p99/max: capture 0.41/0.80/1.20  vo 3.10/9.80/12.00  ...
 std::string latency_summary_line(const PipelineLatency& latency);

@@ -7,6 +7,8 @@
 #include "backend/affine_depth_fit.hpp"
 #include "core/prng.hpp"
 #include "pipeline/pipeline_capacity.hpp"
+#include "pipeline/pipeline_latency.hpp"
+#include "pipeline/stage_clock.hpp"
 #include "pose/triangulation.hpp"
 #include "vo/vo_params.hpp"
 
@@ -441,8 +443,11 @@ Status VisualOdometry::emit_frame(const Frame& frame, TrackingState state, const
 // with the same velocity.
 Status VisualOdometry::collect_bundle(PoseSink& sink) {
   if (!backend_.in_flight()) return ok_status();
+  const std::int64_t wait_start_ns = pipeline::stage_now_ns();
   backend_.wait();
+  backend_wait_.record(pipeline::stage_now_ns() - wait_start_ns);
   const WindowBundleReport report = bundle_.apply(window_, tracks_);
+  backend_solve_.record(report.solve_ns);
   if (report.solved) {
     ++bundle_solves_;
     held_keyframe_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;
@@ -533,10 +538,16 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), rotation_only_frames_, homography_inits_,
                 bundle_solves_);
-  if (depth_prior_ == nullptr) return line;
-  char prior[96];
-  std::snprintf(prior, sizeof prior, ", depth prior fitted on %d keyframe(s)", prior_keyframes_);
-  return std::string(line) + prior;
+  std::string text = line;
+  if (backend_solve_.count() > 0) {
+    std::snprintf(line, sizeof line, " (back-end %s: solve ms p50/p99/max %s, front-end waited %s)",
+                  backend_.threaded() ? "thread" : "inline", pipeline::latency_ms_triple(backend_solve_).c_str(),
+                  pipeline::latency_ms_triple(backend_wait_).c_str());
+    text += line;
+  }
+  if (depth_prior_ == nullptr) return text;
+  std::snprintf(line, sizeof line, ", depth prior fitted on %d keyframe(s)", prior_keyframes_);
+  return text + line;
 }
 
 }  // namespace uno

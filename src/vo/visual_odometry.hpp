@@ -29,6 +29,7 @@
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "geometry/geometric_expert.hpp"
+#include "pipeline/latency_histogram.hpp"
 #include "pipeline/stage_worker.hpp"
 #include "pose/pnp.hpp"
 #include "uno/camera/camera.hpp"
@@ -107,6 +108,8 @@ class VisualOdometry {
     SE3 T_world_cam;
   };
   HeldKeyframe held_keyframe_;
+  pipeline::LatencyHistogram backend_solve_;  // per window solve, on whichever thread ran it
+  pipeline::LatencyHistogram backend_wait_;   // the front-end waiting to collect a solve
   std::uint32_t next_track_id_ = 0;
 
   // Scratch buffers, sized once in configure().

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "pipeline/stage_clock.hpp"
+
 namespace uno {
 
 void WindowBundle::configure(const WindowBundleOptions& options) {
@@ -68,7 +70,9 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
 }
 
 void WindowBundle::run() {
+  const std::int64_t start_ns = pipeline::stage_now_ns();
   const BundleReport solved = adjuster_->solve(*problem_);
+  report_.solve_ns = pipeline::stage_now_ns() - start_ns;
   report_.iterations = solved.iterations;
   report_.initial_cost = solved.initial_cost;
   report_.final_cost = solved.final_cost;

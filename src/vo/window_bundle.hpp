@@ -68,6 +68,7 @@ struct WindowBundleReport {
   int iterations = 0;
   double initial_cost = 0.0;
   double final_cost = 0.0;
+  std::int64_t solve_ns = 0;  // wall time of run() (statistics only: no decision reads it)
 };
 
 class WindowBundle final : public pipeline::StageJob {

@@ -105,7 +105,8 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
     ASSERT_EQ(estimates.size(), static_cast<std::size_t>(sequence_config.frames)) << "threads " << threads;
     for (std::size_t i = 0; i < estimates.size(); ++i) EXPECT_EQ(estimates[i].index, i) << "threads " << threads;
     EXPECT_TRUE(estimates.back().keyframe) << "car motion makes the last frame a keyframe: finish() must emit it";
-    EXPECT_NE(run->summary.find("window bundle adjustment"), std::string::npos);
+    const char* backend = threads == 1 ? "(back-end inline: solve ms p50/p99/max " : "(back-end thread: solve ms p50/p99/max ";
+    EXPECT_NE(run->summary.find(backend), std::string::npos) << run->summary;
     if (threads == 1) {
       inline_estimates = estimates;
       continue;
