@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/prng.hpp"
+#include "geometry/ransac.hpp"
 #include "pose/p3p.hpp"
 #include "pose/point_set_geometry.hpp"
 #include "pose/reprojection_jacobian.hpp"
@@ -15,6 +16,8 @@ namespace {
 
 // Refine / re-classify rounds; the inlier set normally settles in two.
 constexpr int kMaxReclassifyRounds = 4;
+// Points per P3P hypothesis.
+constexpr int kP3pSampleSize = 3;
 
 PnpResult failure(const char* reason, std::span<std::uint8_t> inlier_mask) {
   std::fill(inlier_mask.begin(), inlier_mask.end(), std::uint8_t{0});
@@ -32,17 +35,6 @@ void sample_three(Prng& prng, std::uint32_t n, std::uint32_t (&idx)[3]) {
   const std::uint32_t lo = std::min(idx[0], idx[1]), hi = std::max(idx[0], idx[1]);
   if (idx[2] >= lo) ++idx[2];
   if (idx[2] >= hi) ++idx[2];
-}
-
-// Hypotheses needed to draw one all-inlier triple with the given confidence.
-int adaptive_iterations(int inliers, int n, double confidence, int max_iterations) {
-  const double w = static_cast<double>(inliers) / n;
-  const double p_good_sample = w * w * w;
-  if (p_good_sample >= 1.0) return 1;
-  const double denom = det_log1p(-p_good_sample);
-  if (!(denom < 0.0)) return max_iterations;
-  const double k = std::ceil(det_log1p(-confidence) / denom);
-  return static_cast<int>(std::clamp(k, 1.0, static_cast<double>(max_iterations)));
 }
 
 bool inputs_finite(std::span<const Vec3> p_world, std::span<const Vec2> xy) {
@@ -179,6 +171,10 @@ PnpResult PnpSolver::solve(std::span<const Vec3> p_world, std::span<const Vec2> 
   double best_cost = thr2 * n;  // the cost of calling every point an outlier
   int best_inliers = 0;
   SE3 best_T;
+  RansacParams ransac;
+  ransac.max_iterations = params_.max_iterations;
+  ransac.min_iterations = 1;  // P3P: stop as soon as the bound says so
+  ransac.confidence = params_.confidence;
   int needed = params_.max_iterations;
   int iterations = 0;
   for (; iterations < needed; ++iterations) {
@@ -195,7 +191,7 @@ PnpResult PnpSolver::solve(std::span<const Vec3> p_world, std::span<const Vec2> 
         best_cost = cost;
         best_inliers = inliers;
         best_T = candidates[c];
-        needed = adaptive_iterations(best_inliers, static_cast<int>(n), params_.confidence, params_.max_iterations);
+        needed = adaptive_iterations(static_cast<double>(best_inliers) / n, kP3pSampleSize, ransac);
       }
     }
   }
