@@ -22,16 +22,49 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_uno(const std::string& args) {
-  const std::string command = std::string(UNO_CLI_LAUNCHER) + UNO_CLI_PATH + " " + args + " 2>&1";
+// Runs a shell command line, stdout and stderr together.
+inline CommandResult run_shell(const std::string& command) {
   CommandResult result;
-  std::FILE* pipe = popen(command.c_str(), "r");
+  std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return result;
   char buffer[4096];
   while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline CommandResult run_uno(const std::string& args) {
+  return run_shell(std::string(UNO_CLI_LAUNCHER) + UNO_CLI_PATH + " " + args);
+}
+
+// `uno ARGS`, sent SIGINT (Ctrl-C) after `seconds` by coreutils' timeout;
+// --preserve-status: the exit code is uno's own.
+inline CommandResult run_uno_interrupted(int seconds, const std::string& args) {
+  return run_shell("timeout --preserve-status -s INT " + std::to_string(seconds) + " " + UNO_CLI_LAUNCHER +
+                   UNO_CLI_PATH + " " + args);
+}
+
+// The counts of the run summary's "frames N  with pose M" (found = false
+// when the output has no such line; stderr may come before it).
+struct SummaryCounts {
+  bool found = false;
+  unsigned long long frames = 0;
+  unsigned long long with_pose = 0;
+};
+
+inline SummaryCounts summary_counts(const std::string& output) {
+  SummaryCounts counts;
+  for (auto at = output.find("frames "); at != std::string::npos && !counts.found; at = output.find("frames ", at + 1)) {
+    counts.found = std::sscanf(output.c_str() + at, "frames %llu with pose %llu", &counts.frames, &counts.with_pose) == 2;
+  }
+  return counts;
+}
+
+inline std::size_t line_count(const std::string& text) {
+  std::size_t lines = 0;
+  for (char c : text) lines += c == '\n' ? 1 : 0;
+  return lines;
 }
 
 inline std::string last_line(const std::string& text) {

@@ -181,29 +181,13 @@ TEST_F(VimcTest, RecordThenReplay) {
 TEST_F(VimcTest, InterruptEndsTheRunCleanly) {
   const std::string trajectory = "/tmp/uno_vm_libcamera_interrupt.txt";
   std::filesystem::remove(trajectory);
-  // coreutils' timeout sends SIGINT after 5 s; --preserve-status: uno's own exit code.
-  const std::string command = "timeout --preserve-status -s INT 5 " + std::string(UNO_CLI_PATH) +
-                              " run libcamera:0 --threads 3 --out " + trajectory + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
-  unsigned long long frames = 0, with_pose = 0;
-  bool found = false;
-  for (auto at = output.find("frames "); at != std::string::npos && !found; at = output.find("frames ", at + 1)) {
-    found = std::sscanf(output.c_str() + at, "frames %llu with pose %llu", &frames, &with_pose) == 2;
-  }
-  ASSERT_TRUE(found) << output;
-  EXPECT_GT(frames, 0U);
-  std::ifstream in(trajectory);
-  std::size_t lines = 0;
-  for (std::string line; std::getline(in, line);) ++lines;
-  EXPECT_EQ(lines, with_pose);
-  std::printf("interrupted libcamera run: %llu frames, %llu with pose\n", frames, with_pose);
+  const auto result = test::run_uno_interrupted(5, "run libcamera:0 --threads 3 --out " + trajectory);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  const test::SummaryCounts counts = test::summary_counts(result.output);
+  ASSERT_TRUE(counts.found) << result.output;
+  EXPECT_GT(counts.frames, 0U);
+  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose);
+  std::printf("interrupted libcamera run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
 }
 
 }  // namespace

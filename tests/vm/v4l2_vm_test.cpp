@@ -198,39 +198,17 @@ TEST(LoopbackTest, MjpegFramesAreDecodedToTheirLumaThenAStallTimesOut) {
       << stalled.error().message;
 }
 
-std::size_t line_count(const std::string& text) {
-  std::size_t lines = 0;
-  for (char c : text) lines += c == '\n' ? 1 : 0;
-  return lines;
-}
-
 // Ctrl-C ends a camera run cleanly: exit 0, the summary, every pose written.
 TEST_F(VividTest, InterruptEndsTheRunCleanly) {
   const std::string trajectory = "/tmp/uno_vm_interrupt.txt";
   std::filesystem::remove(trajectory);
-  // coreutils' timeout sends SIGINT after 8 s; --preserve-status: uno's own exit code.
-  const std::string command = "timeout --preserve-status -s INT 8 " + std::string(UNO_CLI_PATH) + " run " + device_ +
-                              " --size 320x180 --threads 3 --out " + trajectory + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
-  unsigned long long frames = 0, with_pose = 0;
-  bool found = false;
-  for (auto at = output.find("frames "); at != std::string::npos && !found; at = output.find("frames ", at + 1)) {
-    found = std::sscanf(output.c_str() + at, "frames %llu with pose %llu", &frames, &with_pose) == 2;
-  }
-  ASSERT_TRUE(found) << output;
-  EXPECT_GT(frames, 0U);
-  std::ifstream in(trajectory);
-  std::size_t lines = 0;
-  for (std::string line; std::getline(in, line);) ++lines;
-  EXPECT_EQ(lines, with_pose);
-  std::printf("interrupted run: %llu frames, %llu with pose\n", frames, with_pose);
+  const auto result = test::run_uno_interrupted(8, "run " + device_ + " --size 320x180 --threads 3 --out " + trajectory);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  const test::SummaryCounts counts = test::summary_counts(result.output);
+  ASSERT_TRUE(counts.found) << result.output;
+  EXPECT_GT(counts.frames, 0U);
+  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose);
+  std::printf("interrupted run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
 }
 
 // Last: vivid's node is gone after this until the module is reloaded.
@@ -248,17 +226,12 @@ TEST_F(VividTest, ZzUnpluggedMidStreamEndsTheRunWithExit4AndKeepsTheTrajectory) 
   EXPECT_EQ(press_error, "");
   EXPECT_EQ(result.exit_code, 4) << result.output;
   EXPECT_NE(result.output.find("was lost mid-stream"), std::string::npos) << result.output;
-  unsigned long long frames = 0, with_pose = 0;
-  // The summary line; stderr (the error) may come before it in the output.
-  bool found = false;
-  for (auto at = result.output.find("frames "); at != std::string::npos && !found; at = result.output.find("frames ", at + 1)) {
-    found = std::sscanf(result.output.c_str() + at, "frames %llu with pose %llu", &frames, &with_pose) == 2;
-  }
-  ASSERT_TRUE(found) << result.output;
-  EXPECT_GT(frames, 0U);
+  const test::SummaryCounts counts = test::summary_counts(result.output);
+  ASSERT_TRUE(counts.found) << result.output;
+  EXPECT_GT(counts.frames, 0U);
   ASSERT_TRUE(std::filesystem::exists(trajectory)) << "the trajectory file is kept";
-  EXPECT_EQ(line_count(test::read_file(trajectory)), with_pose) << "every pose so far is in the file";
-  std::printf("unplug run: %llu frames, %llu with pose\n", frames, with_pose);
+  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose) << "every pose so far is in the file";
+  std::printf("unplug run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
 }
 
 }  // namespace
