@@ -21,8 +21,6 @@ namespace uno::test {
 constexpr double kBundleFocal_px = 500.0;
 constexpr double kBundleHalfFov_norm = 0.6;
 
-inline double uniform_in(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
-
 inline Vec3 unit_vector(Prng& prng) {
   for (;;) {
     const Vec3 v = uniform_vec3(prng, -1.0, 1.0);
@@ -67,9 +65,9 @@ inline BundleScene make_bundle_scene(std::uint64_t seed, const BundleSceneSpec& 
   }
   while (static_cast<int>(scene.landmarks.size()) < spec.landmarks) {
     const int host = static_cast<int>(prng.uniform(static_cast<std::uint32_t>(spec.keyframes)));
-    const double x_true = uniform_in(prng, -0.5, 0.5);
-    const Vec2 xy_true(x_true, uniform_in(prng, -0.4, 0.4));
-    const double depth_m = uniform_in(prng, spec.depth_min_m, spec.depth_max_m);
+    const double x_true = prng.uniform_in(-0.5, 0.5);
+    const Vec2 xy_true(x_true, prng.uniform_in(-0.4, 0.4));
+    const double depth_m = prng.uniform_in(spec.depth_min_m, spec.depth_max_m);
     const Vec3 p_world = scene.T_cam_world[static_cast<std::size_t>(host)].inverse() *
                          (depth_m * Vec3(xy_true.x(), xy_true.y(), 1.0));
     std::vector<BundleScene::Observation> seen;

@@ -29,7 +29,7 @@ struct AffineTruth {
   double A, B;
 };
 
-AffineTruth random_affine(Prng& prng) { return {test::uniform_in(prng, 0.3, 3.0), test::uniform_in(prng, -1.0, 1.0)}; }  // braces: in order
+AffineTruth random_affine(Prng& prng) { return {prng.uniform_in(0.3, 3.0), prng.uniform_in(-1.0, 1.0)}; }  // braces: in order
 
 double corrupted_prior(Prng& prng, double depth_m, const AffineTruth& t) {
   return (depth_m - t.B) / t.A * (1.0 + kPriorNoise * prng.gaussian());
@@ -43,12 +43,12 @@ TEST(AffineDepthFit, RecoversScaleAndShiftDespiteOutliers) {
     std::vector<double> prior, depth;
     std::vector<int> inliers;
     for (int i = 0; i < 150; ++i) {
-      const double d = test::uniform_in(prng, 3.0, 10.0);
+      const double d = prng.uniform_in(3.0, 10.0);
       prior.push_back(corrupted_prior(prng, d, truth));
       depth.push_back(d * (1.0 + 0.003 * prng.gaussian()));  // triangulated
       // Every 10th given point is a gross outlier (a mismatch the RANSAC let
       // through); every 7th is not given at all (sky: wildly off, ignored).
-      if (i % 10 == 0) depth.back() *= test::uniform_in(prng, 0.3, 3.0);
+      if (i % 10 == 0) depth.back() *= prng.uniform_in(0.3, 3.0);
       if (i % 7 == 0) {
         depth.back() = 1000.0;
         continue;

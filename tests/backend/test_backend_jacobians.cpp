@@ -32,7 +32,7 @@ TEST(BackendJacobians, InverseDepthReprojectionMatchesNumeric) {
     xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
     const SE3 T_target_world = SE3::exp(xi_rel) * T_host_world;
     const Vec2 xy_host = test::uniform_vec2(prng, -0.5, 0.5);
-    const double inv_depth = test::uniform_in(prng, 0.1, 0.5);
+    const double inv_depth = prng.uniform_in(0.1, 0.5);
     const Vec2 xy_obs = test::uniform_vec2(prng, -0.5, 0.5);
 
     auto residual = [&](const SE3& T_tw, const SE3& T_hw, double rho) {
@@ -63,11 +63,11 @@ TEST(BackendJacobians, InverseDepthReprojectionMatchesNumeric) {
 TEST(BackendJacobians, DepthPriorMatchesNumeric) {
   Prng prng(12);
   for (int trial = 0; trial < 50; ++trial) {
-    const double prior = test::uniform_in(prng, 0.5, 20.0);
-    const double A = test::uniform_in(prng, 0.3, 3.0);
-    const double B = test::uniform_in(prng, -1.0, 1.0);
-    const double rho = test::uniform_in(prng, 0.05, 1.0);
-    const double weight = test::uniform_in(prng, 0.1, 10.0);
+    const double prior = prng.uniform_in(0.5, 20.0);
+    const double A = prng.uniform_in(0.3, 3.0);
+    const double B = prng.uniform_in(-1.0, 1.0);
+    const double rho = prng.uniform_in(0.05, 1.0);
+    const double weight = prng.uniform_in(0.1, 10.0);
     auto r = [&](double inv_depth, double a, double b) {
       DepthPriorLinearization lin;
       EXPECT_TRUE(linearize_depth_prior(inv_depth, prior, a, b, weight, &lin));

@@ -26,9 +26,9 @@ TEST(SE3Tangent, LogInvertsExp) {
   Prng prng(71);
   for (int trial = 0; trial < 100; ++trial) {
     Vec6 xi;
-    const double distance_m = test::uniform_in(prng, 0.0, 3.0);
+    const double distance_m = prng.uniform_in(0.0, 3.0);
     xi.head<3>() = distance_m * test::unit_vector(prng);
-    const double angle_rad = test::uniform_in(prng, trial < 10 ? 0.0 : 1e-4, trial < 10 ? 1e-6 : 3.0);
+    const double angle_rad = prng.uniform_in(trial < 10 ? 0.0 : 1e-4, trial < 10 ? 1e-6 : 3.0);
     xi.tail<3>() = angle_rad * test::unit_vector(prng);
     EXPECT_LE((se3_log(SE3::exp(xi)) - xi).norm(), 1e-9) << xi.transpose();
   }

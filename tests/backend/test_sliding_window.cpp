@@ -127,7 +127,7 @@ TEST(SlidingWindow, SlidingAdjustmentHoldsDriftDown) {
       }
     for (std::size_t l = 0; l < scene.landmarks.size(); ++l) {  // new landmarks, with their earlier sightings
       if (scene.landmarks[l].host != k) continue;
-      const double depth_error = test::uniform_in(prng, 0.8, 1.2);
+      const double depth_error = prng.uniform_in(0.8, 1.2);
       const Result<int> idx = problem->add_landmark({.host_keyframe = kf,
                                                      .xy_host = scene.landmarks[l].xy_host,
                                                      .inv_depth_per_m = scene.landmarks[l].inv_depth_per_m * depth_error});

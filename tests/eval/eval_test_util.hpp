@@ -14,11 +14,8 @@
 #include "uno/eval.hpp"
 #include "uno/trajectory.hpp"
 #include "support/random_draws.hpp"
-#include "support/random_draws.hpp"
 
 namespace uno::test {
-
-inline double uniform(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
 
 // A wandering 6-DoF trajectory (not planar, not collinear), t0 + i * dt.
 inline Trajectory random_walk(std::uint64_t seed, int n, TimeNs t0_ns, TimeNs dt_ns) {

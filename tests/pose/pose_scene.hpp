@@ -33,7 +33,6 @@ struct PnpScene {
   std::vector<std::uint8_t> outlier;  // 1 where xy is a gross outlier
 };
 
-inline double uniform(Prng& prng, double lo, double hi) { return prng.uniform_in(lo, hi); }
 
 inline Vec3 random_unit_vector(Prng& prng) {
   for (;;) {
@@ -46,14 +45,14 @@ inline Vec3 random_unit_vector(Prng& prng) {
 // Any orientation, camera centre within a few metres of the origin.
 inline SE3 random_pose(Prng& prng) {
   const Vec3 axis = random_unit_vector(prng);
-  const Mat3 R_world_cam = so3_exp(axis * uniform(prng, 0.0, std::numbers::pi));
+  const Mat3 R_world_cam = so3_exp(axis * prng.uniform_in(0.0, std::numbers::pi));
   const Vec3 c_world = uniform_vec3(prng, -3.0, 3.0);
   return SE3(R_world_cam, c_world).inverse();
 }
 
 inline Vec3 random_point_in_view(Prng& prng, const SE3& T_world_cam, double depth_min_m, double depth_max_m,
                                  double half_fov_norm = kSceneHalfFov_norm) {
-  const double depth = uniform(prng, depth_min_m, depth_max_m);
+  const double depth = prng.uniform_in(depth_min_m, depth_max_m);
   const Vec2 xy = uniform_vec2(prng, -half_fov_norm, half_fov_norm);
   const Vec3 p_cam(xy.x() * depth, xy.y() * depth, depth);
   return T_world_cam * p_cam;

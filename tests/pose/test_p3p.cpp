@@ -21,8 +21,8 @@ P3pCase random_case(Prng& prng) {
   P3pCase c;
   c.T_cam_world = test::random_pose(prng);
   const SE3 T_world_cam = c.T_cam_world.inverse();
-  const double depth_min = test::uniform(prng, 0.5, 5.0);
-  const double depth_max = depth_min * test::uniform(prng, 1.0, 4.0);
+  const double depth_min = prng.uniform_in(0.5, 5.0);
+  const double depth_max = depth_min * prng.uniform_in(1.0, 4.0);
   for (int i = 0; i < 3; ++i) {
     c.p_world[i] = test::random_point_in_view(prng, T_world_cam, depth_min, depth_max);
     c.bearing[i] = (c.T_cam_world * c.p_world[i]).normalized();

@@ -17,9 +17,9 @@ double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 // A second camera displaced by a random 0.2-1 m baseline and rotated by up to ~10 degrees.
 SE3 random_relative_motion(Prng& prng) {
   const Vec3 rotation_axis = test::random_unit_vector(prng);
-  const Vec3 phi = rotation_axis * test::uniform(prng, 0.0, 0.17);
+  const Vec3 phi = rotation_axis * prng.uniform_in(0.0, 0.17);
   const Vec3 baseline_direction = test::random_unit_vector(prng);
-  const Vec3 c_ref = baseline_direction * test::uniform(prng, 0.2, 1.0);
+  const Vec3 c_ref = baseline_direction * prng.uniform_in(0.2, 1.0);
   const SE3 T_ref_cur(so3_exp(phi), c_ref);
   return T_ref_cur.inverse();
 }
