@@ -16,12 +16,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 namespace uno {
 
 namespace det_detail {
-
-inline constexpr double kPi = 3.14159265358979323846;
 
 // pi/2 split for Cody-Waite reduction (fdlibm's pio2_1 / pio2_1t): the high
 // part has 33 significant bits, so k * kPio2Hi is exact for |k| < 2^20.
@@ -131,9 +130,9 @@ inline double det_atan2(double y, double x) {
   } else if (ay <= ax) {
     angle = det_detail::atan_unit(ay / ax);
   } else {
-    angle = 0.5 * det_detail::kPi - det_detail::atan_unit(ax / ay);
+    angle = 0.5 * std::numbers::pi - det_detail::atan_unit(ax / ay);
   }
-  if (std::signbit(x)) angle = det_detail::kPi - angle;
+  if (std::signbit(x)) angle = std::numbers::pi - angle;
   return std::copysign(angle, y);
 }
 
@@ -143,7 +142,7 @@ inline double det_atan(double x) { return det_atan2(x, 1.0); }
 // the digits near +-1 that acos' own series would need care for.
 inline double det_acos(double x) {
   if (x >= 1.0) return 0.0;
-  if (x <= -1.0) return det_detail::kPi;
+  if (x <= -1.0) return std::numbers::pi;
   return det_atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "uno/det_math.hpp"
 
@@ -57,7 +58,7 @@ class Prng {
   double gaussian() {
     const double u1 = 1.0 - uniform01();  // (0, 1]: the log stays finite
     const double u2 = uniform01();
-    return std::sqrt(-2.0 * det_log(u1)) * det_cos(2.0 * kPi * u2);
+    return std::sqrt(-2.0 * det_log(u1)) * det_cos(2.0 * std::numbers::pi * u2);
   }
 
   std::uint32_t next_u32() { return static_cast<std::uint32_t>(next_u64() >> 32); }
@@ -69,7 +70,6 @@ class Prng {
   }
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);

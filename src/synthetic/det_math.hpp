@@ -8,10 +8,11 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace uno::synthetic {
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDegToRad = kPi / 180.0;
 
 // Piecewise-linear log2 of a positive normal x (exact at powers of two,
