@@ -1,4 +1,5 @@
-# The staged real-time pipeline (capture -> VO -> output). Its own library,
+# The staged real-time pipeline (capture -> VO -> output, and the stage
+# worker that runs the VO's back-end on a thread of its own). Its own library,
 # so that the ThreadSanitizer stage of .ci/test builds it and its tests
 # without the rest of uno; it depends on uno's public headers only.
 add_library(uno_pipeline STATIC

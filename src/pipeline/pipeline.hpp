@@ -1,4 +1,4 @@
-// The staged real-time pipeline: capture -> VO -> output.
+// The staged real-time pipeline: capture -> VO (front-end, back-end) -> output.
 //
 //   --threads 1   every stage inline, in the calling thread
 //   --threads 2   capture in the calling thread | VO + output in a worker
