@@ -132,6 +132,11 @@ bool is_camera_spec(const std::string& spec) {
   return spec.rfind(kV4l2Prefix, 0) == 0 || is_libcamera_spec(spec) || (!spec.empty() && std::filesystem::is_character_file(spec, ec));
 }
 
+std::vector<OptionSpec> with_camera_options(std::vector<OptionSpec> specs) {
+  for (const char* name : {"--pixel-format", "--size", "--fps"}) specs.push_back({name, true});
+  return specs;
+}
+
 void read_camera_options(const ParsedArgs& parsed, SourceOptions& options) {
   options.camera.pixel_format = parsed.get("--pixel-format").value_or("");
   options.camera.size = parsed.get("--size").value_or("");

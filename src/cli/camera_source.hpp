@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cli/args.hpp"
 #include "cli/source_factory.hpp"
@@ -18,7 +19,9 @@ namespace uno::cli {
 bool is_camera_spec(const std::string& spec);
 Result<OpenedSource> open_camera(const std::string& spec, const SourceOptions& options);
 
-// --pixel-format, --size and --fps into options.camera (run and record share them).
+// specs plus --pixel-format, --size and --fps, the camera options run and
+// record share; read_camera_options puts them into options.camera.
+std::vector<OptionSpec> with_camera_options(std::vector<OptionSpec> specs);
 void read_camera_options(const ParsedArgs& parsed, SourceOptions& options);
 
 }  // namespace uno::cli

@@ -18,14 +18,11 @@
 namespace uno::cli {
 namespace {
 
-const std::vector<OptionSpec> kRecordOptions = {
+const std::vector<OptionSpec> kRecordOptions = with_camera_options({
     {"--calib", true},
     {"--max-frames", true},
     {"--quiet", false},
-    {"--pixel-format", true},
-    {"--size", true},
-    {"--fps", true},
-};
+});
 
 constexpr double kBytesPerMegabyte = 1024.0 * 1024.0;
 

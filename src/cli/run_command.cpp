@@ -25,11 +25,10 @@
 namespace uno::cli {
 namespace {
 
-const std::vector<OptionSpec> kRunOptions = {
-    {"--calib", true},        {"--out", true},    {"--format", true}, {"--max-frames", true}, {"--threads", true},
-    {"--config", true},       {"--quiet", false}, {"--stats", false}, {"--realtime", false},  {"--depth-prior", true},
-    {"--pixel-format", true}, {"--size", true},   {"--fps", true},
-};
+const std::vector<OptionSpec> kRunOptions = with_camera_options({
+    {"--calib", true}, {"--out", true}, {"--format", true}, {"--max-frames", true}, {"--threads", true},
+    {"--config", true}, {"--quiet", false}, {"--stats", false}, {"--realtime", false}, {"--depth-prior", true},
+});
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
 // `uno eval`'s default association window.
