@@ -27,7 +27,5 @@ inline constexpr int kMaxStageThreads = 4;
 // From this many threads the window bundle adjustment runs on its own
 // back-end thread (pipeline/stage_worker.hpp); below, inline in VO.
 inline constexpr int kBackendStageThreads = 4;
-// Threads of the pipeline's own stages (capture, VO, output).
-inline constexpr int kMaxPipelineStageThreads = 3;
 
 }  // namespace uno::pipeline

@@ -5,19 +5,18 @@
 // there): the VM script runs this binary; ctest runs the script (label vm).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <time.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "cli/cli_runner.hpp"
 #include "libcamera/libcamera_camera_list.hpp"
 #include "libcamera/libcamera_source.hpp"
 #include "support/allocation_counter.hpp"
+#include "vm/early_end_checks.hpp"
 
 namespace uno::platform {
 namespace {
@@ -183,11 +182,7 @@ TEST_F(VimcTest, InterruptEndsTheRunCleanly) {
   std::filesystem::remove(trajectory);
   const auto result = test::run_uno_interrupted(5, "run libcamera:0 --threads 3 --out " + trajectory);
   EXPECT_EQ(result.exit_code, 0) << result.output;
-  const test::SummaryCounts counts = test::summary_counts(result.output);
-  ASSERT_TRUE(counts.found) << result.output;
-  EXPECT_GT(counts.frames, 0U);
-  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose);
-  std::printf("interrupted libcamera run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
+  test::expect_every_pose_written(result, trajectory, "interrupted libcamera run");
 }
 
 }  // namespace

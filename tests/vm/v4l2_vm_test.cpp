@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -20,6 +19,7 @@
 #include "support/allocation_counter.hpp"
 #include "v4l2/v4l2_source.hpp"
 #include "v4l2/test_jpeg.hpp"
+#include "vm/early_end_checks.hpp"
 #include "vm/loopback_producer.hpp"
 #include "vm/vivid_device.hpp"
 
@@ -204,11 +204,7 @@ TEST_F(VividTest, InterruptEndsTheRunCleanly) {
   std::filesystem::remove(trajectory);
   const auto result = test::run_uno_interrupted(8, "run " + device_ + " --size 320x180 --threads 3 --out " + trajectory);
   EXPECT_EQ(result.exit_code, 0) << result.output;
-  const test::SummaryCounts counts = test::summary_counts(result.output);
-  ASSERT_TRUE(counts.found) << result.output;
-  EXPECT_GT(counts.frames, 0U);
-  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose);
-  std::printf("interrupted run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
+  test::expect_every_pose_written(result, trajectory, "interrupted run");
 }
 
 // Last: vivid's node is gone after this until the module is reloaded.
@@ -226,12 +222,8 @@ TEST_F(VividTest, ZzUnpluggedMidStreamEndsTheRunWithExit4AndKeepsTheTrajectory) 
   EXPECT_EQ(press_error, "");
   EXPECT_EQ(result.exit_code, 4) << result.output;
   EXPECT_NE(result.output.find("was lost mid-stream"), std::string::npos) << result.output;
-  const test::SummaryCounts counts = test::summary_counts(result.output);
-  ASSERT_TRUE(counts.found) << result.output;
-  EXPECT_GT(counts.frames, 0U);
   ASSERT_TRUE(std::filesystem::exists(trajectory)) << "the trajectory file is kept";
-  EXPECT_EQ(test::line_count(test::read_file(trajectory)), counts.with_pose) << "every pose so far is in the file";
-  std::printf("unplug run: %llu frames, %llu with pose\n", counts.frames, counts.with_pose);
+  test::expect_every_pose_written(result, trajectory, "unplug run");
 }
 
 }  // namespace
