@@ -186,8 +186,7 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
     // know of the frames since is their rotation. Start over from here.
     UNO_TRY(flush_pending(sink, 0));
     ++rotation_only_frames_;
-    const SE3 T_world_cam(T_world_ref_.rotation() * last_R_ref_cam_, T_world_ref_.translation());
-    return start_reference(frame, T_world_cam, sink);
+    return start_reference(frame, rotation_only_pose(last_R_ref_cam_, frame.index), sink);
   }
   for (int i = 0; i < n; ++i) ref_xy_[i] = tracks_.origin(i).xy_norm;
   const std::span<const Vec2> ref_xy(ref_xy_.data(), n);
@@ -250,7 +249,8 @@ bool VisualOdometry::try_initialise(const Frame& frame, const RelativePose& rel)
   // A recovery keeps the speed the camera had before it was lost, so the
   // trajectory stays continuous in position and, roughly, in scale.
   const double frames = static_cast<double>(frame.index - ref_index_);
-  const double scale = recovery_step_m_ > 0 ? recovery_step_m_ * frames : 1.0;
+  const double step_m = recovery_velocity_m_.norm();
+  const double scale = step_m > 0 ? step_m * frames : 1.0;
   for (int i = 0; i < n; ++i) {
     tracks_.clear_point(i);
     TrackOrigin& origin = tracks_.origin(i);
@@ -327,8 +327,7 @@ Status VisualOdometry::flush_pending(PoseSink& sink, int keep) {
   while (pending_.size() > keep) {
     const PendingFrame& f = pending_.record(0);
     ++rotation_only_frames_;
-    const SE3 T_world_cam(T_world_ref_.rotation() * f.R_ref_cam, T_world_ref_.translation());
-    UNO_TRY(emit(f.index, f.t_ns, TrackingState::kInitialising, T_world_cam, false, sink));
+    UNO_TRY(emit(f.index, f.t_ns, TrackingState::kInitialising, rotation_only_pose(f.R_ref_cam, f.index), false, sink));
     pending_.pop_front();
   }
   return ok_status();
@@ -523,7 +522,19 @@ void VisualOdometry::lose_tracking() {
   held_map_.reset();
   held_map_skipped_ = 0;
   recovering_ = true;
-  recovery_step_m_ = have_velocity_ ? T_prev_prevprev_.translation().norm() : 0.0;
+  const SE3 T_world_prevprev = T_world_prev_ * T_prev_prevprev_;
+  recovery_velocity_m_ = have_velocity_ ? Vec3(T_world_prev_.translation() - T_world_prevprev.translation()) : Vec3::Zero();
+}
+
+// A frame known only by its rotation against the reference. Before the
+// first initialisation it stays at the reference's position (there is no
+// scale to move it by); while recovering, it moves on at the speed the
+// camera had when it was lost, so the trajectory does not stop dead for
+// the frames the re-initialisation takes (TartanAir: 12 frames, 1.5 m).
+SE3 VisualOdometry::rotation_only_pose(const Mat3& R_ref_cam, std::uint64_t frame_index) const {
+  const double frames = static_cast<double>(frame_index - ref_index_);
+  const Vec3 t_world_m = T_world_ref_.translation() + (recovering_ ? frames : 0.0) * recovery_velocity_m_;
+  return SE3(T_world_ref_.rotation() * R_ref_cam, t_world_m);
 }
 
 Status VisualOdometry::finish(PoseSink& sink) {

@@ -79,6 +79,7 @@ class VisualOdometry {
   Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
               PoseSink& sink);
   void lose_tracking();
+  SE3 rotation_only_pose(const Mat3& R_ref_cam, std::uint64_t frame_index) const;
   std::uint64_t seed(std::uint64_t frame_index) const;
   double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
 
@@ -134,7 +135,10 @@ class VisualOdometry {
   SE3 T_world_ref_;
   int ref_tracks_ = 0;
   Mat3 last_R_ref_cam_ = Mat3::Identity();  // latest rotation-only estimate against the reference
-  double recovery_step_m_ = 0;  // per-frame translation before tracking was lost (0: first init)
+  // World-frame translation per frame when tracking was lost (zero before
+  // the first initialisation): carried on while lost, and its length sets
+  // the re-initialised map's scale.
+  Vec3 recovery_velocity_m_ = Vec3::Zero();
   bool recovering_ = false;
 
   // Motion model: the last two posed frames.

@@ -14,7 +14,11 @@ constexpr double kInitMinParallaxFadingDeg = 0.8;
 constexpr double kInitFadingSurvival = 0.5;
 constexpr int kInitMinInliers = 40;
 constexpr int kInitMinPoints = 30;
-constexpr int kInitMinTracks = 50;
+// The reference is restarted once fewer tracks survive than the expert
+// needs inliers: before that it can still initialise. (A higher bar, 50,
+// restarted TartanAir's low-texture corridor 6 times in its first 16
+// frames, which then had only their rotations: ATE 0.32 -> 0.24 m.)
+constexpr int kInitMinTracks = kInitMinInliers;
 // Tracks surviving from the reference below this fraction: restart from the current frame.
 constexpr double kInitMinSurvival = 0.15;
 

@@ -119,6 +119,69 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
   }
 }
 
+// Passes a source's frames through, but shows a flat grey image (a lens
+// cap, a blinding light) for frames [first, first + count).
+class BlackoutSource final : public FrameSource {
+ public:
+  BlackoutSource(FrameSource& inner, std::uint64_t first, std::uint64_t count)
+      : inner_(inner), first_(first), count_(count) {}
+  SourceMode mode() const override { return inner_.mode(); }
+  const Camera& camera() const override { return inner_.camera(); }
+  std::string describe() const override { return "blackout over " + inner_.describe(); }
+  std::optional<std::uint64_t> frame_count() const override { return inner_.frame_count(); }
+  Result<std::optional<Frame>> next() override {
+    auto frame = inner_.next();
+    if (!frame || !frame->has_value()) return frame;
+    Frame& f = **frame;
+    if (f.index >= first_ && f.index < first_ + count_) {
+      constexpr std::uint8_t kGrey = 128;
+      grey_.assign(static_cast<std::size_t>(f.image.width) * f.image.height, kGrey);
+      f.image = ImageView{grey_.data(), f.image.width, f.image.height, f.image.width};
+    }
+    return frame;
+  }
+
+ private:
+  FrameSource& inner_;
+  std::uint64_t first_;
+  std::uint64_t count_;
+  std::vector<std::uint8_t> grey_;
+};
+
+// Tracking lost on a blank stretch: the frames until the re-initialisation
+// know only their rotation, and they move on at the speed the camera had
+// rather than stopping dead (which would offset every later pose by the
+// distance covered meanwhile).
+TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
+  constexpr std::uint64_t kFirstBlank = 30;
+  constexpr std::uint64_t kBlankFrames = 4;
+  SyntheticConfig sequence_config;
+  sequence_config.profile = MotionProfile::kCar;
+  sequence_config.frames = 70;
+  auto sequence = SyntheticSequence::create(sequence_config);
+  ASSERT_TRUE(sequence.ok());
+  BlackoutSource source(**sequence, kFirstBlank, kBlankFrames);
+  auto run = run_vo(source);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  EXPECT_EQ(run->stats.reinitialisations, 1u) << run->summary;
+  EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
+  const std::vector<PoseEstimate>& e = run->sink.estimates;
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(sequence_config.frames));
+  auto position = [&](std::uint64_t i) { return e[i].T_world_cam.translation(); };
+  const double step_before_m = (position(kFirstBlank - 1) - position(kFirstBlank - 2)).norm();
+  ASSERT_GT(step_before_m, 0.0);
+  for (std::uint64_t i = kFirstBlank; i < kFirstBlank + kBlankFrames; ++i) {
+    EXPECT_NEAR((position(i) - position(i - 1)).norm(), step_before_m, 0.1 * step_before_m) << "frame " << i;
+  }
+  auto ate = ate_sim3(run->sink.trajectory(), (*sequence)->groundtruth());
+  ASSERT_TRUE(ate.ok()) << ate.error().message;
+  const double path = path_length_m((*sequence)->groundtruth());
+  std::printf("[ synthetic car, frames %llu-%llu blank ] ATE %.4f m  path %.2f m  %s\n",
+              static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
+              ate->rmse_m, path, run->summary.c_str());
+  EXPECT_LE(ate->rmse_m, 0.01 * path);
+}
+
 void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, std::uint64_t max_reinitialisations = 0) {
   auto dataset = open_dataset(dir.string());
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
@@ -136,9 +199,9 @@ void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, st
 }
 
 // The targets where they are met (kitti01 <= 1.0 m, dev_car <= 1.0 m,
-// tsukuba <= 0.02 m); regression bounds just above today's figures where they
-// are not (kitti06: 0.068 m against a 0.05 m target; tartanair: 0.42 m
-// against 0.3 m). Tighten these as the figures improve.
+// tsukuba <= 0.02 m, tartanair <= 0.3 m); a regression bound just above
+// today's figure where it is not (kitti06: 0.067 m against a 0.05 m
+// target). Tighten these as the figures improve.
 TEST(VoReal, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
   expect_real_accuracy(seq, 0.08);
@@ -161,8 +224,8 @@ TEST(VoReal, Tsukuba) {
 
 TEST(VoReal, TartanAir) {
   UNO_REQUIRE_SEQUENCE(seq, "tartanair_P000_189");
-  // Tracking is lost once today and recovers.
-  expect_real_accuracy(seq, 0.5, 1);
+  // Tracking is lost once today (frame 128 faces a bare wall) and recovers.
+  expect_real_accuracy(seq, 0.3, 1);
 }
 
 // The drone barely moves (0.16 m of ground-truth jitter): no parallax ever
