@@ -198,6 +198,8 @@ Status VisualOdometry::initialise(const Frame& frame, PoseSink& sink) {
                                                                                   : vo_params::kInitMinParallaxDeg;
   const bool has_baseline = (rel.model == RelativePoseModel::kEssential || rel.model == RelativePoseModel::kHomography) &&
                             rel.median_parallax_deg >= min_parallax_deg;
+  // A recovery with a depth prior reads it at the tracks now, for the scale.
+  if (has_baseline && recovery_map_) UNO_TRY(sample_depth_prior(frame));
   if (has_baseline && try_initialise(frame, rel)) {
     if (rel.model == RelativePoseModel::kHomography) ++homography_inits_;
     start_window();
@@ -246,11 +248,22 @@ bool VisualOdometry::try_initialise(const Frame& frame, const RelativePose& rel)
   if (good < vo_params::kInitMinPoints) return false;
 
   // The first initialisation defines the map's unit: its baseline is 1.
-  // A recovery keeps the speed the camera had before it was lost, so the
-  // trajectory stays continuous in position and, roughly, in scale.
+  // A recovery takes the old map's scale from the depth prior when there is
+  // one; else it keeps the speed the camera had before it was lost, so the
+  // trajectory stays continuous in position and, roughly, in scale (the
+  // camera may have sped up or slowed down meanwhile).
   const double frames = static_cast<double>(frame.index - ref_index_);
   const double step_m = recovery_velocity_m_.norm();
-  const double scale = step_m > 0 ? step_m * frames : 1.0;
+  double scale = step_m > 0 ? step_m * frames : 1.0;
+  const std::optional<double> prior_scale = recovery_map_ ? prior_recovery_scale(T_cur_ref_unit) : std::nullopt;
+  if (prior_scale) {
+    scale = *prior_scale;
+  } else {
+    // A new scale: the depth prior's map is fitted again.
+    held_map_.reset();
+    held_map_skipped_ = 0;
+  }
+  recovery_map_.reset();
   for (int i = 0; i < n; ++i) {
     tracks_.clear_point(i);
     TrackOrigin& origin = tracks_.origin(i);
@@ -271,6 +284,27 @@ bool VisualOdometry::try_initialise(const Frame& frame, const RelativePose& rel)
   set_motion(T_world_ref_, T_world_cur, frame.index);
   have_velocity_ = false;  // the pending frames, posed next, set it
   return true;
+}
+
+// The scale that makes the unit-baseline triangulation agree with the old
+// map's depths, read through its affine map from the depth prior sampled
+// at this frame's tracks (sample_depth_prior): the median over the
+// triangulated inliers of (A * prior + B) / depth, or nullopt with fewer
+// samples than an initialisation needs points.
+std::optional<double> VisualOdometry::prior_recovery_scale(const SE3& T_cur_ref_unit) {
+  const int capacity = static_cast<int>(fit_prior_.size());
+  int m = 0;
+  for (int i = 0; i < tracks_.size() && m < capacity; ++i) {
+    if (keep_[i] == 0 || !(prior_samples_[i] > 0.0f)) continue;
+    const double depth_unit = (T_cur_ref_unit * pnp_points_[i]).z();
+    const double depth_m = recovery_map_->affine_scale * static_cast<double>(prior_samples_[i]) + recovery_map_->affine_shift_m;
+    if (!(depth_unit > 0.0) || !(depth_m > 0.0)) continue;
+    fit_prior_[m++] = depth_m / depth_unit;
+  }
+  if (m < vo_params::kInitMinPoints) return std::nullopt;
+  const auto middle = fit_prior_.begin() + m / 2;
+  std::nth_element(fit_prior_.begin(), middle, fit_prior_.begin() + m);
+  return *middle;
 }
 
 // Collects (landmark, observation) pairs for the stored track ids that have
@@ -518,10 +552,14 @@ bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
 
 void VisualOdometry::lose_tracking() {
   ++stats_.reinitialisations;
-  // The re-initialisation sets a new scale: the map is fitted again.
-  held_map_.reset();
-  held_map_skipped_ = 0;
   recovering_ = true;
+  recovery_map_.reset();
+  for (int k = window_.size() - 1; k >= 0; --k) {
+    const WindowKeyframe& keyframe = window_.record(k);
+    if (!keyframe.has_affine) continue;
+    recovery_map_ = HeldAffineMap{keyframe.affine_scale, keyframe.affine_shift_m, keyframe.prior_sigma_rel};
+    break;
+  }
   const SE3 T_world_prevprev = T_world_prev_ * T_prev_prevprev_;
   recovery_velocity_m_ = have_velocity_ ? Vec3(T_world_prev_.translation() - T_world_prevprev.translation()) : Vec3::Zero();
 }

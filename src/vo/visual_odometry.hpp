@@ -63,6 +63,7 @@ class VisualOdometry {
   Status start_reference(const Frame& frame, const SE3& T_world_cam, PoseSink& sink);
   Status initialise(const Frame& frame, PoseSink& sink);
   bool try_initialise(const Frame& frame, const RelativePose& rel);
+  std::optional<double> prior_recovery_scale(const SE3& T_cur_ref_unit);
   int gather_points(std::span<const std::uint32_t> ids, std::span<const Vec2> xy);
   void set_motion(const SE3& T_world_prevprev, const SE3& T_world_prev, std::uint64_t prev_index);
   Status track(const Frame& frame, PoseSink& sink);
@@ -162,6 +163,9 @@ class VisualOdometry {
     double prior_sigma_rel;
   };
   std::optional<HeldAffineMap> held_map_;
+  // The newest keyframe's affine map when tracking was lost: a depth prior
+  // carries the map's scale across the re-initialisation.
+  std::optional<HeldAffineMap> recovery_map_;
   int held_map_skipped_ = 0;  // keyframes since initialisation left without a prior
 };
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "blackout_source.hpp"
 #include "gt_depth_prior.hpp"
 #include "io/depth_folder_prior.hpp"
 #include "support/allocation_counter.hpp"
@@ -19,14 +20,15 @@ namespace {
 
 // A regression bound, not a gain: with the BA's 0.5 px Huber threshold the
 // prior does not improve ATE today (measured: synthetic car 0.0467 ->
-// 0.0518 m, drone 0.0062 -> 0.0062, handheld 0.0052 -> 0.0050, TartanAir
-// 0.420 -> 0.451 m; with the earlier 1 px threshold it took TartanAir from
-// 0.620 to 0.405). The ATE with a prior may exceed the one without by this
+// 0.0518 m, drone 0.0062 -> 0.0062, handheld 0.0052 -> 0.0050; with the
+// earlier 1 px threshold it took TartanAir from 0.620 to 0.405; TartanAir
+// gains 0.239 -> 0.200 m since the prior carries the scale across its
+// re-initialisation). The ATE with a prior may exceed the one without by this
 // factor at most; make it an improvement once the weight is calibrated.
 constexpr double kNotWorseFactor = 1.15;
 // |log scale drift| with the prior may exceed the one without by this much.
 constexpr double kDriftTolerance = 0.005;
-constexpr double kTartanAirWithPriorMaxAteM = 0.5;
+constexpr double kTartanAirWithPriorMaxAteM = 0.3;
 
 // Sim(3) scale of the second half of the trajectory over that of the first
 // half: 1 when the monocular scale holds over the sequence.
@@ -115,6 +117,57 @@ TEST(VoDepthPrior, GroundTruthUnderAffineMapCar) { expect_prior_helps(MotionProf
 TEST(VoDepthPrior, GroundTruthUnderAffineMapDrone) { expect_prior_helps(MotionProfile::kDrone); }
 TEST(VoDepthPrior, GroundTruthUnderAffineMapHandheld) { expect_prior_helps(MotionProfile::kHandheld); }
 
+// Estimated over true distance covered by the frames [from, to) of a run
+// through a BlackoutSource: the map's local scale there.
+double local_scale(const std::vector<PoseEstimate>& estimates, const BlackoutSource& source, const Trajectory& gt,
+                   std::uint64_t from, std::uint64_t to) {
+  double est_m = 0.0;
+  double gt_m = 0.0;
+  for (std::uint64_t i = from + 1; i < to; ++i) {
+    est_m += (estimates[i].T_world_cam.translation() - estimates[i - 1].T_world_cam.translation()).norm();
+    const std::uint64_t a = source.inner_index()[i - 1];
+    const std::uint64_t b = source.inner_index()[i];
+    gt_m += (gt[b].T_world_cam.translation() - gt[a].T_world_cam.translation()).norm();
+  }
+  return est_m / gt_m;
+}
+
+// Tracking is lost on a blank stretch and the camera comes back at twice
+// its speed. Without a prior the new map's scale is set from the old speed
+// and comes out about half the old one; the prior, read through the last
+// keyframe's affine map, must carry the old scale across.
+TEST(VoDepthPrior, CarriesTheScaleAcrossAReinitialisation) {
+  constexpr std::uint64_t kFirstBlank = 30;
+  constexpr std::uint64_t kBlankFrames = 3;
+  constexpr int kStrideAfter = 2;
+  constexpr std::uint64_t kSettleFrames = 8;  // the re-initialisation and the first keyframes after it
+  constexpr std::uint64_t kSpanFrames = 10;
+  SyntheticConfig sequence_config;
+  sequence_config.profile = MotionProfile::kCar;
+  sequence_config.render_depth = true;
+  double ratio[2] = {0.0, 0.0};
+  for (const int with_prior : {0, 1}) {
+    auto sequence = SyntheticSequence::create(sequence_config);
+    ASSERT_TRUE(sequence.ok());
+    BlackoutSource source(**sequence, kFirstBlank, kBlankFrames, kStrideAfter);
+    GtDepthPrior prior(**sequence, AffineCorruption{});
+    auto run = run_vo(source, {}, with_prior == 1 ? &prior : nullptr);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    EXPECT_EQ(run->stats.reinitialisations, 1u) << run->summary;
+    EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
+    const std::uint64_t after = kFirstBlank + kBlankFrames + kSettleFrames;
+    ASSERT_GE(run->sink.estimates.size(), after + kSpanFrames);
+    const Trajectory& gt = (*sequence)->groundtruth();
+    const double before = local_scale(run->sink.estimates, source, gt, kFirstBlank - kSpanFrames, kFirstBlank);
+    ratio[with_prior] = local_scale(run->sink.estimates, source, gt, after, after + kSpanFrames) / before;
+    std::printf("[ synthetic car, lost for %llu frames, back at %dx speed ] %s prior: scale after / before %.3f  (%s)\n",
+                static_cast<unsigned long long>(kBlankFrames), kStrideAfter, with_prior == 1 ? "with" : "without",
+                ratio[with_prior], run->summary.c_str());
+  }
+  EXPECT_LT(ratio[0], 0.7) << "without a prior the speed sets the scale: it should come out near 1 / stride";
+  EXPECT_NEAR(ratio[1], 1.0, 0.05);
+}
+
 // A prior that never answers changes no bit: the window gets no prior
 // residual and no affine unknown.
 TEST(VoDepthPrior, PriorWithoutSamplesIsTheTriangulationOnlyOdometry) {
@@ -155,7 +208,8 @@ TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
                 run->summary.c_str());
   }
   EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
-  // Regression bound: 0.451 m measured (2026-12-17) against 0.420 m without.
+  // The target: 0.200 m measured (2026-12-18) against 0.239 m without;
+  // the prior carries the scale across the one re-initialisation.
   EXPECT_LE(ate[1], kTartanAirWithPriorMaxAteM);
 }
 

@@ -2,6 +2,7 @@
 // sequences (exact ground truth) and, when present, the shared real clips.
 #include <gtest/gtest.h>
 
+#include "blackout_source.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
 #include "uno/synthetic.hpp"
@@ -118,35 +119,6 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
     }
   }
 }
-
-// Passes a source's frames through, but shows a flat grey image (a lens
-// cap, a blinding light) for frames [first, first + count).
-class BlackoutSource final : public FrameSource {
- public:
-  BlackoutSource(FrameSource& inner, std::uint64_t first, std::uint64_t count)
-      : inner_(inner), first_(first), count_(count) {}
-  SourceMode mode() const override { return inner_.mode(); }
-  const Camera& camera() const override { return inner_.camera(); }
-  std::string describe() const override { return "blackout over " + inner_.describe(); }
-  std::optional<std::uint64_t> frame_count() const override { return inner_.frame_count(); }
-  Result<std::optional<Frame>> next() override {
-    auto frame = inner_.next();
-    if (!frame || !frame->has_value()) return frame;
-    Frame& f = **frame;
-    if (f.index >= first_ && f.index < first_ + count_) {
-      constexpr std::uint8_t kGrey = 128;
-      grey_.assign(static_cast<std::size_t>(f.image.width) * f.image.height, kGrey);
-      f.image = ImageView{grey_.data(), f.image.width, f.image.height, f.image.width};
-    }
-    return frame;
-  }
-
- private:
-  FrameSource& inner_;
-  std::uint64_t first_;
-  std::uint64_t count_;
-  std::vector<std::uint8_t> grey_;
-};
 
 // Tracking lost on a blank stretch: the frames until the re-initialisation
 // know only their rotation, and they move on at the speed the camera had
