@@ -19,6 +19,7 @@
 #include "uno/odometry_config.hpp"
 #include "uno/pose_sink.hpp"
 #include "uno/result.hpp"
+#include "uno/stage_thread_hook.hpp"
 
 namespace uno {
 
@@ -36,8 +37,13 @@ class Odometry {
   // depth_prior (optional, not owned, must outlive the Odometry): sampled at
   // every keyframe and fed to the window bundle adjustment (see
   // uno/depth_prior.hpp). nullptr: pure triangulation, as before.
+  // thread_hook (optional, not owned, must outlive the Odometry): called on
+  // the back-end thread as it starts here (config.threads >= 4), with
+  // Stage::kBackend, e.g. to give it real-time priority; never called below
+  // 4 threads, where the window solve runs on the caller's thread.
   static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config,
-                                                  DepthPrior* depth_prior = nullptr);
+                                                  DepthPrior* depth_prior = nullptr,
+                                                  StageThreadHook* thread_hook = nullptr);
   ~Odometry();
   Odometry(const Odometry&) = delete;
   Odometry& operator=(const Odometry&) = delete;

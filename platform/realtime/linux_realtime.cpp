@@ -15,15 +15,28 @@ namespace {
 // driver: stay above ordinary threads (0) and below 50.
 constexpr int kCapturePriority = 45;
 constexpr int kVoPriority = 40;
+// The window solve is collected by the front-end one frame later: it must
+// finish within a frame, but the front-end's own frame comes first.
+constexpr int kBackendPriority = 38;
 constexpr int kOutputPriority = 35;
 
 int priority_of(pipeline::Stage stage) {
   switch (stage) {
     case pipeline::Stage::kCapture: return kCapturePriority;
     case pipeline::Stage::kVo: return kVoPriority;
+    case pipeline::Stage::kBackend: return kBackendPriority;
     case pipeline::Stage::kOutput: return kOutputPriority;
   }
   return kOutputPriority;
+}
+
+// VO alone on the last CPU; the back-end on the one before it when there
+// are three or more, else with capture and output on CPU 0 (capture
+// outranks it there).
+int cpu_of(pipeline::Stage stage, int cpus) {
+  if (stage == pipeline::Stage::kVo) return cpus - 1;
+  if (stage == pipeline::Stage::kBackend && cpus >= 3) return cpus - 2;
+  return 0;
 }
 
 }  // namespace
@@ -49,7 +62,7 @@ void LinuxRealtime::set_affinity(pipeline::Stage stage) {
   if (cpus < 2) return;  // nothing to separate
   cpu_set_t set;
   CPU_ZERO(&set);
-  CPU_SET(stage == pipeline::Stage::kVo ? static_cast<int>(cpus - 1) : 0, &set);
+  CPU_SET(cpu_of(stage, static_cast<int>(cpus)), &set);
   if (const int error = pthread_setaffinity_np(pthread_self(), sizeof set, &set); error != 0) {
     warn(stage, "CPU affinity", error);
   }

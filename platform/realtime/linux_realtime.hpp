@@ -1,10 +1,11 @@
 // Real-time scheduling of the pipeline's stage threads on Linux, for live
 // runs on the onboard computer (`uno run --realtime`):
-//   - SCHED_FIFO at a fixed priority per stage (capture above VO above
-//     output: a frame the camera delivered must be taken before it is
-//     overwritten; output can wait);
-//   - CPU affinity: VO alone on the last CPU, capture and output on CPU 0
-//     (VO is the long-running stage; keeping its caches warm matters most);
+//   - SCHED_FIFO at a fixed priority per stage (capture above VO above the
+//     back-end above output: a frame the camera delivered must be taken
+//     before it is overwritten; output can wait);
+//   - CPU affinity: VO alone on the last CPU, the back-end on the one
+//     before it (on CPU 0 with 2 CPUs), capture and output on CPU 0 (VO is
+//     the long-running stage; keeping its caches warm matters most);
 //   - mlockall(MCL_CURRENT) once the stages are set up, so that no page of
 //     the preallocated buffers is paged out.
 // Each step fails soft: without the privilege (CAP_SYS_NICE, CAP_IPC_LOCK or

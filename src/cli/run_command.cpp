@@ -162,12 +162,20 @@ struct RunSession {
   OpenedSource opened;
   std::optional<std::uint64_t> total;       // frames the run will read, if known
   std::unique_ptr<DepthPrior> depth_prior;  // NoDepthPrior without --depth-prior
+  // --realtime: serves the pipeline's stage threads and the Odometry's
+  // back-end thread; declared before the Odometry, so it outlives it.
+  std::unique_ptr<StageThreadHook> realtime;
   std::unique_ptr<Odometry> odometry;
   std::unique_ptr<RunSink> sink;
 };
 
-Result<RunSession> open_session(const RunOptions& options) {
+Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   RunSession session;
+#ifdef UNO_HAVE_REALTIME
+  if (options.realtime) session.realtime = std::make_unique<platform::LinuxRealtime>(err);
+#else
+  (void)err;
+#endif
   auto opened = open_source(options.source, options.source_options);
   if (!opened) return opened.error();
   session.opened = std::move(*opened);
@@ -189,7 +197,8 @@ Result<RunSession> open_session(const RunOptions& options) {
   }
   // No folder: a null prior, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
-                                   options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get());
+                                   options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get(),
+                                   session.realtime.get());
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);
   session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
@@ -207,10 +216,8 @@ Result<TimedReport> run_session(RunSession& session, const RunOptions& options, 
   const auto start = std::chrono::steady_clock::now();
   OdometryStage stage(*session.odometry, progress ? err : nullptr, session.total);
   pipeline::PipelineOptions pipeline_options{options.config.threads, session.total};
-#ifdef UNO_HAVE_REALTIME
-  platform::LinuxRealtime realtime(err);
-  if (options.realtime) pipeline_options.stage_hook = &realtime;
-#else
+  pipeline_options.stage_hook = session.realtime.get();
+#ifndef UNO_HAVE_REALTIME
   if (options.realtime) std::fprintf(err, "uno run: warning: --realtime is not available on this platform; ignored\n");
 #endif
   auto report = pipeline::run_pipeline(*session.opened.source, stage, *session.sink, pipeline_options);
@@ -241,7 +248,7 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
 int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* err) {
   auto options = parse_run_options(argc, argv);
   if (!options) return fail(err, options.error());
-  auto session = open_session(*options);
+  auto session = open_session(*options, err);
   if (!session) return fail(err, session.error());
   const FrameSource& source = *session->opened.source;
   if (!session->opened.warning.empty()) std::fprintf(err, "uno run: warning: %s\n", session->opened.warning.c_str());

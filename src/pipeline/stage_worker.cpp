@@ -11,12 +11,15 @@ constexpr SlotIndex kRunJob = 0;
 
 }  // namespace
 
-Status StageWorker::start(StageJob& job, bool threaded) {
+Status StageWorker::start(StageJob& job, bool threaded, StageThreadHook* hook) {
   stop();
   job_ = &job;
   if (!threaded) return ok_status();
   try {
-    thread_ = std::thread([this] { loop(); });
+    thread_ = std::thread([this, hook] {
+      if (hook != nullptr) hook->on_stage_start(Stage::kBackend);
+      loop();
+    });
   } catch (const std::system_error& e) {
     // Configuration time, not per frame: turned into a value at once.
     return runtime_error(std::string("back-end: cannot start its stage thread (") + e.what() + ")");

@@ -27,6 +27,7 @@
 #include <thread>
 
 #include "pipeline/spsc_ring.hpp"
+#include "pipeline/stage_thread_hook.hpp"
 #include "uno/result.hpp"
 
 namespace uno::pipeline {
@@ -47,8 +48,10 @@ class StageWorker {
 
   // job: not owned, must outlive the worker. threaded = false: submit()
   // runs the job at once in the caller (--threads below the back-end's).
-  // Fails (as a value) when the thread cannot be started.
-  Status start(StageJob& job, bool threaded);
+  // hook (optional, not owned, must outlive the thread): called on the
+  // thread as it starts, with Stage::kBackend. Fails (as a value) when the
+  // thread cannot be started.
+  Status start(StageJob& job, bool threaded, StageThreadHook* hook = nullptr);
   void submit();
   void wait();
   bool in_flight() const { return in_flight_; }

@@ -11,9 +11,9 @@ class Odometry::Impl {
 };
 
 Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config,
-                                                   DepthPrior* depth_prior) {
+                                                   DepthPrior* depth_prior, StageThreadHook* thread_hook) {
   auto impl = std::make_unique<Impl>(camera, depth_prior);
-  if (Status s = impl->vo.configure(config); !s) return s.error();
+  if (Status s = impl->vo.configure(config, thread_hook); !s) return s.error();
   return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));
 }
 

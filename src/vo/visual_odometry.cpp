@@ -19,7 +19,7 @@ constexpr int kDetectorBorderPx = 8;
 
 }  // namespace
 
-Status VisualOdometry::configure(const OdometryConfig& config) {
+Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* thread_hook) {
   config_ = config;
   const int w = camera_.width();
   const int h = camera_.height();
@@ -47,7 +47,7 @@ Status VisualOdometry::configure(const OdometryConfig& config) {
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle_.configure(bundle);
-  UNO_TRY(backend_.start(bundle_, config.threads >= pipeline::kBackendStageThreads));
+  UNO_TRY(backend_.start(bundle_, config.threads >= pipeline::kBackendStageThreads, thread_hook));
   guess_uv_.resize(n);
   klt_status_.resize(n);
   keep_.resize(n);

@@ -48,7 +48,8 @@ class VisualOdometry {
  public:
   // depth_prior: not owned, may be nullptr (no prior); see uno/depth_prior.hpp.
   VisualOdometry(const Camera& camera, DepthPrior* depth_prior) : camera_(camera), depth_prior_(depth_prior) {}
-  Status configure(const OdometryConfig& config);
+  // thread_hook: see Odometry::create.
+  Status configure(const OdometryConfig& config, StageThreadHook* thread_hook = nullptr);
   Status process(const Frame& frame, PoseSink& sink);
   Status finish(PoseSink& sink);
 

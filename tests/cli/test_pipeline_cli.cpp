@@ -62,14 +62,22 @@ TEST(CliPipeline, StatsPrintsThePerStageTable) {
 
 TEST(CliPipeline, RealtimeFailsSoftAndChangesNoPose) {
   // Whether SCHED_FIFO is permitted depends on the machine (root, rlimits,
-  // container): either way the run succeeds and writes the same poses.
+  // container): either way the run succeeds and writes the same poses. At
+  // 4 threads the back-end thread is set up too: where the VO stage's
+  // priority is refused, the back-end's is refused alike and said so.
   ScratchDir dir("cli_pipeline");
-  const auto plain = run_uno("run synthetic:car --max-frames 8 --quiet --threads 3 --out " + (dir / "a.txt").string());
-  ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const auto rt = run_uno("run synthetic:car --max-frames 8 --quiet --threads 3 --realtime --out " + (dir / "b.txt").string());
-  ASSERT_EQ(rt.exit_code, 0) << rt.output;
-  EXPECT_EQ(read_file(dir / "a.txt"), read_file(dir / "b.txt"));
-  EXPECT_EQ(last_line(rt.output).rfind("ATE ", 0), 0u) << rt.output;
+  for (const char* threads : {"3", "4"}) {
+    const std::string args = std::string("run synthetic:car --max-frames 8 --quiet --threads ") + threads;
+    const auto plain = run_uno(args + " --out " + (dir / "a.txt").string());
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    const auto rt = run_uno(args + " --realtime --out " + (dir / "b.txt").string());
+    ASSERT_EQ(rt.exit_code, 0) << rt.output;
+    EXPECT_EQ(read_file(dir / "a.txt"), read_file(dir / "b.txt")) << "threads " << threads;
+    EXPECT_EQ(last_line(rt.output).rfind("ATE ", 0), 0u) << rt.output;
+    const bool vo_refused = rt.output.find("SCHED_FIFO priority for the vo stage not applied") != std::string::npos;
+    const bool backend_refused = rt.output.find("SCHED_FIFO priority for the back-end stage not applied") != std::string::npos;
+    EXPECT_EQ(backend_refused, vo_refused && std::string(threads) == "4") << rt.output;
+  }
 }
 
 }  // namespace

@@ -190,7 +190,7 @@ class CountingHook final : public StageThreadHook {
   int starts(Stage stage) const { return starts_[static_cast<int>(stage)].load(); }
 
  private:
-  std::atomic<int> starts_[3] = {0, 0, 0};
+  std::atomic<int> starts_[kStageCount] = {};
 };
 
 TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
@@ -204,6 +204,7 @@ TEST_P(PipelineThreads, StageHookRunsOncePerStageThread) {
   EXPECT_EQ(hook.starts(Stage::kCapture), 1);
   EXPECT_EQ(hook.starts(Stage::kVo), threads >= 2 ? 1 : 0);
   EXPECT_EQ(hook.starts(Stage::kOutput), threads >= 3 ? 1 : 0);
+  EXPECT_EQ(hook.starts(Stage::kBackend), 0) << "the Odometry starts the back-end thread, not the pipeline";
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, PipelineThreads, ::testing::Values(1, 2, 3, 4, 8));

@@ -2,6 +2,11 @@
 // sequences (exact ground truth) and, when present, the shared real clips.
 #include <gtest/gtest.h>
 
+#include <mutex>
+#include <thread>
+#include <utility>
+#include <vector>
+
 #include "blackout_source.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
@@ -152,6 +157,52 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
               static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
               ate->rmse_m, path, run->summary.c_str());
   EXPECT_LE(ate->rmse_m, 0.01 * path);
+}
+
+// Records which stages' threads started, and on which thread.
+class RecordingHook final : public StageThreadHook {
+ public:
+  void on_stage_start(Stage stage) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    starts_.push_back({stage, std::this_thread::get_id()});
+  }
+  std::vector<std::pair<Stage, std::thread::id>> starts() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return starts_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::pair<Stage, std::thread::id>> starts_;
+};
+
+// The Odometry's own back-end thread goes through the application's hook
+// (what `uno run --realtime` gives SCHED_FIFO and a CPU): once, as
+// kBackend, on a thread that is not the caller's; below 4 threads there is
+// no such thread and no call.
+TEST(VoSynthetic, BackEndThreadStartsThroughTheThreadHook) {
+  SyntheticConfig sequence_config;
+  sequence_config.profile = MotionProfile::kCar;
+  sequence_config.frames = 12;
+  for (const int threads : {1, 4}) {
+    auto sequence = SyntheticSequence::create(sequence_config);
+    ASSERT_TRUE(sequence.ok());
+    OdometryConfig config;
+    config.threads = threads;
+    RecordingHook hook;
+    auto run = run_vo(**sequence, config, nullptr, &hook);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    ASSERT_GT(run->stats.keyframes, 3u) << "the back-end never had a solve to run";
+    // The thread called the hook before its first solve, which the run collected.
+    const auto starts = hook.starts();
+    if (threads == 1) {
+      EXPECT_TRUE(starts.empty());
+      continue;
+    }
+    ASSERT_EQ(starts.size(), 1u);
+    EXPECT_EQ(starts[0].first, Stage::kBackend);
+    EXPECT_NE(starts[0].second, std::this_thread::get_id());
+  }
 }
 
 void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, std::uint64_t max_reinitialisations = 0) {

@@ -34,8 +34,9 @@ struct VoRun {
   std::string summary;
 };
 
-inline Result<VoRun> run_vo(FrameSource& source, const OdometryConfig& config = {}, DepthPrior* depth_prior = nullptr) {
-  auto odometry = Odometry::create(source.camera(), config, depth_prior);
+inline Result<VoRun> run_vo(FrameSource& source, const OdometryConfig& config = {}, DepthPrior* depth_prior = nullptr,
+                            StageThreadHook* thread_hook = nullptr) {
+  auto odometry = Odometry::create(source.camera(), config, depth_prior, thread_hook);
   if (!odometry) return odometry.error();
   VoRun run;
   for (;;) {
