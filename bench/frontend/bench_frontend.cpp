@@ -1,5 +1,5 @@
 // Front-end timings: pyramid build, corner detection, KLT with the
-// forward-backward check, at VGA (640x480, EuRoC / TartanAir size) and
+// forward-backward check, the affine refinement of the KLT results, at VGA (640x480, EuRoC / TartanAir size) and
 // KITTI (1241x376) resolution. Images are real frames when the shared data
 // is present ($UNO_DATA_DIR or ../shared/data), else a synthetic texture.
 #include <benchmark/benchmark.h>
@@ -12,6 +12,7 @@
 
 #include "bench_data.hpp"
 #include "core/prng.hpp"
+#include "frontend/affine_patch_refiner.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
@@ -140,9 +141,54 @@ void BM_KltTrack(benchmark::State& state) {
   state.SetLabel(f.source);
 }
 
+// The affine refinement of every KLT result against its first patch (the
+// odometry's per-frame cost on top of KLT), templates made once outside
+// the loop; each iteration refines from the KLT result with the warp the
+// previous frame left (identity here).
+void BM_AffineRefine(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  const int h = static_cast<int>(state.range(1));
+  const FramePair f = frames(w, h);
+  ImagePyramid prev, cur;
+  CornerDetector detector;
+  KltTracker klt;
+  if (!prev.configure(w, h, kLevels).ok() || !cur.configure(w, h, kLevels).ok() ||
+      !detector.configure(w, h, 16, kBorderPx).ok() || !klt.configure(kKltPoints, KltParams{}).ok()) {
+    return state.SkipWithError("configure");
+  }
+  prev.build(f.a.view());
+  cur.build(f.b.view());
+  std::vector<Corner> corners(kKltPoints);
+  const int n = detector.detect(f.a.view(), {}, corners);
+  std::vector<Vec2f> prev_uv;
+  for (int i = 0; i < n; ++i) prev_uv.push_back(corners[static_cast<std::size_t>(i)].uv_px);
+  std::vector<Vec2f> klt_uv = prev_uv;
+  std::vector<TrackStatus> status(prev_uv.size());
+  klt.track(prev, cur, prev_uv, klt_uv, status);
+  const AffinePatchRefiner refiner;
+  std::vector<PatchTemplate> templates(prev_uv.size());
+  for (std::size_t i = 0; i < prev_uv.size(); ++i) refiner.make_template(f.a.view(), prev_uv[i], &templates[i]);
+  std::vector<PatchTemplate> patches = templates;
+  int refined = 0;
+  for (auto _ : state) {
+    refined = 0;
+    for (std::size_t i = 0; i < klt_uv.size(); ++i) {
+      if (status[i] != TrackStatus::kTracked) continue;
+      patches[i] = templates[i];
+      Vec2f uv = klt_uv[i];
+      refined += refiner.refine(f.b.view(), &patches[i], &uv) ? 1 : 0;
+      benchmark::DoNotOptimize(uv.data());
+    }
+  }
+  state.counters["points"] = n;
+  state.counters["refined"] = refined;
+  state.SetLabel(f.source);
+}
+
 BENCHMARK(BM_PyramidBuild)->Args({640, 480})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerDetect)->Args({640, 480})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KltTrack)->Args({640, 480})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AffineRefine)->Args({640, 480})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace uno

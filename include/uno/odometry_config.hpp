@@ -17,6 +17,9 @@ struct OdometryConfig {
   std::uint64_t ransac_seed = 0x5eed;  // every RANSAC draws from a PRNG seeded by this and the frame index
   int threads = 1;                // pipeline worker threads (results do not depend on it)
   bool bundle_adjustment = true;  // sliding-window BA over the keyframes (false: front-end poses only)
+  // Each KLT track is refined against its first patch with an affine warp
+  // (src/frontend/affine_patch_refiner.hpp); false: frame-to-frame KLT only.
+  bool affine_refinement = true;
   // Multiplies the depth prior's weight in the window BA (1 = the prior's
   // fitted scatter balanced against 1 px of image noise; 0 = the prior is
   // sampled and fitted but not used). The default was measured: at 1 and

@@ -3,4 +3,5 @@ target_sources(uno PRIVATE
   fixed_point_patch.cpp
   gradient.cpp
   image_pyramid.cpp
-  klt_tracker.cpp)
+  klt_tracker.cpp
+  affine_patch_refiner.cpp)

@@ -12,6 +12,7 @@ void TrackSet::configure(int capacity) {
   has_point_.resize(capacity);
   p_world_.resize(capacity);
   parallax_deg_.resize(capacity);
+  patch_.resize(capacity);
 }
 
 void TrackSet::add(std::uint32_t id, const Vec2f& uv_px, const Vec2& xy_norm, const TrackOrigin& origin) {
@@ -21,6 +22,7 @@ void TrackSet::add(std::uint32_t id, const Vec2f& uv_px, const Vec2& xy_norm, co
   xy_norm_[i] = xy_norm;
   origin_[i] = origin;
   has_point_[i] = 0;
+  patch_[i].valid = false;
 }
 
 void TrackSet::compact(std::span<const std::uint8_t> keep) {
@@ -35,6 +37,7 @@ void TrackSet::compact(std::span<const std::uint8_t> keep) {
       has_point_[out] = has_point_[i];
       p_world_[out] = p_world_[i];
       parallax_deg_[out] = parallax_deg_[i];
+      patch_[out] = patch_[i];
     }
     ++out;
   }

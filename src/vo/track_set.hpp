@@ -2,7 +2,8 @@
 // structure of arrays (what the KLT tracker and the solvers consume as spans).
 //
 // A track carries its current pixel and normalised position, its first
-// sighting at a posed frame (the baseline a landmark is triangulated from
+// patch (the template it is refined against, affine_patch_refiner.hpp),
+// its first sighting at a posed frame (the baseline a landmark is triangulated from
 // once the parallax is large enough) and, once triangulated, its landmark.
 // Landmarks live exactly as long as their track: uno's front-end keeps no
 // map beyond what it can see (the back-end's window holds the history).
@@ -12,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "frontend/affine_patch_refiner.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "uno/se3.hpp"
 
@@ -46,6 +48,8 @@ class TrackSet {
   std::uint32_t id(int i) const { return id_[i]; }
   const TrackOrigin& origin(int i) const { return origin_[i]; }
   TrackOrigin& origin(int i) { return origin_[i]; }
+  // Invalid until the owner makes it (add() leaves it so).
+  PatchTemplate& patch(int i) { return patch_[i]; }
 
   bool has_point(int i) const { return has_point_[i] != 0; }
   const Vec3& p_world(int i) const { return p_world_[i]; }
@@ -71,6 +75,7 @@ class TrackSet {
   std::vector<std::uint8_t> has_point_;
   std::vector<Vec3> p_world_;
   std::vector<double> parallax_deg_;
+  std::vector<PatchTemplate> patch_;
 };
 
 }  // namespace uno

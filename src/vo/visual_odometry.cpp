@@ -136,6 +136,8 @@ void VisualOdometry::track_features() {
     keep_[i] = 0;
     if (klt_status_[i] != TrackStatus::kTracked) continue;
     Vec2 xy_new;
+    // A refinement that fails leaves the KLT position (see the refiner).
+    if (config_.affine_refinement) (void)refiner_.refine(cur.level(0), &tracks_.patch(i), &guess_uv_[i]);
     if (!camera_.undistort(guess_uv_[i].cast<double>(), &xy_new)) continue;
     uv[i] = guess_uv_[i];
     xy[i] = xy_new;
@@ -159,6 +161,9 @@ void VisualOdometry::detect_features(const TrackOrigin& origin) {
     TrackOrigin o = origin;
     o.xy_norm = xy;
     tracks_.add(next_track_id_++, corners_[k].uv_px, xy, o);
+    if (config_.affine_refinement) {
+      refiner_.make_template(pyramids_[current_pyramid_].level(0), corners_[k].uv_px, &tracks_.patch(tracks_.size() - 1));
+    }
   }
 }
 

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "frontend/affine_patch_refiner.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
@@ -95,6 +96,7 @@ class VisualOdometry {
   bool have_previous_ = false;
   CornerDetector detector_;
   KltTracker klt_;
+  AffinePatchRefiner refiner_;
   GeometricExpert expert_;
   PnpSolver pnp_;
   TrackSet tracks_;

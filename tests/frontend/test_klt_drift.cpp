@@ -10,9 +10,12 @@
 // Starting KLT at the true position changes none of these: the bias is in
 // the translation-only patch model under the patch's deformation (the
 // drone's roll, the car's zoom), accumulated by chaining, not in
-// convergence. Tracking each track against its first patch with an affine
-// warp is the known remedy; until then these bounds keep it from getting
-// worse.
+// convergence. Refining each track against its first patch with an affine
+// warp (affine_patch_refiner.hpp, as the odometry does) removes most of it
+// where there is deformation, and leaves the slow handheld tracks as they were:
+//   handheld 0.032 / 0.083, 0.039 / 0.091, 0.045 / 0.13
+//   drone    0.025 / 0.064, 0.040 / 0.10,  0.058 / 0.16
+//   car      0.046 / 0.15,  0.19 / 0.47,   0.86 / 3.0
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "frontend/affine_patch_refiner.hpp"
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
@@ -50,6 +54,7 @@ struct TrackedPoint {
   Vec3 p_world;
   Vec2f uv_px;
   bool alive = true;
+  PatchTemplate patch;
 };
 
 float depth_at(std::span<const float> depth_m, int width, int u, int v) {
@@ -84,12 +89,17 @@ std::vector<TrackedPoint> seed_points(const SyntheticSequence& sequence, const F
     if (!(d > 0.0f) || !on_smooth_surface(depth_m, config.width, config.height, u, v)) continue;
     if (!sequence.camera().unproject(corners[k].uv_px.cast<double>(), &bearing)) continue;
     const Vec3 p_cam = bearing / bearing.z() * static_cast<double>(d);
-    points.push_back({sequence.groundtruth()[frame.index].T_world_cam * p_cam, corners[k].uv_px});
+    TrackedPoint point;
+    point.p_world = sequence.groundtruth()[frame.index].T_world_cam * p_cam;
+    point.uv_px = corners[k].uv_px;
+    AffinePatchRefiner().make_template(frame.image, corners[k].uv_px, &point.patch);
+    points.push_back(point);
   }
   return points;
 }
 
-std::vector<DriftAtAge> measure_drift(MotionProfile profile) {
+// refine: each KLT result refined against the track's first patch.
+std::vector<DriftAtAge> measure_drift(MotionProfile profile, bool refine) {
   SyntheticConfig config;
   config.profile = profile;
   config.frames = kFrames;
@@ -103,6 +113,7 @@ std::vector<DriftAtAge> measure_drift(MotionProfile profile) {
   for (ImagePyramid& p : pyramids) EXPECT_TRUE(p.configure(config.width, config.height, kLevels).ok());
   KltTracker klt;
   EXPECT_TRUE(klt.configure(kMaxCorners, KltParams{}).ok());
+  const AffinePatchRefiner refiner;
 
   std::vector<TrackedPoint> points;
   std::vector<Vec2f> prev_uv, cur_uv;
@@ -130,6 +141,7 @@ std::vector<DriftAtAge> measure_drift(MotionProfile profile) {
         p.alive = false;
         continue;
       }
+      if (refine) (void)refiner.refine((*frame)->image, &p.patch, &p.uv_px);
       const Vec3 p_cam = T_cam_world * p.p_world;
       Vec2 truth;
       if (!camera.project(p_cam, &truth) || !camera.in_image(truth)) {
@@ -151,15 +163,15 @@ std::vector<DriftAtAge> measure_drift(MotionProfile profile) {
   }
   for (const int age : {1, 5, 10, 20}) {
     const DriftAtAge& d = drift[static_cast<std::size_t>(age)];
-    std::printf("[ synthetic %s ] KLT error at track age %2d: median %.3f px, p90 %.3f px (%zu tracks)\n",
-                to_string(profile), age, d.median_px, d.p90_px, d.tracks);
+    std::printf("[ synthetic %s ] KLT%s error at track age %2d: median %.3f px, p90 %.3f px (%zu tracks)\n",
+                to_string(profile), refine ? " + affine refinement" : "", age, d.median_px, d.p90_px, d.tracks);
   }
   return drift;
 }
 
 // Slow handheld motion: sub-tenth-of-a-pixel tracks after 10 and 20 frames.
 TEST(KltDrift, HandheldTracksStayWithinATenthOfAPixel) {
-  const std::vector<DriftAtAge> drift = measure_drift(MotionProfile::kHandheld);
+  const std::vector<DriftAtAge> drift = measure_drift(MotionProfile::kHandheld, false);
   ASSERT_EQ(drift.size(), static_cast<std::size_t>(kFrames));
   EXPECT_GT(drift[1].tracks, 100u);
   EXPECT_LE(drift[1].median_px, 0.04);
@@ -168,15 +180,31 @@ TEST(KltDrift, HandheldTracksStayWithinATenthOfAPixel) {
 }
 
 // Aggressive drone and car motion drift by about a pixel in 10 frames
-// today (see the top of this file): regression bounds, not goals.
+// (see the top of this file): regression bounds, not goals.
 TEST(KltDrift, DroneAndCarDriftNoWorseThanToday) {
   for (const MotionProfile profile : {MotionProfile::kDrone, MotionProfile::kCar}) {
-    const std::vector<DriftAtAge> drift = measure_drift(profile);
+    const std::vector<DriftAtAge> drift = measure_drift(profile, false);
     ASSERT_EQ(drift.size(), static_cast<std::size_t>(kFrames));
     EXPECT_GT(drift[1].tracks, 50u) << to_string(profile);
     EXPECT_LE(drift[1].median_px, 0.2) << to_string(profile);
     EXPECT_LE(drift[10].median_px, 1.5) << to_string(profile);
   }
+}
+
+// The refinement against the first patch: where KLT drifts (drone, car)
+// at least half of it is gone after 10 frames, the drone's tracks stay
+// within a tenth of a pixel, and the slow handheld ones stay where they were.
+TEST(KltDrift, AffineRefinementAgainstTheFirstPatchRemovesMostOfTheDrift) {
+  for (const MotionProfile profile : {MotionProfile::kHandheld, MotionProfile::kDrone, MotionProfile::kCar}) {
+    const std::vector<DriftAtAge> klt = measure_drift(profile, false);
+    const std::vector<DriftAtAge> refined = measure_drift(profile, true);
+    ASSERT_EQ(refined.size(), static_cast<std::size_t>(kFrames));
+    EXPECT_LE(refined[10].median_px, std::max(0.5 * klt[10].median_px, 0.06)) << to_string(profile);
+    EXPECT_LE(refined[20].p90_px, klt[20].p90_px) << to_string(profile);
+  }
+  const std::vector<DriftAtAge> drone = measure_drift(MotionProfile::kDrone, true);
+  EXPECT_LE(drone[10].median_px, 0.1);
+  EXPECT_LE(drone[20].median_px, 0.1);
 }
 
 }  // namespace

@@ -35,12 +35,12 @@ std::string replay_digest(const std::string& source, int max_frames) {
 }
 
 TEST(GoldenReplay, SyntheticDrone) {
-  EXPECT_EQ(replay_digest("synthetic:drone", 60), "6c8a5c5cfae740531a8d544280ba848de270a17172175d6f3aa44d3b9c2d44eb");
+  EXPECT_EQ(replay_digest("synthetic:drone", 60), "01f1cf0a0beaa30c5d6882048708fe4e78b5f6aaffcb588175d82100279dede0");
 }
 
 TEST(GoldenReplay, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
-  EXPECT_EQ(replay_digest(seq.string(), 51), "2da3b00af51134974e49a0eff9d31d2a402af5c07b2009a4078dbc1b4ff12432");
+  EXPECT_EQ(replay_digest(seq.string(), 51), "3df606b4069612982bf67712680f0a626d451be08a4f19200faacce016aea643");
 }
 
 }  // namespace

@@ -32,6 +32,17 @@ TEST(OdometryConfig, BundleAdjustmentSwitch) {
   EXPECT_EQ(on->max_features, 300);
 }
 
+TEST(OdometryConfig, AffineRefinementSwitch) {
+  const ScratchDir dir("config");
+  EXPECT_TRUE(OdometryConfig{}.affine_refinement);
+  auto off = load(dir, "affine_refinement: false   # frame-to-frame KLT only\n");
+  ASSERT_TRUE(off.ok()) << off.error().message;
+  EXPECT_FALSE(off->affine_refinement);
+  auto bad = load(dir, "affine_refinement: sometimes\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("affine_refinement"), std::string::npos);
+}
+
 TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
   const ScratchDir dir("config");
   auto config = load(dir, "bundle_adjustment: maybe\n");
