@@ -22,7 +22,7 @@ namespace {
 // prior does not improve ATE today (measured: synthetic car 0.0467 ->
 // 0.0518 m, drone 0.0062 -> 0.0062, handheld 0.0052 -> 0.0050; with the
 // earlier 1 px threshold it took TartanAir from 0.620 to 0.405; TartanAir
-// gains 0.239 -> 0.200 m since the prior carries the scale across its
+// gains 0.353 -> 0.271 m since the prior carries the scale across its
 // re-initialisation). The ATE with a prior may exceed the one without by this
 // factor at most; make it an improvement once the weight is calibrated.
 constexpr double kNotWorseFactor = 1.15;
@@ -211,7 +211,7 @@ TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
                 run->summary.c_str());
   }
   EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
-  // The target: 0.200 m measured (2026-12-18) against 0.239 m without;
+  // The target: 0.271 m measured (2026-12-18) against 0.353 m without;
   // the prior carries the scale across the one re-initialisation.
   EXPECT_LE(ate[1], kTartanAirWithPriorMaxAteM);
 }
