@@ -110,33 +110,44 @@ void BM_CornerDetect(benchmark::State& state) {
   state.SetLabel(f.source);
 }
 
+// A frame pair set up for KLT: both pyramids built, and the first frame's
+// corners (at most kKltPoints) to track from it.
+struct KltSetup {
+  ImagePyramid prev, cur;
+  KltTracker klt;
+  std::vector<Vec2f> prev_uv;
+};
+
+bool set_up_klt(const FramePair& f, int w, int h, KltSetup* s) {
+  CornerDetector detector;
+  if (!s->prev.configure(w, h, kLevels).ok() || !s->cur.configure(w, h, kLevels).ok() ||
+      !detector.configure(w, h, 16, kBorderPx).ok() || !s->klt.configure(kKltPoints, KltParams{}).ok()) {
+    return false;
+  }
+  s->prev.build(f.a.view());
+  s->cur.build(f.b.view());
+  std::vector<Corner> corners(kKltPoints);
+  const int n = detector.detect(f.a.view(), {}, corners);
+  for (int i = 0; i < n; ++i) s->prev_uv.push_back(corners[static_cast<std::size_t>(i)].uv_px);
+  return true;
+}
+
 void BM_KltTrack(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0));
   const int h = static_cast<int>(state.range(1));
   const FramePair f = frames(w, h);
-  ImagePyramid prev, cur;
-  CornerDetector detector;
-  KltTracker klt;
-  if (!prev.configure(w, h, kLevels).ok() || !cur.configure(w, h, kLevels).ok() ||
-      !detector.configure(w, h, 16, kBorderPx).ok() || !klt.configure(kKltPoints, KltParams{}).ok()) {
-    return state.SkipWithError("configure");
-  }
-  prev.build(f.a.view());
-  cur.build(f.b.view());
-  std::vector<Corner> corners(kKltPoints);
-  const int n = detector.detect(f.a.view(), {}, corners);
-  std::vector<Vec2f> prev_uv;
-  for (int i = 0; i < n; ++i) prev_uv.push_back(corners[static_cast<std::size_t>(i)].uv_px);
-  std::vector<Vec2f> cur_uv(prev_uv.size());
-  std::vector<TrackStatus> status(prev_uv.size());
+  KltSetup s;
+  if (!set_up_klt(f, w, h, &s)) return state.SkipWithError("configure");
+  std::vector<Vec2f> cur_uv(s.prev_uv.size());
+  std::vector<TrackStatus> status(s.prev_uv.size());
   for (auto _ : state) {
-    cur_uv = prev_uv;
-    klt.track(prev, cur, prev_uv, cur_uv, status);
+    cur_uv = s.prev_uv;
+    s.klt.track(s.prev, s.cur, s.prev_uv, cur_uv, status);
     benchmark::DoNotOptimize(cur_uv.data());
   }
   int tracked = 0;
-  for (TrackStatus s : status) tracked += s == TrackStatus::kTracked ? 1 : 0;
-  state.counters["points"] = n;
+  for (TrackStatus st : status) tracked += st == TrackStatus::kTracked ? 1 : 0;
+  state.counters["points"] = static_cast<double>(s.prev_uv.size());
   state.counters["tracked"] = tracked;
   state.SetLabel(f.source);
 }
@@ -149,25 +160,14 @@ void BM_AffineRefine(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0));
   const int h = static_cast<int>(state.range(1));
   const FramePair f = frames(w, h);
-  ImagePyramid prev, cur;
-  CornerDetector detector;
-  KltTracker klt;
-  if (!prev.configure(w, h, kLevels).ok() || !cur.configure(w, h, kLevels).ok() ||
-      !detector.configure(w, h, 16, kBorderPx).ok() || !klt.configure(kKltPoints, KltParams{}).ok()) {
-    return state.SkipWithError("configure");
-  }
-  prev.build(f.a.view());
-  cur.build(f.b.view());
-  std::vector<Corner> corners(kKltPoints);
-  const int n = detector.detect(f.a.view(), {}, corners);
-  std::vector<Vec2f> prev_uv;
-  for (int i = 0; i < n; ++i) prev_uv.push_back(corners[static_cast<std::size_t>(i)].uv_px);
-  std::vector<Vec2f> klt_uv = prev_uv;
-  std::vector<TrackStatus> status(prev_uv.size());
-  klt.track(prev, cur, prev_uv, klt_uv, status);
+  KltSetup s;
+  if (!set_up_klt(f, w, h, &s)) return state.SkipWithError("configure");
+  std::vector<Vec2f> klt_uv = s.prev_uv;
+  std::vector<TrackStatus> status(s.prev_uv.size());
+  s.klt.track(s.prev, s.cur, s.prev_uv, klt_uv, status);
   const AffinePatchRefiner refiner;
-  std::vector<PatchTemplate> templates(prev_uv.size());
-  for (std::size_t i = 0; i < prev_uv.size(); ++i) refiner.make_template(f.a.view(), prev_uv[i], &templates[i]);
+  std::vector<PatchTemplate> templates(s.prev_uv.size());
+  for (std::size_t i = 0; i < s.prev_uv.size(); ++i) refiner.make_template(f.a.view(), s.prev_uv[i], &templates[i]);
   std::vector<PatchTemplate> patches = templates;
   int refined = 0;
   for (auto _ : state) {
@@ -180,7 +180,7 @@ void BM_AffineRefine(benchmark::State& state) {
       benchmark::DoNotOptimize(uv.data());
     }
   }
-  state.counters["points"] = n;
+  state.counters["points"] = static_cast<double>(s.prev_uv.size());
   state.counters["refined"] = refined;
   state.SetLabel(f.source);
 }

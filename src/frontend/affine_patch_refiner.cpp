@@ -59,6 +59,43 @@ Vec7 steepest_descent(const PatchTemplate& t, int k, int x, int y) {
   return sd;
 }
 
+// One Gauss-Newton gradient, sum_x SD(x)^T r(x), over the warped patch;
+// false when a sample leaves the image. The sums over each row are taken
+// first and weighted by the row's y once, which halves the multiplies.
+bool gradient(const ImageView& image, const PatchTemplate& t, const Eigen::Matrix2d& M, const Eigen::Vector2d& c,
+              double offset, Vec7* g) {
+  if (!warped_patch_inside(image, M, c)) return false;
+  double s_gx_x = 0.0, s_gx_y = 0.0, s_gy_x = 0.0, s_gy_y = 0.0, s_gx = 0.0, s_gy = 0.0, s_r = 0.0;
+  std::size_t k = 0;
+  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
+    double row_gx = 0.0, row_gy = 0.0, row_gx_x = 0.0, row_gy_x = 0.0, row_r = 0.0;
+    // Warped position of the row's first pixel, then one column step each.
+    double px = c.x() + M(0, 0) * -kAffinePatchHalf + M(0, 1) * y;
+    double py = c.y() + M(1, 0) * -kAffinePatchHalf + M(1, 1) * y;
+    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
+      const double r = bilinear_inside(image, px, py) - t.value[k] - offset;
+      const double gx_r = t.gx[k] * r;
+      const double gy_r = t.gy[k] * r;
+      row_gx += gx_r;
+      row_gy += gy_r;
+      row_gx_x += gx_r * x;
+      row_gy_x += gy_r * x;
+      row_r += r;
+      px += M(0, 0);
+      py += M(1, 0);
+    }
+    s_gx_x += row_gx_x;
+    s_gy_x += row_gy_x;
+    s_gx_y += row_gx * y;
+    s_gy_y += row_gy * y;
+    s_gx += row_gx;
+    s_gy += row_gy;
+    s_r += row_r;
+  }
+  *g << s_gx_x, s_gx_y, s_gy_x, s_gy_y, s_gx, s_gy, s_r;
+  return true;
+}
+
 }  // namespace
 
 void AffinePatchRefiner::make_template(const ImageView& image, const Vec2f& uv_px, PatchTemplate* t) const {
@@ -95,43 +132,6 @@ void AffinePatchRefiner::make_template(const ImageView& image, const Vec2f& uv_p
   t->valid = true;
 }
 
-// One Gauss-Newton gradient, sum_x SD(x)^T r(x), over the warped patch;
-// false when a sample leaves the image. The sums over each row are taken
-// first and weighted by the row's y once, which halves the multiplies.
-bool AffinePatchRefiner::gradient(const ImageView& image, const PatchTemplate& t, const Eigen::Matrix2d& M,
-                                  const Eigen::Vector2d& c, double offset, Vec7* g) const {
-  if (!warped_patch_inside(image, M, c)) return false;
-  double s_gx_x = 0.0, s_gx_y = 0.0, s_gy_x = 0.0, s_gy_y = 0.0, s_gx = 0.0, s_gy = 0.0, s_r = 0.0;
-  std::size_t k = 0;
-  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
-    double row_gx = 0.0, row_gy = 0.0, row_gx_x = 0.0, row_gy_x = 0.0, row_r = 0.0;
-    // Warped position of the row's first pixel, then one column step each.
-    double px = c.x() + M(0, 0) * -kAffinePatchHalf + M(0, 1) * y;
-    double py = c.y() + M(1, 0) * -kAffinePatchHalf + M(1, 1) * y;
-    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
-      const double r = bilinear_inside(image, px, py) - t.value[k] - offset;
-      const double gx_r = t.gx[k] * r;
-      const double gy_r = t.gy[k] * r;
-      row_gx += gx_r;
-      row_gy += gy_r;
-      row_gx_x += gx_r * x;
-      row_gy_x += gy_r * x;
-      row_r += r;
-      px += M(0, 0);
-      py += M(1, 0);
-    }
-    s_gx_x += row_gx_x;
-    s_gy_x += row_gy_x;
-    s_gx_y += row_gx * y;
-    s_gy_y += row_gy * y;
-    s_gx += row_gx;
-    s_gy += row_gy;
-    s_r += row_r;
-  }
-  *g << s_gx_x, s_gx_y, s_gy_x, s_gy_y, s_gx, s_gy, s_r;
-  return true;
-}
-
 bool AffinePatchRefiner::refine(const ImageView& image, PatchTemplate* t, Vec2f* uv_px) const {
   if (!t->valid) return false;
   Eigen::Matrix2d M = t->M;
@@ -154,14 +154,12 @@ bool AffinePatchRefiner::refine(const ImageView& image, PatchTemplate* t, Vec2f*
     c = c - M * (dM_inv * dc);
     M = M * dM_inv;
     offset += d(6);
-    converged = std::sqrt(dc.x() * dc.x() + dc.y() * dc.y()) < params_.epsilon_px;
+    converged = dc.norm() < params_.epsilon_px;
     // Wandering off: it would be rejected at the end anyway.
-    const Eigen::Vector2d moved = c - c_klt;
-    if (!(std::sqrt(moved.x() * moved.x() + moved.y() * moved.y()) <= 2.0 * params_.max_shift_px)) return false;
+    if (!((c - c_klt).norm() <= 2.0 * params_.max_shift_px)) return false;
   }
   const double area = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-  const Eigen::Vector2d shift = c - c_klt;
-  if (!converged || !(std::sqrt(shift.x() * shift.x() + shift.y() * shift.y()) <= params_.max_shift_px) ||
+  if (!converged || !((c - c_klt).norm() <= params_.max_shift_px) ||
       !(area >= 1.0 / params_.max_area_ratio && area <= params_.max_area_ratio)) {
     return false;
   }

@@ -15,10 +15,9 @@
 //   sum_x ( I(c + M x) - T(x) - b )^2
 // over the 15 x 15 template T (patch-centred coordinates x), the warp's
 // centre c (pixels), its linear part M and the offset b: 7 unknowns. The
-// template's steepest-descent images and the inverse of their 7 x 7
-// Hessian are computed once, when the track is born; each iteration
-// resamples the current image (bilinear) and composes the update's inverse
-// into the warp. The warp's M carries over to the next frame, so the
+// template's gradients and the inverse of its 7 x 7 Gauss-Newton Hessian
+// are computed once, when the track is born; each iteration resamples the
+// current image (bilinear) and composes the update's inverse into the warp. The warp's M carries over to the next frame, so the
 // deformation is followed as it grows; c starts from the KLT result.
 //
 // Arithmetic: double, one IEEE operation per source operation
@@ -82,10 +81,6 @@ class AffinePatchRefiner {
   const AffineRefinerParams& params() const { return params_; }
 
  private:
-  using Vec7 = Eigen::Matrix<double, kAffineUnknowns, 1>;
-  bool gradient(const ImageView& image, const PatchTemplate& t, const Eigen::Matrix2d& M, const Eigen::Vector2d& c,
-                double offset, Vec7* g) const;
-
   AffineRefinerParams params_;
 };
 
