@@ -22,10 +22,12 @@ struct OdometryConfig {
   bool affine_refinement = true;
   // Multiplies the depth prior's weight in the window BA (1 = the prior's
   // fitted scatter balanced against 1 px of image noise; 0 = the prior is
-  // sampled and fitted but not used). The default was measured: at 1 and
-  // 0.1 the synthetic drone's ATE gets worse, at 0.01 no sequence does and
-  // TartanAir's improves most (README). Without a prior: no effect.
-  double depth_prior_weight = 0.01;
+  // sampled and fitted but not used). The default was measured: with the
+  // sub-pixel robust losses (vo_params.hpp) the synthetic drone's ATE gets
+  // 20 % worse at 0.01 and none does at 0.003; TartanAir with its depth
+  // folder is flat in it (0.001 / 0.003 / 0.01 / 0.03: 0.187 / 0.179 /
+  // 0.172 / 0.187 m). Without a prior: no effect.
+  double depth_prior_weight = 0.003;
   // How the prior's affine map (metric = A * prior + B) varies. false: one
   // map per keyframe, estimated in the window BA, as an affine-invariant
   // monocular depth network needs. true: the prior has one map for the whole

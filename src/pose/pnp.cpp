@@ -54,6 +54,9 @@ Status PnpSolver::configure(int max_points, const PnpParams& params) {
   if (!(params.inlier_threshold_norm > 0.0) || !std::isfinite(params.inlier_threshold_norm)) {
     return usage_error("pnp: inlier_threshold_norm must be a positive number");
   }
+  if (!(params.huber_delta_norm >= 0.0) || !std::isfinite(params.huber_delta_norm)) {
+    return usage_error("pnp: huber_delta_norm must be >= 0 (0: the inlier threshold)");
+  }
   if (params.max_iterations < 1) return usage_error("pnp: max_iterations must be >= 1");
   if (!(params.confidence > 0.0 && params.confidence < 1.0)) return usage_error("pnp: confidence must be in (0, 1)");
   if (params.min_inliers < kMinPnpPoints || params.min_inliers > max_points) {
@@ -114,7 +117,8 @@ PnpResult PnpSolver::refine_from_mask(std::span<const Vec3> p_world, std::span<c
   const std::size_t n = p_world.size();
   // Spans are re-made after every swap: the buffers trade places.
   const auto active = [&] { return std::span<const std::uint8_t>(active_mask_.data(), n); };
-  const RefineOptions options{.huber_delta_norm = params_.inlier_threshold_norm};
+  const double huber_delta_norm = params_.huber_delta_norm > 0.0 ? params_.huber_delta_norm : params_.inlier_threshold_norm;
+  const RefineOptions options{.huber_delta_norm = huber_delta_norm};
   PnpResult result;
   SE3 T = T_init;
   const auto refine_active = [&]() -> const char* {

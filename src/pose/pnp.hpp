@@ -20,8 +20,13 @@ constexpr int kMinPnpPoints = 4;  // three for P3P plus one to choose among its 
 struct PnpParams {
   // A point is an inlier when its reprojection error |r| (normalised units)
   // is below this: a chi-square test with 2 dof, so pick ~2.45 sigma for 95 %
-  // (e.g. 2.45 * 0.5 px / f). Also the Huber threshold of the refinement.
+  // (e.g. 2.45 * 0.5 px / f).
   double inlier_threshold_norm = 0.0;
+  // Huber threshold of the refinement (normalised units); 0 takes
+  // inlier_threshold_norm. Well below it, the refinement is close to least
+  // absolute deviations over the inliers, which a few tracks that are off by
+  // a pixel, still inliers, cannot pull.
+  double huber_delta_norm = 0.0;
   int max_iterations = 200;  // RANSAC hypotheses at most
   double confidence = 0.999; // of having drawn one all-inlier sample (adaptive stop)
   int min_inliers = 12;

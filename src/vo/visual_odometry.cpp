@@ -37,6 +37,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   PnpParams pnp;
   pnp.inlier_threshold_norm = px_to_norm(vo_params::kPnpThresholdPx);
   pnp.min_inliers = vo_params::kPnpMinInliers;
+  pnp.huber_delta_norm = px_to_norm(vo_params::kPnpHuberPx);
   UNO_TRY(pnp_.configure(n, pnp));
 
   tracks_.configure(n);

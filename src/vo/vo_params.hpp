@@ -38,14 +38,21 @@ constexpr double kRetriangulationGain = 1.5;
 constexpr double kKeyframePointRatio = 0.7;
 constexpr int kKeyframeMaxGap = 10;
 
-// Bundle adjustment: Huber threshold on the reprojection error. KLT tracks
-// are good to a few tenths of a pixel, so errors beyond half a pixel are
-// down-weighted. Measured (ATE m, 1.0 px -> 0.5 px): kitti06 0.075 -> 0.068,
-// kitti01 0.332 -> 0.304, tartanair 0.620 -> 0.420, tsukuba 0.0054 ->
-// 0.0048, dev_drone 0.00154 -> 0.00141, dev_handheld 0.0055 -> 0.0051;
-// dev_car 0.027 -> 0.029 and the synthetic ones within 15 % either way.
-// (0.3 px helps kitti06 further, 0.062, but costs synthetic drone 75 %.)
-constexpr double kBundleHuberPx = 0.5;
+// Robust losses. The affine-refined tracks are good to a few hundredths
+// of a pixel on clean images and a few tenths on KITTI, so both losses are
+// Huber with a threshold well below a pixel: close to least absolute
+// deviations, which the odd inlier that is off by a pixel cannot pull.
+// PnP (every frame's pose) and the window BA each have their own. Measured
+// (ATE m; PnP at the 2 px inlier threshold / BA at 0.5 px -> PnP 0.1 px /
+// BA 0.2 px): dev_drone 0.00084 -> 0.00038, dev_handheld 0.00107 ->
+// 0.00057, tsukuba 0.0050 -> 0.0043, tartanair 0.353 -> 0.261, synthetic
+// drone 0.0032 -> 0.0014, handheld 0.00071 -> 0.00052, car 0.053 -> 0.033;
+// kitti06 0.0309 -> 0.0337, kitti01 0.214 -> 0.228, dev_car 0.035 -> 0.071.
+// Thresholds between 0.05 and 0.15 px (PnP) and 0.15 and 0.25 px (BA) all
+// keep dev_drone within 0.00036-0.00044; a threshold at the track noise
+// (1-2.5 x the median residual, per frame) was worse: 0.00058-0.00064.
+constexpr double kPnpHuberPx = 0.1;
+constexpr double kBundleHuberPx = 0.2;
 // Image noise the depth prior's weight is balanced against (window_bundle.hpp).
 constexpr double kPriorPixelSigmaPx = 1.0;
 // depth_prior_one_map: keyframes after (re-)initialisation before the run's

@@ -35,12 +35,12 @@ std::string replay_digest(const std::string& source, int max_frames) {
 }
 
 TEST(GoldenReplay, SyntheticDrone) {
-  EXPECT_EQ(replay_digest("synthetic:drone", 60), "01f1cf0a0beaa30c5d6882048708fe4e78b5f6aaffcb588175d82100279dede0");
+  EXPECT_EQ(replay_digest("synthetic:drone", 60), "95d15eca908e544292d7501ee6912511b3958c023794da186eb8b147236cde5e");
 }
 
 TEST(GoldenReplay, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
-  EXPECT_EQ(replay_digest(seq.string(), 51), "3df606b4069612982bf67712680f0a626d451be08a4f19200faacce016aea643");
+  EXPECT_EQ(replay_digest(seq.string(), 51), "1c24de94981550d48dc5c80bb706c5a2389a6fb2a98dd9692e827db0094fdcb4");
 }
 
 }  // namespace

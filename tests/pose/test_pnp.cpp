@@ -247,6 +247,41 @@ TEST(PnpSolver, RefineIsExactWithoutNoise) {
   EXPECT_EQ(r.inliers, 60);
 }
 
+// Tracks that are off by a pixel in the same direction (one patch drifted
+// with its neighbours) stay under a 2 px inlier threshold. With the Huber
+// threshold at the inlier threshold they bias the pose as least squares
+// does; with a threshold at the track noise the refinement is close to least
+// absolute deviations and follows the majority.
+TEST(PnpSolver, SubPixelHuberThresholdResistsBiasedInliers) {
+  constexpr double kTrackNoise_px = 0.05;
+  constexpr double kBias_px = 1.0;
+  constexpr double kBiasedFraction = 0.15;
+  const double inlier_threshold_norm = 2.0 / test::kSceneFocal_px;
+  PnpSolver least_squares;
+  ASSERT_TRUE(least_squares.configure(kMaxPnpPoints, {.inlier_threshold_norm = inlier_threshold_norm}).ok());
+  PnpSolver robust;
+  ASSERT_TRUE(robust
+                  .configure(kMaxPnpPoints, {.inlier_threshold_norm = inlier_threshold_norm,
+                                             .huber_delta_norm = 0.1 / test::kSceneFocal_px})
+                  .ok());
+  for (int k = 0; k < kScenes; ++k) {
+    SCOPED_TRACE("scene " + std::to_string(k));
+    test::PnpScene scene = test::make_scene(300 + k, {.n_points = 200, .noise_px = kTrackNoise_px});
+    const int biased = static_cast<int>(kBiasedFraction * static_cast<double>(scene.xy.size()));
+    for (int i = 0; i < biased; ++i) scene.xy[static_cast<std::size_t>(i)].x() += kBias_px / test::kSceneFocal_px;
+    std::vector<std::uint8_t> mask(scene.p_world.size());
+    const PnpResult plain = least_squares.refine(scene.p_world, scene.xy, scene.T_cam_world, mask);
+    ASSERT_TRUE(plain.ok) << plain.reason;
+    EXPECT_EQ(plain.inliers, 200);  // the biased tracks are inliers to both
+    const PnpResult huber = robust.refine(scene.p_world, scene.xy, scene.T_cam_world, mask);
+    ASSERT_TRUE(huber.ok) << huber.reason;
+    EXPECT_EQ(huber.inliers, 200);
+    const double plain_m = test::centre_error_m(plain.T_cam_world, scene.T_cam_world);
+    const double huber_m = test::centre_error_m(huber.T_cam_world, scene.T_cam_world);
+    EXPECT_LT(huber_m, 0.5 * plain_m) << "least squares " << plain_m << " m, sub-pixel Huber " << huber_m << " m";
+  }
+}
+
 TEST(PnpSolver, RefineFromAPriorFacingAwayFailsAndRansacRecovers) {
   PnpSolver solver = configured_solver();
   const test::PnpScene scene = noisy_scene(300);
@@ -326,6 +361,7 @@ TEST(PnpSolverDegenerate, BadCallsAndConfiguration) {
   EXPECT_FALSE(bad.configure(100, {.inlier_threshold_norm = 0.003, .confidence = 1.0}).ok());
   EXPECT_FALSE(bad.configure(100, {.inlier_threshold_norm = 0.003, .min_inliers = 2}).ok());
   EXPECT_FALSE(bad.configure(100, {.inlier_threshold_norm = 0.003, .max_iterations = 0}).ok());
+  EXPECT_FALSE(bad.configure(100, {.inlier_threshold_norm = 0.003, .huber_delta_norm = -1e-4}).ok());
   const Status status = bad.configure(100, {.inlier_threshold_norm = 0.003, .min_inliers = 101});
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(status.error().code, ErrorCode::kUsage);

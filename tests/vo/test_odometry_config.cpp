@@ -65,7 +65,7 @@ TEST(OdometryConfig, DepthPriorOneMapSwitch) {
 
 TEST(OdometryConfig, DepthPriorWeight) {
   const ScratchDir dir("config");
-  EXPECT_EQ(OdometryConfig{}.depth_prior_weight, 0.01);
+  EXPECT_EQ(OdometryConfig{}.depth_prior_weight, 0.003);
   auto real = load(dir, "depth_prior_weight: 0.25\n");
   ASSERT_TRUE(real.ok()) << real.error().message;
   EXPECT_EQ(real->depth_prior_weight, 0.25);
