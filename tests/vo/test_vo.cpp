@@ -246,14 +246,14 @@ void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, st
   EXPECT_LE(run->stats.reinitialisations, max_reinitialisations) << run->summary;
   auto ate = ate_sim3(est, *dataset->groundtruth);
   ASSERT_TRUE(ate.ok()) << ate.error().message;
-  std::printf("[ %s ] frames %zu  ATE %.4f m  %s\n", dir.filename().c_str(), est.size(), ate->rmse_m,
+  std::printf("[ %s ] frames %zu  ATE %.5f m  %s\n", dir.filename().c_str(), est.size(), ate->rmse_m,
               run->summary.c_str());
   EXPECT_LE(ate->rmse_m, max_ate_m);
 }
 
-// The targets where they are met (kitti06 <= 0.05 m, kitti01 <=
-// 1.0 m, dev_car <= 1.0 m, tsukuba <= 0.02 m); a regression bound where it
-// is not (tartanair, below). Tighten these as the figures improve.
+// The targets (kitti06 <= 0.05 m, kitti01 <= 1.0 m, dev_car <= 1.0 m,
+// dev_drone <= 0.45 mm, dev_handheld <= 0.6 mm, tsukuba <= 0.02 m,
+// tartanair <= 0.3 m), tighter where there is room (dev_car).
 TEST(VoReal, Kitti06) {
   UNO_REQUIRE_SEQUENCE(seq, "kitti06_0000_0050");
   expect_real_accuracy(seq, 0.05);
@@ -269,6 +269,19 @@ TEST(VoReal, DevCar) {
   expect_real_accuracy(seq, 0.1);
 }
 
+TEST(VoReal, DevDrone) {
+  UNO_REQUIRE_SEQUENCE(seq, "dev_drone");
+  expect_real_accuracy(seq, 0.00045);
+}
+
+// Measured 0.00057 m: the sub-pixel robust losses moved it within
+// 0.00057-0.00066 m over their grid (README, "Accuracy"), so this target
+// has little margin.
+TEST(VoReal, DevHandheld) {
+  UNO_REQUIRE_SEQUENCE(seq, "dev_handheld");
+  expect_real_accuracy(seq, 0.0006);
+}
+
 TEST(VoReal, Tsukuba) {
   UNO_REQUIRE_SEQUENCE(seq, "tsukuba_matlab150");
   expect_real_accuracy(seq, 0.02);
@@ -276,13 +289,12 @@ TEST(VoReal, Tsukuba) {
 
 TEST(VoReal, TartanAir) {
   UNO_REQUIRE_SEQUENCE(seq, "tartanair_P000_189");
-  // Tracking is lost once today (frame 128 faces a bare wall) and recovers.
-  // The re-initialised map's scale is set from the speed before the loss,
-  // and the camera slows while lost: the figure swings with how well that
-  // last step was estimated (0.24-0.38 m across front-end changes that
-  // leave both maps within 0.06 m). A regression bound, above the 0.3 m
-  // target, until the recovery carries scale without a prior.
-  expect_real_accuracy(seq, 0.4, 1);
+  // Tracking is lost once (frame 128 faces a bare wall) and recovers. The
+  // re-initialised map's scale is set from the speed before the loss, and
+  // the camera slows while lost: the figure swings with how well that last
+  // step was estimated (0.22-0.34 m across the robust losses' grid;
+  // measured 0.261 m).
+  expect_real_accuracy(seq, 0.3, 1);
 }
 
 // The drone barely moves (0.16 m of ground-truth jitter): no parallax ever
