@@ -18,7 +18,7 @@ std::string format(const char* fmt, double value) {
 }
 
 std::string ratio(double numerator, double denominator) {
-  return denominator > 0 ? format("%.2f", numerator / denominator) : "-";
+  return denominator > 0 ? format("%.3f", numerator / denominator) : "-";
 }
 
 std::string resolution(const RunMetrics& m) { return std::to_string(m.width) + "x" + std::to_string(m.height); }
@@ -30,7 +30,8 @@ std::string allocations(const RunMetrics& m) {
 }
 
 // Why an ATE is missing goes under the table (print_notes), not into the cell.
-std::string ate(const RunMetrics& m) { return m.has_ate ? format("%.4f", m.ate_rmse_m) : "- (see below)"; }
+// Five decimals: the dev renders are scored in tenths of a millimetre.
+std::string ate(const RunMetrics& m) { return m.has_ate ? format("%.5f", m.ate_rmse_m) : "- (see below)"; }
 
 std::string kitti(const RunMetrics& m) {
   if (!m.has_kitti) return "-";
