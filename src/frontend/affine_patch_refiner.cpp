@@ -110,7 +110,9 @@ void AffinePatchRefiner::make_template(const ImageView& image, const Vec2f& uv_p
   constexpr int kReach = kAffinePatchHalf + 1;
   constexpr int kGridSide = 2 * kReach + 1;
   std::array<double, kGridSide * kGridSide> grid;
-  const auto at = [&](int x, int y) -> double& { return grid[static_cast<std::size_t>((y + kReach) * kGridSide + x + kReach)]; };
+  const auto at = [&](int x, int y) -> double& {
+    return grid[static_cast<std::size_t>((y + kReach) * kGridSide + x + kReach)];
+  };
   for (int y = -kReach; y <= kReach; ++y) {
     for (int x = -kReach; x <= kReach; ++x) {
       if ((x == -kReach || x == kReach) && (y == -kReach || y == kReach)) continue;
