@@ -1,7 +1,6 @@
 #include "frontend/affine_patch_refiner.hpp"
 
 #include <Eigen/Cholesky>
-#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -104,41 +103,29 @@ void AffinePatchRefiner::make_template(const ImageView& image, const Vec2f& uv_p
   t->offset = 0.0;
   const double cx = uv_px.x();
   const double cy = uv_px.y();
-  // Every sample sits at a whole-pixel offset from the corner, so the patch
-  // and its one-pixel border (less the four corners, which no central
-  // difference reads) are sampled once, and the differences read the grid.
-  constexpr int kReach = kAffinePatchHalf + 1;
-  constexpr int kGridSide = 2 * kReach + 1;
-  std::array<double, kGridSide * kGridSide> grid;
-  const auto at = [&](int x, int y) -> double& {
-    return grid[static_cast<std::size_t>((y + kReach) * kGridSide + x + kReach)];
-  };
-  for (int y = -kReach; y <= kReach; ++y) {
-    for (int x = -kReach; x <= kReach; ++x) {
-      if ((x == -kReach || x == kReach) && (y == -kReach || y == kReach)) continue;
-      if (!bilinear(image, cx + x, cy + y, &at(x, y))) return;
-    }
-  }
-  Mat7 H = Mat7::Zero();  // upper triangle accumulated, mirrored below
+  Mat7 H = Mat7::Zero();
   int k = 0;
   for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
     for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
-      const std::size_t i = static_cast<std::size_t>(k);
-      t->value[i] = static_cast<float>(at(x, y));
-      t->gx[i] = static_cast<float>(0.5 * (at(x + 1, y) - at(x - 1, y)));
-      t->gy[i] = static_cast<float>(0.5 * (at(x, y + 1) - at(x, y - 1)));
-      const Vec7 sd = steepest_descent(*t, k, x, y);
-      for (int r = 0; r < kAffineUnknowns; ++r) {
-        for (int c = r; c < kAffineUnknowns; ++c) H(r, c) += sd(r) * sd(c);
+      double c, left, right, up, down;
+      if (!bilinear(image, cx + x, cy + y, &c) || !bilinear(image, cx + x - 1, cy + y, &left) ||
+          !bilinear(image, cx + x + 1, cy + y, &right) || !bilinear(image, cx + x, cy + y - 1, &up) ||
+          !bilinear(image, cx + x, cy + y + 1, &down)) {
+        return;
       }
+      const std::size_t i = static_cast<std::size_t>(k);
+      t->value[i] = static_cast<float>(c);
+      t->gx[i] = static_cast<float>(0.5 * (right - left));
+      t->gy[i] = static_cast<float>(0.5 * (down - up));
+      const Vec7 sd = steepest_descent(*t, k, x, y);
+      H += sd * sd.transpose();
     }
   }
-  H.triangularView<Eigen::StrictlyLower>() = H.transpose();
   // The affine part's columns scale with x, y (up to 7 px): compare the
   // smallest eigenvalue per pixel with the translation's own scale. It
   // exceeds the bound exactly when H less the bound is positive definite,
   // which a Cholesky factorisation tells for a fraction of an eigensolver's
-  // cost (a third of the template's time on KITTI).
+  // cost.
   const double min_eigen = params_.min_eigen_grey2 * kAffinePatchPixels;
   if (Eigen::LLT<Mat7>(H - min_eigen * Mat7::Identity()).info() != Eigen::Success) return;
   const Eigen::LLT<Mat7> llt(H);
