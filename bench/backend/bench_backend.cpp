@@ -1,7 +1,8 @@
 // One sliding-window bundle adjustment: K = 7 keyframes, ~150 landmarks,
 // 0.5 px noise at f = 500 px, started from poses perturbed by 5 cm / 2 deg
 // and inverse depths by 20 % (the tests' case). Each iteration restores the
-// perturbed start (a few hundred doubles) and solves.
+// perturbed start (a few hundred doubles) and solves. Also the
+// marginalisation of the oldest keyframe when the window slides.
 #include <memory>
 
 #include <benchmark/benchmark.h>
@@ -71,6 +72,24 @@ void BM_BundleAdjustK7AffineEdges(benchmark::State& state) {
   state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_BundleAdjustK7AffineEdges)->Unit(benchmark::kMicrosecond);
+
+// Marginalising the oldest keyframe when the window slides: the system of
+// the terms that leave with it (all ~150 landmarks here, an upper bound:
+// in the pipeline only those keyframe 0 hosts) and the Schur complement of
+// its pose, at the solved window.
+void BM_MarginaliseOldestK7(benchmark::State& state) {
+  const test::BundleScene scene = test::make_bundle_scene(1, {.landmarks = 150});
+  auto problem = std::make_unique<BundleProblem>();
+  test::fill_true_problem(scene, problem.get());
+  problem->set_scale_gauge({.keyframe_a = -1});
+  auto prior = std::make_unique<MarginalPrior>();
+  BundleAdjuster adjuster;
+  for (auto _ : state) {
+    if (!adjuster.marginalize_first_keyframe(*problem, prior.get())) state.SkipWithError("marginalisation failed");
+    benchmark::DoNotOptimize(prior->H.data());
+  }
+}
+BENCHMARK(BM_MarginaliseOldestK7)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace uno

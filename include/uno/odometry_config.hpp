@@ -17,6 +17,14 @@ struct OdometryConfig {
   std::uint64_t ransac_seed = 0x5eed;  // every RANSAC draws from a PRNG seeded by this and the frame index
   int threads = 1;                // pipeline worker threads (results do not depend on it)
   bool bundle_adjustment = true;  // sliding-window BA over the keyframes (false: front-end poses only)
+  // What the window BA keeps of a keyframe that leaves the window. false:
+  // its information is dropped (the next solves hold the oldest and the
+  // widest keyframe at their estimates). true: it is marginalised into a
+  // prior on the keyframes that stay (src/backend/marginal_prior.hpp).
+  // Off by default: measured, it moves the window's keyframes closer to
+  // the ground truth on every shared and synthetic sequence but the
+  // end-to-end ATE is mixed (README, "Marginalisation").
+  bool marginalise_keyframes = false;
   // Each KLT track is refined against its first patch with an affine warp
   // (src/frontend/affine_patch_refiner.hpp); false: frame-to-frame KLT only.
   bool affine_refinement = true;

@@ -9,5 +9,6 @@ grid_cell_px: 32           # corner detection grid cell [8, 256]
 ransac_seed: 24301         # RANSAC PRNG seed (with the frame index)
 threads: 3                 # capture | VO | output, one thread per stage (--threads overrides)
 bundle_adjustment: true    # false: front-end poses only (no window BA)
+marginalise_keyframes: false # true: a keyframe leaving the window becomes a prior on the rest
 depth_prior_weight: 0.003  # with --depth-prior: x the balanced prior weight [0, 1000]
 depth_prior_one_map: false # with --depth-prior: true when the maps share one affine map (GT/stereo depth)

@@ -7,6 +7,7 @@
 #include "backend/depth_prior_residual.hpp"
 #include "backend/inverse_depth_reprojection.hpp"
 #include "backend/relative_pose_residual.hpp"
+#include "backend/se3_tangent.hpp"
 #include "pose/robust_loss.hpp"
 
 namespace uno {
@@ -63,7 +64,7 @@ void add_At_A_upper(Matrix& S, int r, const Mat26& A, const Mat26& wA) {
 
 }  // namespace
 
-const char* BundleAdjuster::prepare(const BundleProblem& problem) {
+const char* BundleAdjuster::prepare(const BundleProblem& problem, bool free_first_pose) {
   problem_ = &problem;
   const int K = problem.num_keyframes();
   const int L = problem.num_landmarks();
@@ -77,11 +78,17 @@ const char* BundleAdjuster::prepare(const BundleProblem& problem) {
   num_reduced_ = 0;
   for (int k = 0; k < K; ++k) {
     const BundleKeyframe& kf = problem.keyframe(k);
-    const bool fixed = k == 0 || kf.pose_fixed;
+    const bool fixed = (k == 0 && !free_first_pose) || kf.pose_fixed;
     pose_offset_[at(k)] = fixed ? -1 : num_reduced_;
     if (!fixed) num_reduced_ += kPoseDof;
     affine_offset_[at(k)] = kf.has_affine ? num_reduced_ : -1;
     if (kf.has_affine) num_reduced_ += kAffineDof;
+  }
+
+  const MarginalPrior& prior = problem.marginal_prior();
+  if (prior.num_blocks < 0 || prior.num_blocks > kMaxPriorBlocks) return "bundle adjuster: marginal prior has too many blocks";
+  for (int b = 0; b < prior.num_blocks; ++b) {
+    if (prior.keyframe[at(b)] < 0 || prior.keyframe[at(b)] >= K) return "bundle adjuster: marginal prior on an unknown keyframe";
   }
 
   // Group the observations by landmark (stable counting sort).
@@ -132,6 +139,20 @@ void BundleAdjuster::load_state(const BundleProblem& problem, WindowState* state
   for (int l = 0; l < problem.num_landmarks(); ++l) state->inv_depth_per_m[at(l)] = problem.landmark(l).inv_depth_per_m;
 }
 
+void BundleAdjuster::prior_deltas(const WindowState& state) {
+  const MarginalPrior& prior = problem_->marginal_prior();
+  MarginalPrior::Vector delta = MarginalPrior::Vector::Zero();
+  for (int b = 0; b < prior.num_blocks; ++b) {
+    const SE3 E = state.T_cam_world[at(prior.keyframe[at(b)])] * prior.T_cam_world_lin[at(b)].inverse();
+    prior_delta_[at(b)] = se3_log(E);
+    prior_J_[at(b)] = se3_left_jacobian_inverse(prior_delta_[at(b)]);
+    delta.segment<kPoseDof>(kPoseDof * b) = prior_delta_[at(b)];
+  }
+  // Fixed sizes (the unused tail of H and b is zero): no temporaries on the heap.
+  prior_grad_ = prior.b + prior.H * delta;
+  prior_cost_ = prior.b.dot(delta) + prior_grad_.dot(delta);  // 2 b^T d + d^T H d
+}
+
 void BundleAdjuster::compute_relative_poses(const WindowState& state) {
   const int K = problem_->num_keyframes();
   for (int h = 0; h < K; ++h) {
@@ -176,6 +197,10 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
   if (gauge_a_ >= 0) {
     const double d = (camera_centre(state.T_cam_world[at(gauge_b_)]) - camera_centre(state.T_cam_world[at(gauge_a_)])).norm();
     cost += options_.scale_gauge_weight * (d - gauge_distance_m_) * (d - gauge_distance_m_);
+  }
+  if (p.marginal_prior().num_blocks > 0) {
+    prior_deltas(state);
+    cost += prior_cost_;
   }
   return cost;
 }
@@ -352,6 +377,23 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
     if (pa >= 0 && pb >= 0) add_upper(H_cc_, pa, pb, J_a * J_b.transpose());
   }
 
+  const MarginalPrior& prior = p.marginal_prior();
+  if (prior.num_blocks > 0) {
+    prior_deltas(state);
+    // Offsets ascend with the keyframe index, so pa <= pb is the upper triangle.
+    for (int a = 0; a < prior.num_blocks; ++a) {
+      const int pa = pose_offset_[at(prior.keyframe[at(a)])];
+      if (pa < 0) continue;
+      g_c_.segment<6>(pa) += prior_J_[at(a)].transpose() * prior_grad_.segment<6>(kPoseDof * a);
+      for (int b = 0; b < prior.num_blocks; ++b) {
+        const int pb = pose_offset_[at(prior.keyframe[at(b)])];
+        if (pb < pa) continue;
+        H_cc_.block<6, 6>(pa, pb) +=
+            prior_J_[at(a)].transpose() * prior.H.block<6, 6>(kPoseDof * a, kPoseDof * b) * prior_J_[at(b)];
+      }
+    }
+  }
+
   // S = H_cc + D - schur, mirrored from the upper triangle.
   damp_c_.resize(n);
   S_.resize(n, n);
@@ -434,6 +476,38 @@ double BundleAdjuster::cost(const BundleProblem& problem) {
   const char* reason = prepare(problem);
   if (*reason != '\0') return kInfinity;
   return evaluate_cost(state_);
+}
+
+bool BundleAdjuster::marginalize_first_keyframe(const BundleProblem& problem, MarginalPrior* out) {
+  out->num_blocks = 0;
+  const int K = problem.num_keyframes();
+  if (K < 2 || *prepare(problem, /*free_first_pose=*/true) != '\0') return false;
+  for (int k = 0; k < K; ++k) {
+    if (pose_offset_[at(k)] != kPoseDof * k || affine_offset_[at(k)] >= 0) return false;  // every pose free, no affine
+  }
+  gauge_a_ = gauge_b_ = -1;  // the scale gauge is the window's choice, not information
+  build_system(state_, /*lambda=*/0.0);
+  const Eigen::LLT<Mat6> llt_00(S_.topLeftCorner<6, 6>());
+  if (llt_00.info() != Eigen::Success) return false;
+  const int r = num_reduced_ - kPoseDof;
+  // Fixed-size, zero-padded blocks: H_m = S_rr - S_r0 S_00^-1 S_0r, b_m = g_r - S_r0 S_00^-1 g_0.
+  Eigen::Matrix<double, kPoseDof, kMaxPriorDof> S_0r = Eigen::Matrix<double, kPoseDof, kMaxPriorDof>::Zero();
+  S_0r.leftCols(r) = S_.block(0, kPoseDof, kPoseDof, r);
+  const Eigen::Matrix<double, kPoseDof, kMaxPriorDof> X = llt_00.solve(S_0r);
+  MarginalPrior::Matrix S_rr = MarginalPrior::Matrix::Zero();
+  S_rr.topLeftCorner(r, r) = S_.block(kPoseDof, kPoseDof, r, r);
+  MarginalPrior::Vector g_r = MarginalPrior::Vector::Zero();
+  g_r.head(r) = g_red_.segment(kPoseDof, r);
+  const Vec6 g_0 = g_red_.head<6>();
+  out->H = S_rr - S_0r.transpose() * X;
+  out->H = 0.5 * (out->H + out->H.transpose()).eval();
+  out->b = g_r - X.transpose() * g_0;
+  out->num_blocks = K - 1;
+  for (int b = 0; b < K - 1; ++b) {
+    out->keyframe[at(b)] = b + 1;
+    out->T_cam_world_lin[at(b)] = state_.T_cam_world[at(b + 1)];
+  }
+  return true;
 }
 
 BundleReport BundleAdjuster::solve(BundleProblem& problem) {

@@ -7,6 +7,7 @@
 //   sum_prior prior_weight * (inv_depth - 1 / (A d^ + B))^2
 //   sum_edge  r^T Info r,  r = log(T_j T_i^-1 T_j_i^-1)  (rho, phi)
 //   gauge     scale_gauge_weight * (|c_b - c_a| - distance_m)^2
+//   prior     2 b^T delta + delta^T H delta   (marginal_prior.hpp)
 //
 // Unknowns: per keyframe the left perturbation xi = (rho, phi) of
 // T_cam_world (T' = exp(xi) T) unless the pose is fixed, plus (A, B) when it
@@ -91,6 +92,18 @@ class BundleAdjuster {
   // as solve; observations behind a camera are left out). For tests.
   double cost(const BundleProblem& problem);
 
+  // Marginalises keyframe 0 out of the problem as it stands: the Gauss-Newton
+  // system of all its terms at the current estimate (every pose free, no
+  // scale gauge, landmarks eliminated), then the Schur complement of
+  // keyframe 0's pose. *out gets one block per other keyframe (keyframe
+  // k -> block k - 1, linearised at its current pose; frame_index left to
+  // the caller). The problem should hold only the terms that leave with
+  // keyframe 0: the landmarks it hosts and the prior it carries. No pose
+  // may be pose_fixed and no keyframe has_affine (affine maps are not
+  // marginalised). False (and *out emptied) otherwise, or when keyframe 0
+  // is not constrained by those terms. No heap use (fixed-size blocks).
+  bool marginalize_first_keyframe(const BundleProblem& problem, MarginalPrior* out);
+
  private:
   using ReducedMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxReducedDof, kMaxReducedDof>;
   using ReducedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxReducedDof, 1>;
@@ -111,7 +124,9 @@ class BundleAdjuster {
     std::array<bool, kMaxWindowKeyframes> touches_affine{};
   };
 
-  const char* prepare(const BundleProblem& problem);
+  const char* prepare(const BundleProblem& problem, bool free_first_pose = false);
+  // delta and J_l^-1(delta) of each prior block at state.
+  void prior_deltas(const WindowState& state);
   void load_state(const BundleProblem& problem, WindowState* state) const;
   // +inf when a used residual becomes invalid (point behind a camera,
   // negative inverse depth, non-positive prior depth A d^ + B).
@@ -145,6 +160,10 @@ class BundleAdjuster {
   std::array<std::uint8_t, kMaxWindowObservations> obs_used_{};
   std::array<std::uint8_t, kMaxWindowLandmarks> prior_used_{};
   int gauge_a_ = -1, gauge_b_ = -1;  // -1: no scale gauge term
+  std::array<Vec6, kMaxPriorBlocks> prior_delta_{};
+  std::array<Mat6, kMaxPriorBlocks> prior_J_{};
+  MarginalPrior::Vector prior_grad_;  // b + H delta
+  double prior_cost_ = 0.0;
   double gauge_distance_m_ = 0.0;
 
   WindowState state_{};

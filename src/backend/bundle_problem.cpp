@@ -56,6 +56,7 @@ Result<int> BundleProblem::add_relative_pose_edge(const RelativePoseEdge& edge) 
 void BundleProblem::clear() {
   num_keyframes_ = num_landmarks_ = num_observations_ = num_edges_ = 0;
   scale_gauge_ = ScaleGauge{};
+  prior_.num_blocks = 0;
 }
 
 Vec3 BundleProblem::landmark_point_world(int l) const {
@@ -68,6 +69,7 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
   if (num_keyframes_ == 0) return;
   auto at = [](int i) { return static_cast<std::size_t>(i); };
   constexpr int kDropped = -1;
+  prior_.num_blocks = 0;  // dropped with the rest of keyframe 0's information
 
   // First observation of each landmark outside keyframe 0: the new anchor
   // of the landmarks keyframe 0 hosts.

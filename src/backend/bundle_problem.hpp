@@ -16,6 +16,7 @@
 #include <limits>
 #include <span>
 
+#include "backend/marginal_prior.hpp"
 #include "backend/se3_tangent.hpp"
 #include "backend/window_capacity.hpp"
 #include "uno/result.hpp"
@@ -83,6 +84,10 @@ class BundleProblem {
   Result<int> add_observation(int landmark, int keyframe, const Vec2& xy);
   Result<int> add_relative_pose_edge(const RelativePoseEdge& edge);
   void set_scale_gauge(const ScaleGauge& gauge) { scale_gauge_ = gauge; }
+  // A marginalisation prior on some keyframes' poses (its keyframe indices
+  // must be valid here); num_blocks == 0 removes it. clear() removes it too.
+  MarginalPrior& marginal_prior() { return prior_; }
+  const MarginalPrior& marginal_prior() const { return prior_; }
   void clear();
 
   int num_keyframes() const { return num_keyframes_; }
@@ -119,6 +124,7 @@ class BundleProblem {
   std::array<BundleObservation, kMaxWindowObservations> observations_{};
   std::array<RelativePoseEdge, kMaxRelativePoseEdges> edges_{};
   ScaleGauge scale_gauge_{};
+  MarginalPrior prior_{};
   int num_keyframes_ = 0;
   int num_landmarks_ = 0;
   int num_observations_ = 0;

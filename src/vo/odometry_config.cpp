@@ -52,6 +52,7 @@ Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfi
     return ok_status();
   }
   if (key == "bundle_adjustment") return read_bool(node, path, &config->bundle_adjustment);
+  if (key == "marginalise_keyframes") return read_bool(node, path, &config->marginalise_keyframes);
   if (key == "affine_refinement") return read_bool(node, path, &config->affine_refinement);
   if (key == "depth_prior_one_map") return read_bool(node, path, &config->depth_prior_one_map);
   if (key == "depth_prior_weight") {

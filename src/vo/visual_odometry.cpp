@@ -47,6 +47,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.adjuster.huber_delta_norm = px_to_norm(vo_params::kBundleHuberPx);
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
+  bundle.marginalise = config.marginalise_keyframes;
   bundle_.configure(bundle);
   UNO_TRY(backend_.start(bundle_, config.threads >= pipeline::kBackendStageThreads, thread_hook));
   guess_uv_.resize(n);
@@ -172,6 +173,7 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   const bool recovered = recovering_;
   tracks_.clear();
   window_.clear();
+  bundle_.reset_prior();
   pending_.clear();
   ref_index_ = frame.index;
   T_world_ref_ = T_world_cam;
@@ -439,6 +441,7 @@ void VisualOdometry::triangulate_new_points(const SE3& T_world_cam) {
 // grows with each keyframe from the initialisation frame on.
 void VisualOdometry::start_window() {
   window_.clear();
+  bundle_.reset_prior();
   const int n = tracks_.size();
   for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
   WindowKeyframe reference;
@@ -450,7 +453,11 @@ void VisualOdometry::start_window() {
 // Adds the frame to the window (the oldest keyframe leaves when it is full)
 // and hands the window's bundle adjustment to the back-end stage.
 Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) {
-  if (window_.full()) window_.pop_front();
+  if (window_.full()) {
+    // No solve is in flight here: process() collected it before tracking.
+    if (config_.bundle_adjustment) bundle_.marginalise_oldest(window_, tracks_);
+    window_.pop_front();
+  }
   const int n = tracks_.size();
   for (int i = 0; i < n; ++i) ids_[i] = tracks_.id(i);
   WindowKeyframe keyframe;

@@ -26,15 +26,7 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
   WindowBundleReport& report = report_;
   if (window.size() < 2) return false;
   BundleProblem& problem = *problem_;
-  problem.clear();
-  for (int k = 0; k < window.size(); ++k) {
-    const WindowKeyframe& record = window.record(k);
-    BundleKeyframe keyframe;
-    keyframe.T_cam_world = record.T_world_cam.inverse();
-    keyframe.affine_scale = record.affine_scale;
-    keyframe.affine_shift_m = record.affine_shift_m;
-    if (!problem.add_keyframe(keyframe).ok()) return false;
-  }
+  add_keyframes(window);
   // Gauge: the oldest keyframe is fixed by the adjuster; the monocular scale
   // is fixed by also holding the older keyframe farthest from it (never the
   // newest, whose pose is what the solve is for). The widest baseline makes
@@ -57,6 +49,7 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
   problem.set_scale_gauge(gauge);
   report.landmarks = add_landmarks(window, tracks);
   report.observations = problem.num_observations();
+  if (options_.marginalise) (void)attach_prior(window);
   // Only keyframes that host a prior get (A, B) unknowns: an affine map no
   // residual touches would make the system singular. A held map stays a
   // constant, so that the prior pins the landmarks' metric depths.
@@ -67,6 +60,50 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
     ++report.priors;
   }
   return report.landmarks > 0;
+}
+
+void WindowBundle::add_keyframes(const KeyframeWindow& window) {
+  BundleProblem& problem = *problem_;
+  problem.clear();
+  for (int k = 0; k < window.size(); ++k) {
+    const WindowKeyframe& record = window.record(k);
+    BundleKeyframe keyframe;
+    keyframe.T_cam_world = record.T_world_cam.inverse();
+    keyframe.affine_scale = record.affine_scale;
+    keyframe.affine_shift_m = record.affine_shift_m;
+    (void)problem.add_keyframe(keyframe);  // the window fits the problem (static_assert above)
+  }
+}
+
+bool WindowBundle::attach_prior(const KeyframeWindow& window) {
+  MarginalPrior& attached = problem_->marginal_prior();
+  attached.num_blocks = 0;
+  std::array<int, kMaxPriorBlocks> keyframe{};
+  for (int b = 0; b < prior_.num_blocks; ++b) {
+    int k = 0;
+    while (k < window.size() && window.record(k).frame_index != prior_.frame_index[static_cast<std::size_t>(b)]) ++k;
+    if (k == window.size()) return false;
+    keyframe[static_cast<std::size_t>(b)] = k;
+  }
+  if (prior_.num_blocks == 0) return false;
+  attached = prior_;
+  attached.keyframe = keyframe;
+  return true;
+}
+
+void WindowBundle::marginalise_oldest(const KeyframeWindow& window, const TrackSet& tracks) {
+  if (!options_.marginalise) return;
+  add_keyframes(window);
+  BundleProblem& problem = *problem_;
+  ScaleGauge no_gauge;
+  no_gauge.keyframe_a = -1;
+  problem.set_scale_gauge(no_gauge);
+  (void)attach_prior(window);
+  (void)add_landmarks(window, tracks, /*host_only=*/0);
+  // prior_ was copied into the problem above, so it can take the result.
+  if (!adjuster_->marginalize_first_keyframe(problem, &prior_)) return;  // it is left empty
+  for (int b = 0; b < prior_.num_blocks; ++b)
+    prior_.frame_index[static_cast<std::size_t>(b)] = window.record(prior_.keyframe[static_cast<std::size_t>(b)]).frame_index;
 }
 
 void WindowBundle::run() {
@@ -86,7 +123,7 @@ WindowBundleReport WindowBundle::apply(KeyframeWindow& window, TrackSet& tracks)
 
 // One pass over the tracks (ascending ids) with a cursor into each
 // keyframe's ascending id list: a merge, O(keyframes * tracks).
-int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tracks) {
+int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tracks, int host_only) {
   BundleProblem& problem = *problem_;
   std::array<std::size_t, kWindowKeyframes> cursor{};
   std::array<int, kWindowKeyframes> seen_at{};  // index into the keyframe's list, -1: not seen
@@ -103,6 +140,7 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
       ++sightings;
     }
     if (!tracks.has_point(t) || sightings < 2) continue;
+    if (host_only >= 0 && host != host_only) continue;
     if (problem.num_observations() + sightings - 1 > kMaxWindowObservations) break;  // capacity: keep the rest as is
     const SE3& T_cam_host_world = problem.keyframe(host).T_cam_world;
     const double depth_m = (T_cam_host_world * tracks.p_world(t)).z();
@@ -112,7 +150,7 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     landmark.xy_host = window.xy_norm(host)[static_cast<std::size_t>(seen_at[host])];
     landmark.inv_depth_per_m = 1.0 / depth_m;
     const auto samples = window.samples(host);
-    if (!samples.empty()) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
+    if (!samples.empty() && host_only < 0) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
     const Result<int> l = problem.add_landmark(landmark);
     if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
     landmark_track_id_[static_cast<std::size_t>(*l)] = id;

@@ -23,6 +23,18 @@
 //                            simply skipped; the window must not have changed.
 // optimise() does the three in a row.
 //
+// Sliding: when the window is full the oldest keyframe leaves. By default
+// its information is dropped: the next solves re-host its landmarks in
+// their next keyframe and hold the new oldest and widest keyframes at their
+// estimates. With options.marginalise, marginalise_oldest() first folds
+// the landmarks it hosts (with their sightings in the window) and the prior
+// it already carries into a Schur prior on the keyframes that stay
+// (backend/marginal_prior.hpp), which every later solve adds; those
+// landmarks stay in the window too, re-hosted, so their later sightings
+// count twice (the approximation VINS-Mono also makes), and the prior is
+// linearised once, at the estimate the keyframe left with (no first-
+// estimate Jacobians). The affine depth maps are not marginalised.
+//
 // Depth prior: a landmark whose host keyframe has an affine map and a prior
 // sample at the landmark's pixel gets a depth-prior residual, and that
 // keyframe's (A, B) become unknowns; samples the current map already
@@ -58,6 +70,8 @@ struct WindowBundleOptions {
   double pixel_sigma_norm = 0.002;
   // Multiplies the balanced depth-prior weight (0: priors off).
   double prior_weight = 1.0;
+  // A keyframe leaving the window is marginalised (marginalise_oldest).
+  bool marginalise = false;
 };
 
 struct WindowBundleReport {
@@ -85,8 +99,21 @@ class WindowBundle final : public pipeline::StageJob {
   void run() override;
   WindowBundleReport apply(KeyframeWindow& window, TrackSet& tracks) const;
 
+  // Before the window's oldest keyframe leaves (front-end thread, no solve
+  // in flight): folds the terms that leave with it (the landmarks it hosts
+  // and the prior it carries) into a prior on the keyframes that stay,
+  // which the next solves add (only when options.marginalise; a no-op
+  // otherwise). reset_prior() when the window restarts.
+  void marginalise_oldest(const KeyframeWindow& window, const TrackSet& tracks);
+  void reset_prior() { prior_.num_blocks = 0; }
+
  private:
-  int add_landmarks(const KeyframeWindow& window, const TrackSet& tracks);
+  // host_only >= 0: only the landmarks that keyframe hosts, without depth priors.
+  int add_landmarks(const KeyframeWindow& window, const TrackSet& tracks, int host_only = -1);
+  void add_keyframes(const KeyframeWindow& window);
+  // Copies prior_ into the problem with the window's keyframe indices; false
+  // (no prior attached) when a block's keyframe is not in the window.
+  bool attach_prior(const KeyframeWindow& window);
   void add_prior(const WindowKeyframe& host, float sample, BundleLandmark* landmark) const;
   void write_back(KeyframeWindow& window, TrackSet& tracks) const;
 
@@ -96,6 +123,7 @@ class WindowBundle final : public pipeline::StageJob {
   std::unique_ptr<std::uint32_t[]> landmark_track_id_;
   WindowBundleOptions options_;
   WindowBundleReport report_;  // of the problem prepared last
+  MarginalPrior prior_;        // blocks keyed by frame_index
 };
 
 }  // namespace uno

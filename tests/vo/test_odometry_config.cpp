@@ -43,6 +43,17 @@ TEST(OdometryConfig, AffineRefinementSwitch) {
   EXPECT_NE(bad.error().message.find("affine_refinement"), std::string::npos);
 }
 
+TEST(OdometryConfig, MarginalisationSwitch) {
+  const ScratchDir dir("config");
+  EXPECT_FALSE(OdometryConfig{}.marginalise_keyframes);
+  auto on = load(dir, "marginalise_keyframes: true  # a leaving keyframe becomes a prior\n");
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  EXPECT_TRUE(on->marginalise_keyframes);
+  auto bad = load(dir, "marginalise_keyframes: often\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("marginalise_keyframes"), std::string::npos);
+}
+
 TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
   const ScratchDir dir("config");
   auto config = load(dir, "bundle_adjustment: maybe\n");

@@ -19,12 +19,12 @@ namespace {
 // Issue target: ATE <= 0.5 % of the path length on every synthetic profile.
 constexpr double kSyntheticAteFractionOfPath = 0.005;
 
-void expect_synthetic_accuracy(MotionProfile profile) {
+void expect_synthetic_accuracy(MotionProfile profile, const OdometryConfig& odometry = {}) {
   SyntheticConfig config;
   config.profile = profile;
   auto sequence = SyntheticSequence::create(config);
   ASSERT_TRUE(sequence.ok()) << sequence.error().message;
-  auto run = run_vo(**sequence);
+  auto run = run_vo(**sequence, odometry);
   ASSERT_TRUE(run.ok()) << run.error().message;
   const Trajectory& gt = (*sequence)->groundtruth();
   const Trajectory est = run->sink.trajectory();
@@ -41,6 +41,17 @@ void expect_synthetic_accuracy(MotionProfile profile) {
 TEST(VoSynthetic, Car) { expect_synthetic_accuracy(MotionProfile::kCar); }
 TEST(VoSynthetic, Drone) { expect_synthetic_accuracy(MotionProfile::kDrone); }
 TEST(VoSynthetic, Handheld) { expect_synthetic_accuracy(MotionProfile::kHandheld); }
+
+// The window BA with its leaving keyframes marginalised (off by default,
+// README "Marginalisation"): measured (2026-12-18) ATE car 0.0332 ->
+// 0.0299 m, drone 0.00137 -> 0.00181 m, handheld 0.00052 -> 0.00042 m
+// against dropping them.
+TEST(VoSynthetic, MarginalisedWindowKeepsTheAccuracy) {
+  OdometryConfig config;
+  config.marginalise_keyframes = true;
+  for (MotionProfile profile : {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld})
+    expect_synthetic_accuracy(profile, config);
+}
 
 // The back-end's purpose: the window bundle adjustment must lower the ATE
 // of the front-end alone where the motion gives it parallax to work with.
