@@ -78,6 +78,7 @@ void WindowBundle::add_keyframes(const KeyframeWindow& window) {
 bool WindowBundle::attach_prior(const KeyframeWindow& window) {
   MarginalPrior& attached = problem_->marginal_prior();
   attached.num_blocks = 0;
+  if (prior_.num_blocks == 0) return false;
   std::array<int, kMaxPriorBlocks> keyframe{};
   for (int b = 0; b < prior_.num_blocks; ++b) {
     int k = 0;
@@ -85,7 +86,6 @@ bool WindowBundle::attach_prior(const KeyframeWindow& window) {
     if (k == window.size()) return false;
     keyframe[static_cast<std::size_t>(b)] = k;
   }
-  if (prior_.num_blocks == 0) return false;
   attached = prior_;
   attached.keyframe = keyframe;
   return true;
