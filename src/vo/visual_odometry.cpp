@@ -54,6 +54,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   klt_status_.resize(n);
   keep_.resize(n);
   inlier_mask_.resize(n);
+  depth_scratch_m_.resize(n);
   // A detector returns at most one corner per grid cell.
   const int cells = ((w + config.grid_cell_px - 1) / config.grid_cell_px) * ((h + config.grid_cell_px - 1) / config.grid_cell_px);
   corners_.resize(cells);
@@ -403,7 +404,7 @@ Status VisualOdometry::track(const Frame& frame, PoseSink& sink) {
 
   // New tracks start only at keyframes, so that every track's origin is a
   // window keyframe whose pose the bundle adjustment keeps up to date.
-  const bool keyframe = is_keyframe(frame.index) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
+  const bool keyframe = is_keyframe(frame.index, T_world_cam) || tracks_.size() < vo_params::kRedetectRatio * tracks_.capacity();
   if (keyframe) {
     // The tracks born here start from the unrefined pose; collecting the
     // window solve moves their origin with the keyframe.
@@ -558,9 +559,27 @@ void VisualOdometry::fit_depth_prior(const SE3& T_world_cam, WindowKeyframe* key
   ++prior_keyframes_;
 }
 
-bool VisualOdometry::is_keyframe(std::uint64_t frame_index) const {
-  return tracks_.points() < vo_params::kKeyframePointRatio * points_at_keyframe_ ||
-         frame_index - last_keyframe_index_ >= static_cast<std::uint64_t>(vo_params::kKeyframeMaxGap);
+bool VisualOdometry::is_keyframe(std::uint64_t frame_index, const SE3& T_world_cam) {
+  if (tracks_.points() < vo_params::kKeyframePointRatio * points_at_keyframe_) return true;
+  return frame_index - last_keyframe_index_ >= static_cast<std::uint64_t>(vo_params::kKeyframeMaxGap) &&
+         moved_since_keyframe(T_world_cam);
+}
+
+// Whether the camera centre is at least kKeyframeMinMotionDepthRatio of the
+// median landmark depth away from the newest window keyframe's (scale-free:
+// the map's unit is arbitrary). True when there is nothing to compare with.
+bool VisualOdometry::moved_since_keyframe(const SE3& T_world_cam) {
+  if (window_.size() == 0) return true;
+  const SE3 T_cam_world = T_world_cam.inverse();
+  std::size_t n = 0;
+  for (int i = 0; i < tracks_.size(); ++i) {
+    if (tracks_.has_point(i)) depth_scratch_m_[n++] = (T_cam_world * tracks_.p_world(i)).z();
+  }
+  if (n == 0) return true;
+  const auto middle = depth_scratch_m_.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(depth_scratch_m_.begin(), middle, depth_scratch_m_.begin() + static_cast<std::ptrdiff_t>(n));
+  const Vec3 moved_m = T_world_cam.translation() - window_.record(window_.size() - 1).T_world_cam.translation();
+  return moved_m.norm() >= vo_params::kKeyframeMinMotionDepthRatio * *middle;
 }
 
 void VisualOdometry::lose_tracking() {

@@ -70,7 +70,8 @@ class VisualOdometry {
   void set_motion(const SE3& T_world_prevprev, const SE3& T_world_prev, std::uint64_t prev_index);
   Status track(const Frame& frame, PoseSink& sink);
   void triangulate_new_points(const SE3& T_world_cam);
-  bool is_keyframe(std::uint64_t frame_index) const;
+  bool is_keyframe(std::uint64_t frame_index, const SE3& T_world_cam);
+  bool moved_since_keyframe(const SE3& T_world_cam);
   void start_window();
   Status add_keyframe(const Frame& frame, const SE3& T_world_cam);
   Status collect_bundle(PoseSink& sink);
@@ -130,6 +131,7 @@ class VisualOdometry {
   std::vector<int> pnp_track_;
   std::vector<std::uint32_t> ids_;
   std::vector<float> prior_samples_;  // the depth prior at each track's pixel in the new keyframe
+  std::vector<double> depth_scratch_m_;  // landmark depths in the current frame (moved_since_keyframe)
   std::vector<double> fit_prior_;     // (prior, triangulated depth) pairs of the affine fit
   std::vector<double> fit_depth_m_;
   std::vector<int> fit_index_;

@@ -34,9 +34,15 @@ constexpr double kTriangulationMaxReprojPx = 2.0;
 constexpr double kRetriangulationGain = 1.5;
 
 // Keyframes: when the tracked landmarks fall below this fraction of those
-// at the last keyframe, or after this many frames.
+// at the last keyframe, or after this many frames if the camera has moved
+// at least kKeyframeMinMotionDepthRatio of the median landmark depth since
+// the last keyframe. A keyframe without baseline (hovering, a pan on the
+// spot) adds no geometry but pushes the oldest keyframe, and its baseline,
+// out of the fixed-size window: on the synthetic handheld's pans that let
+// the window's scale slip (ATE 0.52 -> 0.33 mm with the motion test).
 constexpr double kKeyframePointRatio = 0.7;
 constexpr int kKeyframeMaxGap = 10;
+constexpr double kKeyframeMinMotionDepthRatio = 0.01;
 
 // Robust losses. The affine-refined tracks are good to a few hundredths
 // of a pixel on clean images and a few tenths on KITTI, so both losses are

@@ -63,11 +63,14 @@ struct Outcome {
 // 2026-12-18, weight 0.01): car 0.0332 -> 0.0195 m (drift 1.0026 ->
 // 1.0002), handheld 0.00052 -> 0.00044, but drone 0.00138 -> 0.00180: its
 // scale drifts 0.02 % without a prior, less than the error of the one map
-// fitted at its fourth keyframe (drift 1.0026 with it). So the car must
-// gain and the others must not lose more than their bound.
+// fitted at its fourth keyframe (drift 1.0026 with it). Since keyframes
+// wait for motion (2026-12-19) the handheld is there too: 0.00033 m and
+// drift 1.0003 without a prior, 0.00037 m and 1.0009 with the held map
+// (it was 0.00052 -> 0.00044). So the car must gain and the others must
+// not lose more than their bound.
 constexpr double kOneMapCarAteFactor = 0.7;
 constexpr double kOneMapDroneAteFactor = 1.4;
-constexpr double kOneMapHandheldAteFactor = 1.0;
+constexpr double kOneMapHandheldAteFactor = 1.2;
 constexpr double kOneMapWeight = 0.01;
 
 Outcome run_synthetic(MotionProfile profile, bool with_prior, const OdometryConfig& config = {}) {

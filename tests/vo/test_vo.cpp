@@ -2,12 +2,14 @@
 // sequences (exact ground truth) and, when present, the shared real clips.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include "blackout_source.hpp"
+#include "hold_source.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
 #include "uno/synthetic.hpp"
@@ -18,6 +20,13 @@ namespace {
 
 // Issue target: ATE <= 0.5 % of the path length on every synthetic profile.
 constexpr double kSyntheticAteFractionOfPath = 0.005;
+
+Result<std::unique_ptr<SyntheticSequence>> synthetic_sequence(MotionProfile profile, int frames) {
+  SyntheticConfig config;
+  config.profile = profile;
+  config.frames = frames;
+  return SyntheticSequence::create(config);
+}
 
 void expect_synthetic_accuracy(MotionProfile profile, const OdometryConfig& odometry = {}) {
   SyntheticConfig config;
@@ -173,10 +182,8 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
 TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   constexpr std::uint64_t kFirstBlank = 30;
   constexpr std::uint64_t kBlankFrames = 4;
-  SyntheticConfig sequence_config;
-  sequence_config.profile = MotionProfile::kCar;
-  sequence_config.frames = 70;
-  auto sequence = SyntheticSequence::create(sequence_config);
+  constexpr int kFrames = 70;
+  auto sequence = synthetic_sequence(MotionProfile::kCar, kFrames);
   ASSERT_TRUE(sequence.ok());
   BlackoutSource source(**sequence, kFirstBlank, kBlankFrames);
   auto run = run_vo(source);
@@ -184,7 +191,7 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   EXPECT_EQ(run->stats.reinitialisations, 1u) << run->summary;
   EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
   const std::vector<PoseEstimate>& e = run->sink.estimates;
-  ASSERT_EQ(e.size(), static_cast<std::size_t>(sequence_config.frames));
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(kFrames));
   auto position = [&](std::uint64_t i) { return e[i].T_world_cam.translation(); };
   const double step_before_m = (position(kFirstBlank - 1) - position(kFirstBlank - 2)).norm();
   ASSERT_GT(step_before_m, 0.0);
@@ -198,6 +205,47 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
               static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
               ate->rmse_m, path, run->summary.c_str());
   EXPECT_LE(ate->rmse_m, 0.01 * path);
+}
+
+// A camera that stops (the drone hovers for 40 frames) adds at most the
+// one keyframe where it stopped: the keyframe-gap rule waits for motion
+// (vo_params::kKeyframeMinMotionDepthRatio), so the window keeps the
+// keyframes that carry its baseline. The held frames stay where the camera
+// stopped, and the trajectory keeps the profile's accuracy bound.
+TEST(VoSynthetic, AHoveringCameraAddsNoKeyframes) {
+  constexpr std::uint64_t kHoldAfter = 60;
+  constexpr std::uint64_t kHeldFrames = 40;
+  constexpr double kHeldDriftSteps = 0.05;  // of the last step before the stop
+  constexpr int kFrames = 120;
+  auto sequence = synthetic_sequence(MotionProfile::kDrone, kFrames);
+  ASSERT_TRUE(sequence.ok());
+  HoldSource source(**sequence, kHoldAfter, kHeldFrames);
+  auto run = run_vo(source);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  const std::vector<PoseEstimate>& e = run->sink.estimates;
+  ASSERT_EQ(e.size(), kFrames + kHeldFrames);
+  EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
+  const Vec3 stopped_at = e[kHoldAfter].T_world_cam.translation();
+  const double step_m = (stopped_at - e[kHoldAfter - 1].T_world_cam.translation()).norm();
+  ASSERT_GT(step_m, 0.0);
+  int held_keyframes = 0;
+  for (std::uint64_t i = kHoldAfter + 1; i <= kHoldAfter + kHeldFrames; ++i) {
+    held_keyframes += e[i].keyframe ? 1 : 0;
+    EXPECT_LE((e[i].T_world_cam.translation() - stopped_at).norm(), kHeldDriftSteps * step_m) << "frame " << i;
+  }
+  // One keyframe where the camera stopped (it moved since the last one),
+  // none after it; the gap rule alone would add one every 10 frames.
+  EXPECT_LE(held_keyframes, 1);
+  const Trajectory& inner_gt = (*sequence)->groundtruth();
+  Trajectory gt;
+  for (std::size_t i = 0; i < e.size(); ++i) gt.push_back({e[i].t_ns, inner_gt[source.inner_index()[i]].T_world_cam});
+  auto ate = ate_sim3(run->sink.trajectory(), gt);
+  ASSERT_TRUE(ate.ok()) << ate.error().message;
+  const double path = path_length_m(inner_gt);
+  std::printf("[ synthetic drone, held %llu frames after %llu ] ATE %.5f m  path %.2f m  %s\n",
+              static_cast<unsigned long long>(kHeldFrames), static_cast<unsigned long long>(kHoldAfter), ate->rmse_m,
+              path, run->summary.c_str());
+  EXPECT_LE(ate->rmse_m, kSyntheticAteFractionOfPath * path);
 }
 
 // Records which stages' threads started, and on which thread.
