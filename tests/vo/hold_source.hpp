@@ -4,7 +4,8 @@
 // door) before it goes on with inner frame first + 1. Frame indices and
 // times stay contiguous: the held frames and everything after them are
 // one frame period apart, the period being the inner source's last step.
-// inner_index() says which inner frame each one shows.
+// inner_index() says which inner frame each one shows. `first` must be at
+// least 1: the period is measured on the step into it.
 #pragma once
 
 #include <algorithm>

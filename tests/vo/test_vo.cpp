@@ -21,6 +21,8 @@ namespace {
 // Issue target: ATE <= 0.5 % of the path length on every synthetic profile.
 constexpr double kSyntheticAteFractionOfPath = 0.005;
 
+constexpr int kProfileLength = 0;  // SyntheticConfig::frames: the profile's default length
+
 Result<std::unique_ptr<SyntheticSequence>> synthetic_sequence(MotionProfile profile, int frames) {
   SyntheticConfig config;
   config.profile = profile;
@@ -29,9 +31,7 @@ Result<std::unique_ptr<SyntheticSequence>> synthetic_sequence(MotionProfile prof
 }
 
 void expect_synthetic_accuracy(MotionProfile profile, const OdometryConfig& odometry = {}) {
-  SyntheticConfig config;
-  config.profile = profile;
-  auto sequence = SyntheticSequence::create(config);
+  auto sequence = synthetic_sequence(profile, kProfileLength);
   ASSERT_TRUE(sequence.ok()) << sequence.error().message;
   auto run = run_vo(**sequence, odometry);
   ASSERT_TRUE(run.ok()) << run.error().message;
@@ -69,9 +69,7 @@ TEST(VoSynthetic, MarginalisedWindowKeepsTheAccuracy) {
 // 0.0066: the refinement removed most of the drone's front-end error).
 constexpr double kBundleAdjustmentAteFactor = 0.7;
 double synthetic_ate(MotionProfile profile, bool bundle_adjustment) {
-  SyntheticConfig sequence_config;
-  sequence_config.profile = profile;
-  auto sequence = SyntheticSequence::create(sequence_config);
+  auto sequence = synthetic_sequence(profile, kProfileLength);
   if (!sequence.ok()) return -1.0;
   OdometryConfig config;
   config.bundle_adjustment = bundle_adjustment;
@@ -101,9 +99,7 @@ TEST(VoSynthetic, AffineRefinementLowersAteOnDroneAndHandheld) {
   for (MotionProfile profile : {MotionProfile::kDrone, MotionProfile::kHandheld}) {
     double ate_m[2] = {-1.0, -1.0};
     for (const bool refine : {false, true}) {
-      SyntheticConfig sequence_config;
-      sequence_config.profile = profile;
-      auto sequence = SyntheticSequence::create(sequence_config);
+      auto sequence = synthetic_sequence(profile, kProfileLength);
       ASSERT_TRUE(sequence.ok());
       OdometryConfig config;
       config.affine_refinement = refine;
