@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/median.hpp"
+
 namespace uno {
 
 namespace {
@@ -11,13 +13,7 @@ namespace {
 constexpr double kMadToSigma = 1.4826;  // MAD of a unit Gaussian is 1 / 1.4826
 
 // Median of v[0, n) (reorders v). n > 0.
-double median(double* v, int n) {
-  const int mid = n / 2;
-  std::nth_element(v, v + mid, v + n);
-  const double upper = v[mid];
-  if (n % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(v, v + mid));
-}
+double median(std::span<double> v, int n) { return median_in_place(v.first(static_cast<std::size_t>(n))); }
 
 }  // namespace
 
@@ -40,7 +36,7 @@ AffineDepthFit fit_affine_depth(std::span<const double> prior_depth, std::span<c
 
   // Start: split at the median prior, slope between the halves' medians.
   std::copy(x.begin(), x.begin() + n, scratch.begin());
-  const double x_split = median(scratch.data(), n);
+  const double x_split = median(scratch, n);
   double A = 0.0, B = 0.0;
   {
     std::array<double, kMaxAffineFitPoints> lo_x{}, lo_y{}, hi_x{}, hi_y{};
@@ -55,11 +51,11 @@ AffineDepthFit fit_affine_depth(std::span<const double> prior_depth, std::span<c
       }
     }
     if (n_lo == 0 || n_hi == 0) return fit.reason = "affine depth fit: priors do not vary", fit;
-    const double dx = median(hi_x.data(), n_hi) - median(lo_x.data(), n_lo);
+    const double dx = median(hi_x, n_hi) - median(lo_x, n_lo);
     if (!(dx > 0.0)) return fit.reason = "affine depth fit: priors do not vary", fit;
-    A = (median(hi_y.data(), n_hi) - median(lo_y.data(), n_lo)) / dx;
+    A = (median(hi_y, n_hi) - median(lo_y, n_lo)) / dx;
     for (int i = 0; i < n; ++i) scratch[static_cast<std::size_t>(i)] = y[static_cast<std::size_t>(i)] - A * x[static_cast<std::size_t>(i)];
-    B = median(scratch.data(), n);
+    B = median(scratch, n);
   }
 
   auto robust_sigma = [&](double a, double b) {
@@ -67,7 +63,7 @@ AffineDepthFit fit_affine_depth(std::span<const double> prior_depth, std::span<c
       const std::size_t s = static_cast<std::size_t>(i);
       scratch[s] = std::abs((a * x[s] + b - y[s]) / y[s]);
     }
-    return std::max(kMadToSigma * median(scratch.data(), n), options.min_sigma_rel);
+    return std::max(kMadToSigma * median(scratch, n), options.min_sigma_rel);
   };
 
   // Huber IRLS on the relative residuals: weighted least squares in (A, B)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/median.hpp"
 #include "core/prng.hpp"
 #include "geometry/cheirality.hpp"
 #include "geometry/essential_ransac.hpp"
@@ -192,9 +193,7 @@ double GeometricExpert::median_parallax_deg(const Mat3& R_cur_ref, std::span<con
     if (mask[i] != 0) scratch_[count++] = ray_angle_rad(R_cur_ref, x_ref_[i], x_cur_[i]);
   }
   if (count == 0) return 0;
-  const auto middle = scratch_.begin() + count / 2;
-  std::nth_element(scratch_.begin(), middle, scratch_.begin() + count);
-  return *middle * kRadToDeg;
+  return upper_median_in_place(std::span<double>(scratch_.data(), static_cast<std::size_t>(count))) * kRadToDeg;
 }
 
 const char* GeometricExpert::format_reason(const char* format, ...) {

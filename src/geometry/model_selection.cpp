@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/median.hpp"
 #include "uno/det_math.hpp"
 
 namespace uno {
@@ -21,9 +22,8 @@ double robust_sigma(std::span<const double> err2, std::span<const std::uint8_t> 
     if (use[i] != 0) scratch[count++] = err2[i];
   }
   if (count == 0 || codim < 1 || codim > 2) return 0;
-  const auto middle = scratch.begin() + count / 2;
-  std::nth_element(scratch.begin(), middle, scratch.begin() + count);
-  return std::sqrt(*middle / kChi2Median[codim]);
+  const double median_err2 = upper_median_in_place(scratch.first(static_cast<std::size_t>(count)));
+  return std::sqrt(median_err2 / kChi2Median[codim]);
 }
 
 GricScore compute_gric(const GricModel& model, std::span<const double> err2, std::span<const std::uint8_t> use,

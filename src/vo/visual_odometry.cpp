@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "backend/affine_depth_fit.hpp"
+#include "core/median.hpp"
 #include "core/prng.hpp"
 #include "pipeline/pipeline_capacity.hpp"
 #include "pipeline/pipeline_latency.hpp"
@@ -311,9 +312,7 @@ std::optional<double> VisualOdometry::prior_recovery_scale(const SE3& T_cur_ref_
     fit_prior_[m++] = depth_m / depth_unit;
   }
   if (m < vo_params::kInitMinPoints) return std::nullopt;
-  const auto middle = fit_prior_.begin() + m / 2;
-  std::nth_element(fit_prior_.begin(), middle, fit_prior_.begin() + m);
-  return *middle;
+  return upper_median_in_place(std::span<double>(fit_prior_.data(), static_cast<std::size_t>(m)));
 }
 
 // Collects (landmark, observation) pairs for the stored track ids that have
@@ -576,10 +575,9 @@ bool VisualOdometry::moved_since_keyframe(const SE3& T_world_cam) {
     if (tracks_.has_point(i)) depth_scratch_m_[n++] = (T_cam_world * tracks_.p_world(i)).z();
   }
   if (n == 0) return true;
-  const auto middle = depth_scratch_m_.begin() + static_cast<std::ptrdiff_t>(n / 2);
-  std::nth_element(depth_scratch_m_.begin(), middle, depth_scratch_m_.begin() + static_cast<std::ptrdiff_t>(n));
+  const double median_depth_m = upper_median_in_place(std::span<double>(depth_scratch_m_.data(), n));
   const Vec3 moved_m = T_world_cam.translation() - window_.record(window_.size() - 1).T_world_cam.translation();
-  return moved_m.norm() >= vo_params::kKeyframeMinMotionDepthRatio * *middle;
+  return moved_m.norm() >= vo_params::kKeyframeMinMotionDepthRatio * median_depth_m;
 }
 
 void VisualOdometry::lose_tracking() {
