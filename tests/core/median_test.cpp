@@ -41,13 +41,13 @@ TEST(Median, RepeatedValuesAndASubspan) {
 }
 
 TEST(Median, AgreesWithSortingOnManyOrders) {
-  std::vector<double> base{0.3, -2.0, 8.5, 8.5, 1.0, 4.25, -0.5, 6.0};
-  std::vector<double> sorted = base;
-  std::sort(sorted.begin(), sorted.end());
-  const double expected_upper = sorted[sorted.size() / 2];
-  const double expected_mean = 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
-  std::vector<double> order = base;
+  // Sorted first: the expectations read off it, and next_permutation then
+  // visits every distinct order (8! / 2 with the repeated 8.5).
+  std::vector<double> order{0.3, -2.0, 8.5, 8.5, 1.0, 4.25, -0.5, 6.0};
   std::sort(order.begin(), order.end());
+  const std::size_t mid = order.size() / 2;
+  const double expected_upper = order[mid];
+  const double expected_mean = 0.5 * (order[mid - 1] + order[mid]);
   do {
     std::vector<double> a = order, b = order;
     ASSERT_EQ(upper_median_in_place(a), expected_upper);
