@@ -8,7 +8,7 @@
 namespace uno {
 namespace {
 
-double scan_scale(int step) { return kFocalScanFirst + kFocalScanStep * step; }
+double scan_scale(int step) { return 1.0 + kFocalScanStep * (step - kFocalScanCentre); }
 
 // Vertex of the parabola through (x - h, y0), (x, y1), (x + h, y2).
 double parabola_vertex(double x, double h, double y0, double y1, double y2) {
@@ -133,10 +133,12 @@ FocalScan FocalConsistency::scan() const {
     for (int t = 0; t < static_cast<int>(batch.xy.size()); ++t) {
       double worst_px = 0.0;
       int views = 0;
-      if (!(track_error(batch, t, 1.0, &worst_px, &views) >= 0.0) || worst_px > options_.inlier_px) continue;
       std::array<double, kFocalScanSteps> track_sum{};
+      track_sum[kFocalScanCentre] = track_error(batch, t, 1.0, &worst_px, &views);
+      if (!(track_sum[kFocalScanCentre] >= 0.0) || worst_px > options_.inlier_px) continue;
       bool all = true;
       for (int s = 0; s < kFocalScanSteps && all; ++s) {
+        if (s == kFocalScanCentre) continue;
         int unused = 0;
         track_sum[static_cast<std::size_t>(s)] = track_error(batch, t, scan_scale(s), &worst_px, &unused);
         all = track_sum[static_cast<std::size_t>(s)] >= 0.0;

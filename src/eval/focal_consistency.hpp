@@ -43,9 +43,10 @@
 
 namespace uno {
 
-// Focal scales 0.97, 0.975, ..., 1.03.
+// Focal scales 0.97, 0.975, ..., 1.03: step kFocalScanCentre is exactly 1
+// (the calibration as given), which every track is gated on first.
 constexpr int kFocalScanSteps = 13;
-constexpr double kFocalScanFirst = 0.97;
+constexpr int kFocalScanCentre = kFocalScanSteps / 2;
 constexpr double kFocalScanStep = 0.005;
 constexpr double kFocalScanObservableRise = 1.1;
 
