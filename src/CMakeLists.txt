@@ -15,4 +15,5 @@ foreach(area core camera io dataset eval frontend geometry pose backend syntheti
   endif()
 endforeach()
 
+add_subdirectory(nn)  # uno_nn: the int8 inference engine, its own target
 add_subdirectory(cli)

@@ -1,0 +1,8 @@
+uno_add_test(test_nn
+  test_arena_planner.cpp
+  test_fixed_point.cpp
+  test_interpreter.cpp
+  test_layers_exact.cpp
+  test_layers_vs_float.cpp
+  LABELS unit)
+target_link_libraries(test_nn PRIVATE uno_nn uno_allocation_counter)
