@@ -12,7 +12,7 @@ function(uno_add_bench name)
   target_link_libraries(${name} PRIVATE uno benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
-foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration)
+foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration nn)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

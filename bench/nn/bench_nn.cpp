@@ -1,0 +1,128 @@
+// Time and MAC count of the int8 engine's layers on representative shapes
+// (an encoder on a 160 x 120 grey image: KITTI-like frames downsampled 4x)
+// and of the whole test network. MACs: multiply-accumulates per invoke.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <functional>
+
+#include "nn/random_model.hpp"
+#include "nn/test_network.hpp"
+
+namespace uno::nn {
+namespace {
+
+constexpr QuantParams kActQuant{0.02f, -10};
+
+// Builds the one-layer graph with build(g, weights, input) and times invoke().
+void run_layer(benchmark::State& state, std::int64_t macs,
+               const std::function<std::int32_t(Graph&, test::RandomWeights&)>& build) {
+  test::RandomWeights rw(7);
+  Graph g;
+  g.mark_output(build(g, rw));
+  Interpreter interp;
+  if (!g.status().ok() || !interp.configure(g).ok()) {
+    state.SkipWithError("graph does not configure");
+    return;
+  }
+  for (const std::int32_t t : g.inputs()) test::fill_random(interp.tensor(t), rw.prng(), -127, 127);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(interp.invoke());
+    benchmark::ClobberMemory();
+  }
+  state.counters["MACs"] = static_cast<double>(macs);
+  state.counters["MAC/s"] = benchmark::Counter(static_cast<double>(macs), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
+}
+
+void conv(benchmark::State& state, Shape in, std::int32_t out_c, ConvGeometry geo) {
+  const std::int32_t ho = window_output_extent(in.h, geo.kernel, geo.stride, geo.pad);
+  const std::int32_t wo = window_output_extent(in.w, geo.kernel, geo.stride, geo.pad);
+  const std::int64_t macs = std::int64_t{ho} * wo * out_c * geo.kernel * geo.kernel * in.c;
+  run_layer(state, macs, [&](Graph& g, test::RandomWeights& rw) {
+    const auto x = g.add_input(in, kActQuant);
+    const auto taps = static_cast<std::size_t>(geo.kernel * geo.kernel * in.c);
+    return g.add_conv2d(x, out_c, geo, Activation::kRelu, rw.make(static_cast<std::size_t>(out_c), taps, 0.01f, 100),
+                        QuantParams{test::output_scale_for(taps, kActQuant.scale, 0.01f), -128});
+  });
+}
+
+void BM_Conv3x3Stride2_160x120x1_to16(benchmark::State& s) { conv(s, Shape{120, 160, 1}, 16, ConvGeometry{3, 2, 1}); }
+void BM_Conv3x3Stride2_80x60x16_to32(benchmark::State& s) { conv(s, Shape{60, 80, 16}, 32, ConvGeometry{3, 2, 1}); }
+void BM_Conv3x3_40x30x32_to32(benchmark::State& s) { conv(s, Shape{30, 40, 32}, 32, ConvGeometry{3, 1, 1}); }
+void BM_Conv1x1_40x30x32_to64(benchmark::State& s) { conv(s, Shape{30, 40, 32}, 64, ConvGeometry{1, 1, 0}); }
+
+void BM_Depthwise3x3_40x30x32(benchmark::State& state) {
+  const Shape in{30, 40, 32};
+  run_layer(state, std::int64_t{30} * 40 * 32 * 9, [&](Graph& g, test::RandomWeights& rw) {
+    const auto x = g.add_input(in, kActQuant);
+    return g.add_depthwise_conv2d(x, ConvGeometry{3, 1, 1}, Activation::kRelu6, rw.make(32, 9, 0.01f, 100),
+                                  QuantParams{test::output_scale_for(9, kActQuant.scale, 0.01f), -128});
+  });
+}
+
+void BM_Linear_512_to128(benchmark::State& state) {
+  run_layer(state, std::int64_t{512} * 128, [&](Graph& g, test::RandomWeights& rw) {
+    const auto x = g.add_input(Shape{1, 1, 512}, kActQuant);
+    return g.add_linear(x, 128, Activation::kNone, rw.make(128, 512, 0.01f, 100),
+                        QuantParams{test::output_scale_for(512, kActQuant.scale, 0.01f), 0});
+  });
+}
+
+// The experts' input: the correlation volume of two 1/8-resolution maps, +-3 px.
+void BM_Correlation_40x30x32_d3(benchmark::State& state) {
+  run_layer(state, std::int64_t{30} * 40 * 49 * 32, [&](Graph& g, test::RandomWeights&) {
+    const auto a = g.add_input(Shape{30, 40, 32}, kActQuant);
+    const auto b = g.add_input(Shape{30, 40, 32}, kActQuant);
+    return g.add_correlation(a, b, 3, QuantParams{0.02f * 0.02f * 5461.0f * 3.0f / 127.0f / 5.6f, 0});
+  });
+}
+
+void BM_Gru_128_to64(benchmark::State& state) {
+  run_layer(state, std::int64_t{3} * 64 * (128 + 64), [&](Graph& g, test::RandomWeights& rw) {
+    const auto x = g.add_input(Shape{1, 1, 128}, kActQuant);
+    const auto h = g.add_input(Shape{1, 1, 64}, kGruStateQuant);
+    return g.add_gru(x, h, 64, GruWeights{rw.make(192, 128, 0.002f, 0), rw.make(192, 64, 0.005f, 0)});
+  });
+}
+
+void BM_MaxPool2x2_80x60x16(benchmark::State& state) {
+  run_layer(state, 0, [&](Graph& g, test::RandomWeights&) {
+    return g.add_max_pool(g.add_input(Shape{60, 80, 16}, kActQuant), PoolGeometry{2, 2, 0});
+  });
+}
+
+void BM_GlobalAverage_40x30x64(benchmark::State& state) {
+  run_layer(state, 0, [&](Graph& g, test::RandomWeights&) {
+    return g.add_global_average_pool(g.add_input(Shape{30, 40, 64}, kActQuant), QuantParams{0.002f, 0});
+  });
+}
+
+// The 15-layer network of tests/nn on a 40 x 32 image.
+void BM_TestNetwork(benchmark::State& state) {
+  const test::TestNetwork net(1);
+  Interpreter interp;
+  if (!interp.configure(net.graph()).ok()) {
+    state.SkipWithError("network does not configure");
+    return;
+  }
+  Prng prng(3);
+  test::fill_random(interp.tensor(net.image()), prng);
+  for (auto _ : state) benchmark::DoNotOptimize(interp.invoke());
+  state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
+}
+
+BENCHMARK(BM_Conv3x3Stride2_160x120x1_to16);
+BENCHMARK(BM_Conv3x3Stride2_80x60x16_to32);
+BENCHMARK(BM_Conv3x3_40x30x32_to32);
+BENCHMARK(BM_Conv1x1_40x30x32_to64);
+BENCHMARK(BM_Depthwise3x3_40x30x32);
+BENCHMARK(BM_Linear_512_to128);
+BENCHMARK(BM_Correlation_40x30x32_d3);
+BENCHMARK(BM_Gru_128_to64);
+BENCHMARK(BM_MaxPool2x2_80x60x16);
+BENCHMARK(BM_GlobalAverage_40x30x64);
+BENCHMARK(BM_TestNetwork);
+
+}  // namespace
+}  // namespace uno::nn
