@@ -5,9 +5,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
+#include "nn/kernels/kernels.hpp"
 #include "nn/random_model.hpp"
 #include "nn/test_network.hpp"
+#if UNO_NN_HAVE_AVX2
+#include "nn/kernels/avx2/conv.hpp"
+#include "nn/kernels/avx2/correlation.hpp"
+#endif
 
 namespace uno::nn {
 namespace {
@@ -112,6 +118,73 @@ void BM_TestNetwork(benchmark::State& state) {
   state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
 }
 
+// The scalar reference against its SIMD twin, called directly (arg 0:
+// reference, 1: AVX2), to show what the twin pays.
+struct KernelData {
+  explicit KernelData(Shape in_shape, std::int32_t out_c, std::int32_t k) : in(static_cast<std::size_t>(in_shape.elements())) {
+    Prng prng(5);
+    test::fill_random(in, prng);
+    weights.resize(static_cast<std::size_t>(out_c * k * k * in_shape.c));
+    test::fill_random(weights, prng, -127, 127);
+    multipliers.assign(static_cast<std::size_t>(out_c), quantize_multiplier(1.0 / 4096.0));
+  }
+  std::vector<std::int8_t> in;
+  std::vector<std::int8_t> weights;
+  std::vector<QuantizedMultiplier> multipliers;
+};
+
+void conv_kernel(benchmark::State& state, Shape in_shape, std::int32_t out_c, ConvGeometry g) {
+  KernelData d(in_shape, out_c, g.kernel);
+  const Shape out_shape{window_output_extent(in_shape.h, g.kernel, g.stride, g.pad),
+                        window_output_extent(in_shape.w, g.kernel, g.stride, g.pad), out_c};
+  std::vector<std::int8_t> out(static_cast<std::size_t>(out_shape.elements()));
+  const Int8In in{d.in.data(), in_shape, 3};
+  const ChannelRequant rq{d.multipliers.data(), 0, ActivationRange{}};
+  const Int8Out o{out.data(), out_shape};
+  for (auto _ : state) {
+#if UNO_NN_HAVE_AVX2
+    if (state.range(0) == 1) {
+      avx2::conv2d(in, d.weights.data(), nullptr, g, rq, o);
+      continue;
+    }
+#endif
+    reference::conv2d(in, d.weights.data(), nullptr, g, rq, o);
+  }
+  const double macs = static_cast<double>(out_shape.elements()) * g.kernel * g.kernel * in_shape.c;
+  state.counters["MACs"] = macs;
+  state.counters["MAC/s"] = benchmark::Counter(macs, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_KernelConv3x3_40x30x32_to32(benchmark::State& s) { conv_kernel(s, Shape{30, 40, 32}, 32, ConvGeometry{3, 1, 1}); }
+void BM_KernelConv3x3s2_80x60x16_to32(benchmark::State& s) { conv_kernel(s, Shape{60, 80, 16}, 32, ConvGeometry{3, 2, 1}); }
+void BM_KernelConv1x1_40x30x32_to64(benchmark::State& s) { conv_kernel(s, Shape{30, 40, 32}, 64, ConvGeometry{1, 1, 0}); }
+
+void BM_KernelCorrelation_40x30x32_d3(benchmark::State& state) {
+  const Shape shape{30, 40, 32};
+  KernelData a(shape, 1, 1);
+  KernelData b(Shape{30, 40, 32}, 1, 1);
+  b.in.assign(a.in.rbegin(), a.in.rend());
+  const Shape out_shape{30, 40, 49};
+  std::vector<std::int8_t> out(static_cast<std::size_t>(out_shape.elements()));
+  const QuantizedMultiplier m = quantize_multiplier(1.0 / 8192.0);
+  for (auto _ : state) {
+#if UNO_NN_HAVE_AVX2
+    if (state.range(0) == 1) {
+      avx2::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0, Int8Out{out.data(), out_shape});
+      continue;
+    }
+#endif
+    reference::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0, Int8Out{out.data(), out_shape});
+  }
+  const double macs = 30.0 * 40 * 49 * 32;
+  state.counters["MACs"] = macs;
+  state.counters["MAC/s"] = benchmark::Counter(macs, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_KernelConv3x3_40x30x32_to32)->Arg(0)->Arg(1);
+BENCHMARK(BM_KernelConv3x3s2_80x60x16_to32)->Arg(0)->Arg(1);
+BENCHMARK(BM_KernelConv1x1_40x30x32_to64)->Arg(0)->Arg(1);
+BENCHMARK(BM_KernelCorrelation_40x30x32_d3)->Arg(0)->Arg(1);
 BENCHMARK(BM_Conv3x3Stride2_160x120x1_to16);
 BENCHMARK(BM_Conv3x3Stride2_80x60x16_to32);
 BENCHMARK(BM_Conv3x3_40x30x32_to32);

@@ -10,6 +10,7 @@ add_library(uno_nn STATIC
   layer_requant.cpp
   op_dispatch.cpp
   tensor.cpp
+  kernels/kernels.cpp
   kernels/reference/activation_lut.cpp
   kernels/reference/concatenation.cpp
   kernels/reference/conv.cpp
@@ -21,3 +22,12 @@ add_library(uno_nn STATIC
 add_library(uno::nn ALIAS uno_nn)
 target_include_directories(uno_nn PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(uno_nn PUBLIC uno_build_flags)
+
+# AVX2 twins of the kernels that pay (bench/nn): only these files are built
+# with -mavx2; kernels.cpp picks them at run time if the CPU has AVX2.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(uno_nn_avx2_sources kernels/avx2/conv.cpp kernels/avx2/correlation.cpp)
+  target_sources(uno_nn PRIVATE ${uno_nn_avx2_sources})
+  set_source_files_properties(${uno_nn_avx2_sources} PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_compile_definitions(uno_nn PUBLIC UNO_NN_HAVE_AVX2=1)
+endif()

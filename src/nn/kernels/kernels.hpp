@@ -1,7 +1,9 @@
 // The kernel set the interpreter calls. Every kernel exists in
 // kernels/reference/; an instruction-set folder beside it (same file names)
-// overrides one only where it measurably pays, and must give the same bits
-// (tests/nn compares them on random inputs).
+// overrides one only where it measurably pays (bench/nn), and must give the
+// same bits (tests/nn compares them on random inputs). conv2d and
+// correlation pick the AVX2 twin at run time when the build has it
+// (UNO_NN_HAVE_AVX2) and the CPU supports it.
 #pragma once
 
 #include "nn/kernels/reference/concatenation.hpp"
@@ -14,14 +16,21 @@
 
 namespace uno::nn::kernels {
 
+using reference::average_pool;
 using reference::concatenation;
-using reference::conv2d;
-using reference::correlation;
 using reference::depthwise_conv2d;
 using reference::fully_connected;
 using reference::global_average_pool;
 using reference::gru_cell;
-using reference::average_pool;
 using reference::max_pool;
+
+void conv2d(const Int8In& in, const std::int8_t* weights, const std::int32_t* bias, const ConvGeometry& g,
+            const ChannelRequant& rq, const Int8Out& out);
+
+void correlation(const Int8In& a, const Int8In& b, std::int32_t max_displacement, QuantizedMultiplier multiplier,
+                 std::int32_t out_zero_point, const Int8Out& out);
+
+// Whether conv2d and correlation run an optimised twin on this machine.
+bool simd_kernels_active();
 
 }  // namespace uno::nn::kernels
