@@ -37,7 +37,8 @@ void run_layer(benchmark::State& state, std::int64_t macs,
     benchmark::ClobberMemory();
   }
   state.counters["MACs"] = static_cast<double>(macs);
-  state.counters["MAC/s"] = benchmark::Counter(static_cast<double>(macs), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["MAC/s"] =
+      benchmark::Counter(static_cast<double>(macs), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
 }
 
@@ -121,7 +122,8 @@ void BM_TestNetwork(benchmark::State& state) {
 // The scalar reference against its SIMD twin, called directly (arg 0:
 // reference, 1: AVX2), to show what the twin pays.
 struct KernelData {
-  explicit KernelData(Shape in_shape, std::int32_t out_c, std::int32_t k) : in(static_cast<std::size_t>(in_shape.elements())) {
+  explicit KernelData(Shape in_shape, std::int32_t out_c, std::int32_t k)
+      : in(static_cast<std::size_t>(in_shape.elements())) {
     Prng prng(5);
     test::fill_random(in, prng);
     weights.resize(static_cast<std::size_t>(out_c * k * k * in_shape.c));
@@ -155,9 +157,15 @@ void conv_kernel(benchmark::State& state, Shape in_shape, std::int32_t out_c, Co
   state.counters["MAC/s"] = benchmark::Counter(macs, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_KernelConv3x3_40x30x32_to32(benchmark::State& s) { conv_kernel(s, Shape{30, 40, 32}, 32, ConvGeometry{3, 1, 1}); }
-void BM_KernelConv3x3s2_80x60x16_to32(benchmark::State& s) { conv_kernel(s, Shape{60, 80, 16}, 32, ConvGeometry{3, 2, 1}); }
-void BM_KernelConv1x1_40x30x32_to64(benchmark::State& s) { conv_kernel(s, Shape{30, 40, 32}, 64, ConvGeometry{1, 1, 0}); }
+void BM_KernelConv3x3_40x30x32_to32(benchmark::State& s) {
+  conv_kernel(s, Shape{30, 40, 32}, 32, ConvGeometry{3, 1, 1});
+}
+void BM_KernelConv3x3s2_80x60x16_to32(benchmark::State& s) {
+  conv_kernel(s, Shape{60, 80, 16}, 32, ConvGeometry{3, 2, 1});
+}
+void BM_KernelConv1x1_40x30x32_to64(benchmark::State& s) {
+  conv_kernel(s, Shape{30, 40, 32}, 64, ConvGeometry{1, 1, 0});
+}
 
 void BM_KernelCorrelation_40x30x32_d3(benchmark::State& state) {
   const Shape shape{30, 40, 32};
@@ -170,11 +178,13 @@ void BM_KernelCorrelation_40x30x32_d3(benchmark::State& state) {
   for (auto _ : state) {
 #if UNO_NN_HAVE_AVX2
     if (state.range(0) == 1) {
-      avx2::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0, Int8Out{out.data(), out_shape});
+      avx2::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0,
+                        Int8Out{out.data(), out_shape});
       continue;
     }
 #endif
-    reference::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0, Int8Out{out.data(), out_shape});
+    reference::correlation(Int8In{a.in.data(), shape, 1}, Int8In{b.in.data(), shape, -2}, 3, m, 0,
+                           Int8Out{out.data(), out_shape});
   }
   const double macs = 30.0 * 40 * 49 * 32;
   state.counters["MACs"] = macs;

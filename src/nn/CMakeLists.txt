@@ -4,10 +4,14 @@
 # an instruction-set folder beside it overrides a kernel only where it pays.
 add_library(uno_nn STATIC
   arena_planner.cpp
+  crc32.cpp
   float_runner.cpp
   graph.cpp
   interpreter.cpp
   layer_requant.cpp
+  model_format.cpp
+  model_loader.cpp
+  model_writer.cpp
   op_dispatch.cpp
   tensor.cpp
   kernels/kernels.cpp

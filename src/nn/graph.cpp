@@ -92,9 +92,8 @@ std::int32_t Graph::add_linear(std::int32_t input, std::int32_t units, Activatio
 }
 
 std::int32_t Graph::add_pool(LayerKind kind, std::int32_t input, PoolGeometry g) {
-  if (!check_tensor(input) ||
-      !check(g.kernel >= 1 && g.stride >= 1 && g.pad >= 0 && g.pad < g.kernel, ErrorKind::kBadParams,
-             "pooling kernel, stride or padding", layer_count_)) {
+  if (!check_tensor(input) || !check(g.kernel >= 1 && g.stride >= 1 && g.pad >= 0 && g.pad < g.kernel,
+                                     ErrorKind::kBadParams, "pooling kernel, stride or padding", layer_count_)) {
     return -1;
   }
   const TensorDesc in = tensor(input);

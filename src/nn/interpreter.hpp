@@ -44,8 +44,8 @@ class Interpreter {
   void plan_constants(const Graph& graph);
 
   const Graph* graph_ = nullptr;
-  std::vector<std::int8_t> arena_;                  // sized once in configure()
-  std::vector<QuantizedMultiplier> multipliers_;    // sized once in configure()
+  std::vector<std::int8_t> arena_;                // sized once in configure()
+  std::vector<QuantizedMultiplier> multipliers_;  // sized once in configure()
   std::array<std::size_t, kMaxTensors> offsets_{};
   std::array<std::int8_t*, kMaxTensors> data_{};
   std::array<LayerPlan, kMaxLayers> plans_{};

@@ -23,8 +23,8 @@ void gru(const Layer& layer, const Graph& graph, std::span<QuantizedMultiplier> 
   const auto rows = static_cast<std::size_t>(kGruGates * layer.units);
   for (std::size_t r = 0; r < rows; ++r) {
     out[r] = quantize_multiplier(x_scale * static_cast<double>(layer.weights.scales[r]) * q12);
-    out[rows + r] = quantize_multiplier(static_cast<double>(kGruStateScale) *
-                                        static_cast<double>(layer.recurrent.scales[r]) * q12);
+    out[rows + r] =
+        quantize_multiplier(static_cast<double>(kGruStateScale) * static_cast<double>(layer.recurrent.scales[r]) * q12);
   }
 }
 
@@ -62,7 +62,8 @@ void compute_multipliers(const Layer& layer, const Graph& graph, std::span<Quant
       gru(layer, graph, out);
       return;
     case LayerKind::kConcatenation:
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = quantize_multiplier(scale_of(graph, layer.inputs[i]) / out_scale);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = quantize_multiplier(scale_of(graph, layer.inputs[i]) / out_scale);
       return;
     case LayerKind::kCorrelation: {
       const double channels = graph.tensor(layer.inputs[0]).shape.c;

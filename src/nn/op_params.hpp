@@ -13,7 +13,7 @@ enum class Activation : std::uint8_t { kNone = 0, kRelu = 1, kRelu6 = 2 };
 struct ConvGeometry {
   std::int32_t kernel = 3;  // square kernel
   std::int32_t stride = 1;
-  std::int32_t pad = 1;     // zero (real zero) rows/columns on every side
+  std::int32_t pad = 1;  // zero (real zero) rows/columns on every side
 };
 
 struct PoolGeometry {

@@ -17,8 +17,7 @@ struct ChannelRequant {
   ActivationRange range;
 };
 
-inline std::int8_t requantize(std::int32_t acc, QuantizedMultiplier m, std::int32_t zero_point,
-                              ActivationRange range) {
+inline std::int8_t requantize(std::int32_t acc, QuantizedMultiplier m, std::int32_t zero_point, ActivationRange range) {
   const std::int64_t v = static_cast<std::int64_t>(multiply_by_quantized_multiplier(acc, m)) + zero_point;
   return static_cast<std::int8_t>(clamp_i32(v, range.min, range.max));
 }

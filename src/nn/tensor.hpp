@@ -7,13 +7,21 @@
 
 namespace uno::nn {
 
+// Bounds that keep every size computation far inside int64 and an arena
+// allocation sane, whatever a model file says.
+inline constexpr std::int32_t kMaxExtent = 1 << 16;
+inline constexpr std::int64_t kMaxTensorElements = std::int64_t{1} << 26;
+
 struct Shape {
   std::int32_t h = 1;
   std::int32_t w = 1;
   std::int32_t c = 1;
 
   std::int64_t elements() const { return static_cast<std::int64_t>(h) * w * c; }
-  bool valid() const { return h > 0 && w > 0 && c > 0; }
+  bool valid() const {
+    return h > 0 && w > 0 && c > 0 && h <= kMaxExtent && w <= kMaxExtent && c <= kMaxExtent &&
+           elements() <= kMaxTensorElements;
+  }
   bool operator==(const Shape&) const = default;
 };
 

@@ -4,6 +4,7 @@ uno_add_test(test_nn
   test_interpreter.cpp
   test_layers_exact.cpp
   test_layers_vs_float.cpp
+  test_model_file.cpp
   test_simd_kernels.cpp
   LABELS unit)
 target_link_libraries(test_nn PRIVATE uno_nn uno_allocation_counter)

@@ -27,7 +27,8 @@ class RandomWeights {
     auto& s = scales_.emplace_back(rows);
     for (auto& v : s) v = scale * static_cast<float>(0.5 + prng_.uniform01());
     auto& b = biases_.emplace_back(rows);
-    for (auto& v : b) v = static_cast<std::int32_t>(prng_.uniform(static_cast<std::uint32_t>(2 * bias_range + 1))) - bias_range;
+    for (auto& v : b)
+      v = static_cast<std::int32_t>(prng_.uniform(static_cast<std::uint32_t>(2 * bias_range + 1))) - bias_range;
     return {w.data(), s.data(), b.data()};
   }
 
@@ -49,7 +50,8 @@ inline float output_scale_for(std::size_t n, float in_scale, float w_scale) {
 }
 
 inline void fill_random(std::span<std::int8_t> data, Prng& prng, std::int32_t lo = -128, std::int32_t hi = 127) {
-  for (auto& v : data) v = static_cast<std::int8_t>(lo + static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(hi - lo + 1))));
+  for (auto& v : data)
+    v = static_cast<std::int8_t>(lo + static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(hi - lo + 1))));
 }
 
 struct ErrorStats {

@@ -56,8 +56,8 @@ TEST(FixedPoint, QuantizeMultiplierIsExactForPowersOfTwo) {
 }
 
 TEST(FixedPoint, MultiplyByQuantizedMultiplier) {
-  EXPECT_EQ(multiply_by_quantized_multiplier(21, quantize_multiplier(0.5)), 11);   // 10.5
-  EXPECT_EQ(multiply_by_quantized_multiplier(-21, quantize_multiplier(0.5)), -10); // -10.5, toward +inf
+  EXPECT_EQ(multiply_by_quantized_multiplier(21, quantize_multiplier(0.5)), 11);    // 10.5
+  EXPECT_EQ(multiply_by_quantized_multiplier(-21, quantize_multiplier(0.5)), -10);  // -10.5, toward +inf
   EXPECT_EQ(multiply_by_quantized_multiplier(100, quantize_multiplier(3.0)), 300);
   // gemmlowp's two roundings: 5 * 0.5 = 2.5 -> 3 in the high mul, then 3 / 2 = 1.5 -> 2 (not round(1.25)).
   EXPECT_EQ(multiply_by_quantized_multiplier(5, quantize_multiplier(0.25)), 2);
@@ -72,7 +72,7 @@ TEST(FixedPoint, MultiplyByQuantizedMultiplier) {
 TEST(ActivationLut, ExactPointsAndMaximumError) {
   EXPECT_EQ(sigmoid_q15(0), 16384);
   EXPECT_EQ(tanh_q15(0), 0);
-  EXPECT_EQ(tanh_q15(4096), 24956);  // round(tanh(1) * 32768)
+  EXPECT_EQ(tanh_q15(4096), 24956);    // round(tanh(1) * 32768)
   EXPECT_EQ(sigmoid_q15(-32768), 11);  // round(sigmoid(-8) * 32768)
   double sig_err = 0.0;
   double tanh_err = 0.0;

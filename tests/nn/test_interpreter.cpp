@@ -53,7 +53,8 @@ TEST(Interpreter, EndToEndInt8MatchesFloat) {
     ASSERT_TRUE(f.configure(net.graph()).ok());
     Prng prng(seed * 31);
     test::fill_random(q.tensor(net.image()), prng);
-    for (auto& v : q.tensor(net.state())) v = static_cast<std::int8_t>(static_cast<std::int32_t>(prng.uniform(200)) - 100);
+    for (auto& v : q.tensor(net.state()))
+      v = static_cast<std::int8_t>(static_cast<std::int32_t>(prng.uniform(200)) - 100);
     dequantize(q.tensor(net.image()), net.graph().tensor(net.image()).quant, f.tensor(net.image()));
     dequantize(q.tensor(net.state()), kGruStateQuant, f.tensor(net.state()));
     ASSERT_TRUE(q.invoke().ok());
@@ -68,7 +69,8 @@ TEST(Interpreter, EndToEndInt8MatchesFloat) {
         const double err = std::fabs(p.scale * (q.tensor(t)[i] - p.zero_point) - ref) / p.scale;
         worst = std::fmax(worst, err);
       }
-      (t == net.descriptor() ? worst_descriptor : worst_state) = std::fmax(t == net.descriptor() ? worst_descriptor : worst_state, worst);
+      (t == net.descriptor() ? worst_descriptor : worst_state) =
+          std::fmax(t == net.descriptor() ? worst_descriptor : worst_state, worst);
     }
   }
   std::printf("[ int8 vs float ] 15-layer network: max %.3f LSB (linear output), %.3f LSB (GRU state)\n",

@@ -41,8 +41,8 @@ TEST(LayersExact, Conv3x3SumsNeighbourhoods) {
   for (const std::int32_t stride : {1, 2}) {
     Graph g;
     const auto x = g.add_input(Shape{3, 3, 1}, QuantParams{1.0f, 10});  // zero point 10: stored v + 10
-    g.mark_output(g.add_conv2d(x, 1, ConvGeometry{3, stride, 1}, Activation::kNone, Weights{w.data(), &scale, nullptr},
-                               kUnit));
+    g.mark_output(
+        g.add_conv2d(x, 1, ConvGeometry{3, stride, 1}, Activation::kNone, Weights{w.data(), &scale, nullptr}, kUnit));
     const auto out = run(g, {{11, 12, 13, 14, 15, 16, 17, 18, 19}});
     EXPECT_EQ(out, stride == 1 ? bytes({12, 21, 16, 27, 45, 33, 24, 39, 28}) : bytes({12, 16, 24, 28}));
   }
@@ -77,7 +77,8 @@ TEST(LayersExact, DepthwiseFiltersEachChannelAlone) {
   const float scales[] = {1.0f, 1.0f};
   Graph g;
   const auto x = g.add_input(Shape{3, 3, 2}, kUnit);
-  g.mark_output(g.add_depthwise_conv2d(x, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), scales, nullptr}, kUnit));
+  g.mark_output(
+      g.add_depthwise_conv2d(x, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), scales, nullptr}, kUnit));
   const auto out = run(g, {{1, 1, 2, 1, 3, 1, 4, 1, 5, 1, 6, 1, 7, 1, 8, 1, 9, 1}});
   EXPECT_EQ(out, bytes({1, 4, 2, 6, 3, 4, 4, 6, 5, 9, 6, 6, 7, 4, 8, 6, 9, 4}));
 }
@@ -132,7 +133,7 @@ TEST(LayersExact, CorrelationOverDisplacements) {
   const auto a = g.add_input(Shape{1, 2, 1}, kUnit);
   const auto b = g.add_input(Shape{1, 2, 1}, kUnit);
   g.mark_output(g.add_correlation(a, b, 1, QuantParams{1.0f, 3}));
-  EXPECT_EQ(run(g, {{2, 3}, {5, 7}}), bytes({3, 3, 3, 3, 13, 17, 3, 3, 3,    //
+  EXPECT_EQ(run(g, {{2, 3}, {5, 7}}), bytes({3, 3, 3, 3, 13, 17, 3, 3, 3,  //
                                              3, 3, 3, 18, 24, 3, 3, 3, 3}));
 }
 

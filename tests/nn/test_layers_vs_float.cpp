@@ -53,8 +53,9 @@ ErrorStats conv_trials(std::int32_t k, std::int32_t s, std::int32_t p, Activatio
     Graph g;
     const std::int32_t x = g.add_input(Shape{9, 11, cin}, in_q);
     const ConvGeometry geo{k, s, p};
-    const std::int32_t y = depthwise ? g.add_depthwise_conv2d(x, geo, a, rw.make(static_cast<std::size_t>(cin), taps, 0.01f, bias), out_q)
-                                     : g.add_conv2d(x, cout, geo, a, rw.make(static_cast<std::size_t>(cout), taps, 0.01f, bias), out_q);
+    const std::int32_t y =
+        depthwise ? g.add_depthwise_conv2d(x, geo, a, rw.make(static_cast<std::size_t>(cin), taps, 0.01f, bias), out_q)
+                  : g.add_conv2d(x, cout, geo, a, rw.make(static_cast<std::size_t>(cout), taps, 0.01f, bias), out_q);
     g.mark_output(y);
     EXPECT_TRUE(g.status().ok()) << g.status().what;
     all = merge(all, test::int8_vs_float(g, rw.prng()));
@@ -94,11 +95,13 @@ TEST(Int8VsFloat, Linear) {
     const std::int32_t n = 1 + static_cast<std::int32_t>(rw.prng().uniform(300));
     const std::int32_t units = 1 + static_cast<std::int32_t>(rw.prng().uniform(40));
     const QuantParams in_q = random_quant(rw.prng(), 0.05f);
-    const QuantParams out_q = random_quant(rw.prng(), test::output_scale_for(static_cast<std::size_t>(n), in_q.scale, 0.01f));
+    const QuantParams out_q =
+        random_quant(rw.prng(), test::output_scale_for(static_cast<std::size_t>(n), in_q.scale, 0.01f));
     Graph g;
     const std::int32_t x = g.add_input(Shape{1, 1, n}, in_q);
     g.mark_output(g.add_linear(x, units, trial % 2 == 0 ? Activation::kNone : Activation::kRelu,
-                               rw.make(static_cast<std::size_t>(units), static_cast<std::size_t>(n), 0.01f, 5000), out_q));
+                               rw.make(static_cast<std::size_t>(units), static_cast<std::size_t>(n), 0.01f, 5000),
+                               out_q));
     all = merge(all, test::int8_vs_float(g, rw.prng()));
   }
   report("linear", all);
@@ -115,7 +118,9 @@ TEST(Int8VsFloat, Pooling) {
     for (int kind = 0; kind < 3; ++kind) {
       Graph g;
       const std::int32_t x = g.add_input(Shape{7, 10, 5}, q);
-      g.mark_output(kind == 0 ? g.add_max_pool(x, geo) : (kind == 1 ? g.add_average_pool(x, geo) : g.add_global_average_pool(x, random_quant(prng, 0.02f))));
+      g.mark_output(kind == 0 ? g.add_max_pool(x, geo)
+                              : (kind == 1 ? g.add_average_pool(x, geo)
+                                           : g.add_global_average_pool(x, random_quant(prng, 0.02f))));
       const ErrorStats s = test::int8_vs_float(g, prng);
       if (kind == 0) max_all = merge(max_all, s);
       if (kind != 0) avg_all = merge(avg_all, s);

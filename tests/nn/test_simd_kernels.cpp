@@ -32,7 +32,8 @@ TEST(SimdKernels, Avx2ConvMatchesReferenceBitForBit) {
     const std::int32_t cin = 1 + static_cast<std::int32_t>(prng.uniform(40));
     const std::int32_t cout = 1 + static_cast<std::int32_t>(prng.uniform(21));
     const ConvGeometry g{k, 1 + trial % 2, k == 1 ? 0 : static_cast<std::int32_t>(prng.uniform(2))};
-    const Shape in_shape{3 + static_cast<std::int32_t>(prng.uniform(9)), 3 + static_cast<std::int32_t>(prng.uniform(9)), cin};
+    const Shape in_shape{3 + static_cast<std::int32_t>(prng.uniform(9)), 3 + static_cast<std::int32_t>(prng.uniform(9)),
+                         cin};
     std::vector<std::int8_t> x(static_cast<std::size_t>(in_shape.elements()));
     std::vector<std::int8_t> w(static_cast<std::size_t>(cout * k * k * cin));
     std::vector<std::int32_t> bias(static_cast<std::size_t>(cout));
@@ -45,7 +46,8 @@ TEST(SimdKernels, Avx2ConvMatchesReferenceBitForBit) {
     const ChannelRequant rq{mult.data(), static_cast<std::int32_t>(prng.uniform(256)) - 128,
                             ActivationRange{trial % 4 == 0 ? -20 : -128, trial % 3 == 0 ? 90 : 127}};
     const Int8In in{x.data(), in_shape, extreme ? 127 : static_cast<std::int32_t>(prng.uniform(256)) - 128};
-    const Shape out_shape{(in_shape.h + 2 * g.pad - k) / g.stride + 1, (in_shape.w + 2 * g.pad - k) / g.stride + 1, cout};
+    const Shape out_shape{(in_shape.h + 2 * g.pad - k) / g.stride + 1, (in_shape.w + 2 * g.pad - k) / g.stride + 1,
+                          cout};
     std::vector<std::int8_t> ref(static_cast<std::size_t>(out_shape.elements()));
     std::vector<std::int8_t> simd(ref.size());
     reference::conv2d(in, w.data(), trial % 7 == 0 ? nullptr : bias.data(), g, rq, Int8Out{ref.data(), out_shape});
@@ -59,7 +61,8 @@ TEST(SimdKernels, Avx2CorrelationMatchesReferenceBitForBit) {
   Prng prng(78);
   for (int trial = 0; trial < 40; ++trial) {
     const std::int32_t c = 1 + static_cast<std::int32_t>(prng.uniform(70));
-    const Shape shape{2 + static_cast<std::int32_t>(prng.uniform(8)), 2 + static_cast<std::int32_t>(prng.uniform(8)), c};
+    const Shape shape{2 + static_cast<std::int32_t>(prng.uniform(8)), 2 + static_cast<std::int32_t>(prng.uniform(8)),
+                      c};
     const std::int32_t d = static_cast<std::int32_t>(prng.uniform(4));
     std::vector<std::int8_t> a(static_cast<std::size_t>(shape.elements()));
     std::vector<std::int8_t> b(a.size());

@@ -29,7 +29,8 @@ inline __m256i load_i16(const std::int16_t* p) { return _mm256_loadu_si256(reint
 inline std::int32_t dot_i16_i8(const std::int16_t* a, const std::int8_t* w, std::size_t n) {
   __m256i acc = _mm256_setzero_si256();
   std::size_t i = 0;
-  for (; i + kLanes16 <= n; i += kLanes16) acc = _mm256_add_epi32(acc, _mm256_madd_epi16(load_i16(a + i), load_i8_as_i16(w + i)));
+  for (; i + kLanes16 <= n; i += kLanes16)
+    acc = _mm256_add_epi32(acc, _mm256_madd_epi16(load_i16(a + i), load_i8_as_i16(w + i)));
   std::int32_t sum = horizontal_sum(acc);
   for (; i < n; ++i) sum += static_cast<std::int32_t>(a[i]) * w[i];
   return sum;

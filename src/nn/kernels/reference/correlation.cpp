@@ -20,7 +20,8 @@ void correlation(const Int8In& a, const Int8In& b, std::int32_t max_displacement
           if (by >= 0 && by < b.shape.h && bx >= 0 && bx < b.shape.w) {
             const std::int8_t* pb = b.data + offset_hwc(b.shape, by, bx);
             for (std::int32_t ch = 0; ch < c; ++ch) {
-              acc += (static_cast<std::int32_t>(pa[ch]) - a.zero_point) * (static_cast<std::int32_t>(pb[ch]) - b.zero_point);
+              acc += (static_cast<std::int32_t>(pa[ch]) - a.zero_point) *
+                     (static_cast<std::int32_t>(pb[ch]) - b.zero_point);
             }
           }
           const std::int64_t v =

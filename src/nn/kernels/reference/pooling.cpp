@@ -29,7 +29,8 @@ void pool(const T* data, const Shape& in, const PoolGeometry& g, const Shape& ou
       const std::size_t o = offset_hwc(out, oy, ox);
       for (std::int32_t ch = 0; ch < in.c; ++ch) {
         for (std::int32_t y = win.y0; y < win.y1; ++y) {
-          for (std::int32_t x = win.x0; x < win.x1; ++x) reduce(ch, data[offset_hwc(in, y, x) + static_cast<std::size_t>(ch)]);
+          for (std::int32_t x = win.x0; x < win.x1; ++x)
+            reduce(ch, data[offset_hwc(in, y, x) + static_cast<std::size_t>(ch)]);
         }
         finish(o + static_cast<std::size_t>(ch), ch, (win.y1 - win.y0) * (win.x1 - win.x0));
       }
@@ -46,20 +47,22 @@ std::int32_t rounded_mean(std::int32_t sum, std::int32_t count) {
 
 void max_pool(const Int8In& in, const PoolGeometry& g, const Int8Out& out) {
   std::int32_t best = -128;
-  pool(in.data, in.shape, g, out.shape, [&](std::int32_t, std::int8_t v) { best = v > best ? v : best; },
-       [&](std::size_t o, std::int32_t, std::int32_t) {
-         out.data[o] = static_cast<std::int8_t>(best);
-         best = -128;
-       });
+  pool(
+      in.data, in.shape, g, out.shape, [&](std::int32_t, std::int8_t v) { best = v > best ? v : best; },
+      [&](std::size_t o, std::int32_t, std::int32_t) {
+        out.data[o] = static_cast<std::int8_t>(best);
+        best = -128;
+      });
 }
 
 void average_pool(const Int8In& in, const PoolGeometry& g, const Int8Out& out) {
   std::int32_t sum = 0;
-  pool(in.data, in.shape, g, out.shape, [&](std::int32_t, std::int8_t v) { sum += v; },
-       [&](std::size_t o, std::int32_t, std::int32_t count) {
-         out.data[o] = static_cast<std::int8_t>(rounded_mean(sum, count));
-         sum = 0;
-       });
+  pool(
+      in.data, in.shape, g, out.shape, [&](std::int32_t, std::int8_t v) { sum += v; },
+      [&](std::size_t o, std::int32_t, std::int32_t count) {
+        out.data[o] = static_cast<std::int8_t>(rounded_mean(sum, count));
+        sum = 0;
+      });
 }
 
 void global_average_pool(const Int8In& in, QuantizedMultiplier multiplier, std::int32_t out_zero_point,
@@ -75,27 +78,30 @@ void global_average_pool(const Int8In& in, QuantizedMultiplier multiplier, std::
     std::int32_t sum = 0;
     for (std::size_t p = 0; p < pixels; ++p) sum += static_cast<std::int32_t>(in.data[p * c + ch]) - in.zero_point;
     const std::int64_t v =
-        static_cast<std::int64_t>(multiply_by_quantized_multiplier(sum * (1 << kPreShift), pre_shifted)) + out_zero_point;
+        static_cast<std::int64_t>(multiply_by_quantized_multiplier(sum * (1 << kPreShift), pre_shifted)) +
+        out_zero_point;
     out.data[ch] = static_cast<std::int8_t>(clamp_i32(v, -128, 127));
   }
 }
 
 void max_pool_float(const FloatIn& in, const PoolGeometry& g, const FloatOut& out) {
   float best = -3.0e38f;
-  pool(in.data, in.shape, g, out.shape, [&](std::int32_t, float v) { best = v > best ? v : best; },
-       [&](std::size_t o, std::int32_t, std::int32_t) {
-         out.data[o] = best;
-         best = -3.0e38f;
-       });
+  pool(
+      in.data, in.shape, g, out.shape, [&](std::int32_t, float v) { best = v > best ? v : best; },
+      [&](std::size_t o, std::int32_t, std::int32_t) {
+        out.data[o] = best;
+        best = -3.0e38f;
+      });
 }
 
 void average_pool_float(const FloatIn& in, const PoolGeometry& g, const FloatOut& out) {
   double sum = 0.0;
-  pool(in.data, in.shape, g, out.shape, [&](std::int32_t, float v) { sum += v; },
-       [&](std::size_t o, std::int32_t, std::int32_t count) {
-         out.data[o] = static_cast<float>(sum / count);
-         sum = 0.0;
-       });
+  pool(
+      in.data, in.shape, g, out.shape, [&](std::int32_t, float v) { sum += v; },
+      [&](std::size_t o, std::int32_t, std::int32_t count) {
+        out.data[o] = static_cast<float>(sum / count);
+        sum = 0.0;
+      });
 }
 
 }  // namespace uno::nn::reference
