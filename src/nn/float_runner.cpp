@@ -62,8 +62,8 @@ void dequantize(std::span<const std::int8_t> q, const QuantParams& p, std::span<
 
 void quantize(std::span<const float> v, const QuantParams& p, std::span<std::int8_t> out) {
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const long q = std::lround(v[i] / p.scale) + p.zero_point;
-    out[i] = static_cast<std::int8_t>(q < -128 ? -128 : (q > 127 ? 127 : q));
+    const double q = std::round(static_cast<double>(v[i]) / p.scale) + p.zero_point;
+    out[i] = static_cast<std::int8_t>(q < -128.0 ? -128 : (q > 127.0 ? 127 : q));
   }
 }
 

@@ -16,10 +16,10 @@ ActivationRange activation_range(Activation act, const QuantParams& out) {
   if (act == Activation::kNone) return r;
   r.min = out.zero_point > -128 ? out.zero_point : -128;
   if (act == Activation::kRelu6) {
-    // 6 / scale and lround are exact IEEE operations: the same integer everywhere.
-    const long six = std::lround(6.0 / static_cast<double>(out.scale));
-    const long top = static_cast<long>(out.zero_point) + six;
-    r.max = top < 127 ? static_cast<std::int32_t>(top) : 127;
+    // 6 / scale and round are exact IEEE operations: the same integer everywhere
+    // (in double, so a tiny scale cannot overflow a 32-bit long on armhf).
+    const double top = out.zero_point + std::round(6.0 / static_cast<double>(out.scale));
+    r.max = top < 127.0 ? static_cast<std::int32_t>(top) : 127;
   }
   return r;
 }
