@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "nn/graph_macs.hpp"
 #include "nn/kernels/kernels.hpp"
 #include "nn/random_model.hpp"
 #include "nn/test_network.hpp"
@@ -116,6 +117,9 @@ void BM_TestNetwork(benchmark::State& state) {
   Prng prng(3);
   test::fill_random(interp.tensor(net.image()), prng);
   for (auto _ : state) benchmark::DoNotOptimize(interp.invoke());
+  const auto macs = static_cast<double>(graph_macs(net.graph()));
+  state.counters["MACs"] = macs;
+  state.counters["MAC/s"] = benchmark::Counter(macs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
 }
 

@@ -7,6 +7,7 @@ add_library(uno_nn STATIC
   crc32.cpp
   float_runner.cpp
   graph.cpp
+  graph_macs.cpp
   interpreter.cpp
   layer_requant.cpp
   model_format.cpp

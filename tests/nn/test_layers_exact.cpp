@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nn/graph.hpp"
+#include "nn/graph_macs.hpp"
 #include "nn/interpreter.hpp"
 
 namespace uno::nn {
@@ -156,6 +157,31 @@ TEST(LayersExact, GruCellBlendsStateAndCandidate) {
     const auto out = biased ? run(g, {{5}, {0, 0}}) : run(g, {{5}, {64, -63}});
     EXPECT_EQ(out, biased ? bytes({97, 97}) : bytes({32, -32}));
   }
+}
+
+// 3x3 conv 2 -> 4 channels on 5x5, stride 1, pad 1: 25 * 4 * 9 * 2 = 1800;
+// depthwise 3x3 on its 5x5x4 output: 25 * 4 * 9 = 900; linear 100 -> 3: 300;
+// GRU 3 -> 2: 3 * 2 * (3 + 2) = 30; pooling 0.
+TEST(LayersExact, MacCounts) {
+  const std::vector<std::int8_t> w(400, 1);
+  const std::vector<float> s(8, 1.0f);
+  Graph g;
+  const auto x = g.add_input(Shape{5, 5, 2}, kUnit);
+  const auto c =
+      g.add_conv2d(x, 4, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
+  const auto d =
+      g.add_depthwise_conv2d(c, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
+  const auto f = g.add_linear(d, 3, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
+  const auto h = g.add_input(Shape{1, 1, 2}, kGruStateQuant);
+  g.mark_output(
+      g.add_gru(f, h, 2, GruWeights{Weights{w.data(), s.data(), nullptr}, Weights{w.data(), s.data(), nullptr}}));
+  g.mark_output(g.add_max_pool(d, PoolGeometry{}));
+  ASSERT_TRUE(g.status().ok()) << g.status().what;
+  EXPECT_EQ(layer_macs(g.layers()[0], g), 1800);
+  EXPECT_EQ(layer_macs(g.layers()[1], g), 900);
+  EXPECT_EQ(layer_macs(g.layers()[2], g), 300);
+  EXPECT_EQ(layer_macs(g.layers()[3], g), 30);
+  EXPECT_EQ(graph_macs(g), 1800 + 900 + 300 + 30);
 }
 
 TEST(LayersExact, GraphRejectsBadLayers) {
