@@ -25,6 +25,12 @@ namespace uno::nn {
 
 class Interpreter {
  public:
+  Interpreter() = default;
+  Interpreter(const Interpreter&) = delete;  // data_ points into this arena
+  Interpreter& operator=(const Interpreter&) = delete;
+  Interpreter(Interpreter&&) = default;  // the arena's buffer moves with it: data_ stays valid
+  Interpreter& operator=(Interpreter&&) = default;
+
   Status configure(const Graph& graph);
   Status invoke();
 

@@ -1,8 +1,8 @@
 // AVX2 twin of reference/correlation.hpp: the same arguments, the same bits.
-// The pixel of a is centred into int16 once; each displacement's b pixel is
-// sign-extended, centred and multiplied in 16-lane pair sums (exact: at most
-// 2 * 255^2 per int32 lane step). Maps with more than kMaxChannels channels,
-// or fewer than one vector, take the reference kernel.
+// The pixel of a is centred into int16 once; the b pixels of a displacement
+// row are sign-extended, centred and multiplied four at a time in 16-lane
+// pair sums (exact: at most 2 * 255^2 per int32 lane step). Maps with more
+// than kMaxChannels channels, or fewer than one vector, take the reference.
 #pragma once
 
 #include <cstddef>
