@@ -75,7 +75,9 @@ add_subdirectory(platform)
 add_subdirectory(src)
 
 if(UNO_BUILD_TRAINING)
-  message(FATAL_ERROR "UNO_BUILD_TRAINING: the training tools are not in this tree yet.")
+  # Debian's libtorch-dev; offline training only (src/train).
+  find_package(Torch REQUIRED)
+  add_subdirectory(src/train)
 endif()
 
 # ---- install (find_package(uno)) and the .deb packages ------------------------

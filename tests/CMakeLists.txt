@@ -25,7 +25,7 @@ function(uno_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(area core camera io dataset eval frontend geometry pose loss backend synthetic vo pipeline cli golden deploy capture v4l2 libcamera vm)
+foreach(area core camera io dataset eval frontend geometry pose loss backend synthetic vo pipeline train cli golden deploy capture v4l2 libcamera vm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
