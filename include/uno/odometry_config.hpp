@@ -23,18 +23,17 @@ struct OdometryConfig {
   // prior on the keyframes that stay (src/backend/marginal_prior.hpp).
   // Off by default: measured, it moves the window's keyframes closer to
   // the ground truth on every shared and synthetic sequence but the
-  // end-to-end ATE is mixed (README, "Marginalisation").
+  // end-to-end ATE is mixed (bench/experiments/2026-12-18-marginalisation.md).
   bool marginalise_keyframes = false;
   // Each KLT track is refined against its first patch with an affine warp
   // (src/frontend/affine_patch_refiner.hpp); false: frame-to-frame KLT only.
   bool affine_refinement = true;
   // Multiplies the depth prior's weight in the window BA (1 = the prior's
   // fitted scatter balanced against 1 px of image noise; 0 = the prior is
-  // sampled and fitted but not used). The default was measured: with the
-  // sub-pixel robust losses (vo_params.hpp) the synthetic drone's ATE gets
-  // 20 % worse at 0.01 and none does at 0.003; TartanAir with its depth
-  // folder is flat in it (0.001 / 0.003 / 0.01 / 0.03: 0.187 / 0.179 /
-  // 0.172 / 0.187 m). Without a prior: no effect.
+  // sampled and fitted but not used). The default is the largest weight
+  // that costs no sequence accuracy with the sub-pixel robust losses
+  // (vo_params.hpp); TartanAir is flat in it
+  // (bench/experiments/2026-12-18-depth-prior.md). Without a prior: no effect.
   double depth_prior_weight = 0.003;
   // How the prior's affine map (metric = A * prior + B) varies. false: one
   // map per keyframe, estimated in the window BA, as an affine-invariant

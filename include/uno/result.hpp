@@ -12,7 +12,7 @@
 
 namespace uno {
 
-// The CLI maps these one-to-one onto its exit codes (see README, "Exit codes").
+// The CLI maps these one-to-one onto its exit codes (README.md, "The CLI").
 enum class ErrorCode : int {
   kUsage = 2,    // bad arguments or configuration (message says what and where)
   kInput = 3,    // missing or corrupt input file (message names file and line/frame)

@@ -3,7 +3,7 @@
 // field of view, typical of webcams and onboard modules) and the principal
 // point at the image centre. Wrong intrinsics distort the trajectory's
 // shape but still show whether the camera and the tracking work, which is
-// what a first `uno run /dev/video0` is for; the CLI warns (README).
+// what a first `uno run /dev/video0` is for; the CLI warns (platform/v4l2/README.md).
 #pragma once
 
 #include <string>

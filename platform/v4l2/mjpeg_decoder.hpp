@@ -4,7 +4,7 @@
 //
 // The decompressor is created once (open). libjpeg itself still takes its
 // per-image working memory from malloc inside jpeg_start_decompress: MJPEG
-// is the one capture format whose per-frame path allocates (README).
+// is the one capture format whose per-frame path allocates (platform/v4l2/README.md).
 #pragma once
 
 #include <cstddef>

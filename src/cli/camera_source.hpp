@@ -1,8 +1,8 @@
 // The camera SOURCEs of `uno run` / `uno record`: /dev/videoN through the
 // V4L2 adapter (platform/v4l2), libcamera:INDEX or libcamera:ID through the
 // libcamera adapter (platform/libcamera), where the build has them. Without --calib the
-// camera runs on a documented pinhole guess, with a warning (README,
-// "Cameras (V4L2)").
+// camera runs on a documented pinhole guess, with a warning
+// (platform/v4l2/README.md).
 #pragma once
 
 #include <string>

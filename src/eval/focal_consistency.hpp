@@ -3,7 +3,7 @@
 // pose estimate of ours.
 //
 // Why: a sub-millimetre trajectory needs the focal length to a fraction of
-// a percent (README, "How much the figures depend on the calibration"),
+// a percent (bench/experiments/2026-12-20-calibration-sensitivity.md),
 // and a dataset whose ground truth and calibration disagree makes every
 // estimator look wrong in a way no tuning fixes. With the true poses held,
 // the only unknowns left are the points: if the images agree with the

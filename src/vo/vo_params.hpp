@@ -15,9 +15,9 @@ constexpr double kInitFadingSurvival = 0.5;
 constexpr int kInitMinInliers = 40;
 constexpr int kInitMinPoints = 30;
 // The reference is restarted once fewer tracks survive than the expert
-// needs inliers: before that it can still initialise. (A higher bar, 50,
-// restarted TartanAir's low-texture corridor 6 times in its first 16
-// frames, which then had only their rotations: ATE 0.32 -> 0.24 m.)
+// needs inliers: before that it can still initialise, while a higher bar
+// restarts low-texture scenes over and over, leaving their frames with
+// rotations only (bench/experiments/2026-12-18-tartanair-reinitialisation.md).
 constexpr int kInitMinTracks = kInitMinInliers;
 // Tracks surviving from the reference below this fraction: restart from the current frame.
 constexpr double kInitMinSurvival = 0.15;
@@ -38,8 +38,8 @@ constexpr double kRetriangulationGain = 1.5;
 // at least kKeyframeMinMotionDepthRatio of the median landmark depth since
 // the last keyframe. A keyframe without baseline (hovering, a pan on the
 // spot) adds no geometry but pushes the oldest keyframe, and its baseline,
-// out of the fixed-size window: on the synthetic handheld's pans that let
-// the window's scale slip (ATE 0.52 -> 0.33 mm with the motion test).
+// out of the fixed-size window, which lets the window's scale slip
+// (bench/experiments/2026-12-19-keyframes-wait.md).
 constexpr double kKeyframePointRatio = 0.7;
 constexpr int kKeyframeMaxGap = 10;
 constexpr double kKeyframeMinMotionDepthRatio = 0.01;
@@ -48,23 +48,18 @@ constexpr double kKeyframeMinMotionDepthRatio = 0.01;
 // of a pixel on clean images and a few tenths on KITTI, so both losses are
 // Huber with a threshold well below a pixel: close to least absolute
 // deviations, which the odd inlier that is off by a pixel cannot pull.
-// PnP (every frame's pose) and the window BA each have their own. Measured
-// (ATE m; PnP at the 2 px inlier threshold / BA at 0.5 px -> PnP 0.1 px /
-// BA 0.2 px): dev_drone 0.00084 -> 0.00038, dev_handheld 0.00107 ->
-// 0.00057, tsukuba 0.0050 -> 0.0043, tartanair 0.353 -> 0.261, synthetic
-// drone 0.0032 -> 0.0014, handheld 0.00071 -> 0.00052, car 0.053 -> 0.033;
-// kitti06 0.0309 -> 0.0337, kitti01 0.214 -> 0.228, dev_car 0.035 -> 0.071.
-// Thresholds between 0.05 and 0.15 px (PnP) and 0.15 and 0.25 px (BA) all
-// keep dev_drone within 0.00036-0.00044; a threshold at the track noise
-// (1-2.5 x the median residual, per frame) was worse: 0.00058-0.00064.
+// PnP (every frame's pose) and the window BA each have their own. The
+// values are the middle of a flat range; a threshold that follows the
+// per-frame residuals was worse, as the residuals are heavy-tailed
+// (bench/experiments/2026-12-18-accuracy.md).
 constexpr double kPnpHuberPx = 0.1;
 constexpr double kBundleHuberPx = 0.2;
 // Image noise the depth prior's weight is balanced against (window_bundle.hpp).
 constexpr double kPriorPixelSigmaPx = 1.0;
 // depth_prior_one_map: keyframes after (re-)initialisation before the run's
-// affine map is fitted and held (measured on the synthetic sequences with
-// an affine-corrupted ground-truth prior, weight 0.1: skipping 0 biased the
-// drone's scale, 6 left too long a stretch unanchored; 3 helped all three).
+// affine map is fitted and held: the first keyframes triangulate from the
+// shortest baselines and bias a map held from them, while waiting longer
+// leaves the start unanchored (bench/experiments/2026-12-18-depth-prior.md).
 constexpr int kHeldMapSkipKeyframes = 3;
 
 // Top up with new corners when tracks fall below this fraction of the capacity.
