@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "uno/luma.hpp"
+
 namespace uno::platform {
 
 void grey_from_grey(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst) {
@@ -27,11 +29,6 @@ void grey_from_uyvy(const std::uint8_t* src, std::size_t bytes_per_line, int wid
 
 namespace {
 
-// BT.601 in 8.8 fixed point: 0.299, 0.587, 0.114 x 256, rounded to sum 256.
-constexpr unsigned kRedWeight = 77;
-constexpr unsigned kGreenWeight = 150;
-constexpr unsigned kBlueWeight = 29;
-constexpr unsigned kRound = 128;
 constexpr int kBytesPerRgbPixel = 3;
 
 // red_at: the byte of red in a pixel (0 for R, G, B; 2 for B, G, R).
@@ -42,7 +39,7 @@ void grey_from_24bit(const std::uint8_t* src, std::size_t bytes_per_line, int wi
     const std::uint8_t* in = src + y * bytes_per_line;
     std::uint8_t* out = dst + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
     for (int x = 0; x < width; ++x, in += kBytesPerRgbPixel) {
-      out[x] = static_cast<std::uint8_t>((kRedWeight * in[red_at] + kGreenWeight * in[1] + kBlueWeight * in[blue_at] + kRound) >> 8);
+      out[x] = luma_bt601(in[red_at], in[1], in[blue_at]);
     }
   }
 }

@@ -17,8 +17,7 @@ void grey_from_yuyv(const std::uint8_t* src, std::size_t bytes_per_line, int wid
 // UYVY (U Y0 V Y1): the odd bytes.
 void grey_from_uyvy(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 // 24-bit colour, bytes R, G, B (libcamera's BGR888) or B, G, R (its RGB888):
-// BT.601 luma with integer weights, Y = (77 R + 150 G + 29 B + 128) >> 8
-// (the weights sum to 256, so white stays 255; no float per pixel).
+// uno's BT.601 integer luma (uno/luma.hpp), the one the PNG decoder uses.
 void grey_from_rgb_bytes(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 void grey_from_bgr_bytes(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 // NV12: the Y plane is the first `height` rows; the UV plane is ignored.
