@@ -8,7 +8,6 @@ target_sources(uno PRIVATE
   kitti_layout.cpp
   layout_detection.cpp
   shared_layout.cpp
-  text_lines.cpp
   times_file.cpp
   tum_intrinsics.cpp
   tum_layout.cpp)

@@ -1,10 +1,12 @@
 #include "dataset/dataset_parts.hpp"
 
+#include <array>
+#include <string_view>
 #include <utility>
 
 #include "dataset/image_folder.hpp"
-#include "dataset/text_lines.hpp"
 #include "dataset/times_file.hpp"
+#include "io/text_lines.hpp"
 #include "uno/image_io.hpp"
 #include "uno/trajectory_io.hpp"
 
@@ -59,15 +61,17 @@ Result<std::vector<ImageEntry>> read_timed_image_folder(const std::filesystem::p
 Result<std::vector<ImageEntry>> read_image_list(const std::filesystem::path& list_path,
                                                 const std::filesystem::path& image_dir, TimeParser parse_time,
                                                 const char* expected) {
-  auto lines = read_data_lines(list_path);
-  if (!lines) return lines.error();
+  auto text = read_index_text(list_path);
+  if (!text) return text.error();
+  const std::vector<io::TextLine> lines = io::data_lines(*text, io::Comments::kWholeLine);
   std::vector<ImageEntry> frames;
-  frames.reserve(lines->size());
-  for (const TextLine& line : *lines) {
-    const auto fields = split_fields(line.text);
-    if (fields.size() != 2) return input_error(where(list_path, line.number) + ": expected \"" + expected + "\"");
+  frames.reserve(lines.size());
+  std::array<std::string_view, 2> fields;
+  for (const io::TextLine& line : lines) {
+    const std::string where = io::location(list_path.string(), line.number);
+    if (io::split_fields(line.text, fields) != 2) return input_error(where + "expected \"" + expected + "\"");
     auto t_ns = parse_time(fields[0]);
-    if (!t_ns) return input_error(where(list_path, line.number) + ": " + t_ns.error().message);
+    if (!t_ns) return input_error(where + t_ns.error().message);
     if (!frames.empty()) UNO_TRY(check_increasing(frames.back().t_ns, *t_ns, list_path, line.number));
     frames.push_back({*t_ns, (image_dir / fields[1]).string()});
   }

@@ -3,11 +3,16 @@
 // optionally mav0/state_groundtruth_estimate0/data.csv, the body (IMU)
 // poses, which are turned into camera poses: T_world_cam = T_world_body *
 // T_body_cam.
+#include <array>
+#include <string>
+#include <string_view>
+#include <utility>
+
 #include "dataset/dataset_parts.hpp"
 #include "dataset/decimal_time.hpp"
 #include "dataset/layout_readers.hpp"
-#include "dataset/text_lines.hpp"
 #include "dataset/times_file.hpp"
+#include "io/text_lines.hpp"
 
 namespace uno::dataset {
 namespace {
@@ -20,12 +25,16 @@ Result<std::vector<ImageEntry>> read_camera_list(const std::filesystem::path& ca
   return read_image_list(cam_dir / "data.csv", cam_dir / "data", parse_integer_ns, "timestamp_ns,filename");
 }
 
-Result<SE3> parse_body_pose(const std::vector<std::string_view>& fields) {
+using PoseFields = std::array<std::string_view, kGroundtruthPoseFields>;
+
+Result<SE3> parse_body_pose(const PoseFields& fields) {
   double values[kGroundtruthPoseFields - 1];
   for (std::size_t i = 1; i < kGroundtruthPoseFields; ++i) {
-    auto value = parse_double(fields[i]);
-    if (!value) return value.error();
-    values[i - 1] = *value;
+    if (!io::parse_finite_double(fields[i], &values[i - 1])) {
+      std::string message = "'";  // piecewise: GCC 12's -Wrestrict misfires on "'" + std::string
+      message.append(fields[i]).append("' is not a finite number");
+      return input_error(std::move(message));
+    }
   }
   const Vec3 p_world_body(values[0], values[1], values[2]);
   const Quat q_world_body(values[3], values[4], values[5], values[6]);  // w x y z
@@ -34,20 +43,22 @@ Result<SE3> parse_body_pose(const std::vector<std::string_view>& fields) {
 }
 
 Result<Trajectory> read_body_groundtruth(const std::filesystem::path& path, const SE3& T_body_cam) {
-  auto lines = read_data_lines(path);
-  if (!lines) return lines.error();
+  auto text = read_index_text(path);
+  if (!text) return text.error();
+  const std::vector<io::TextLine> lines = io::data_lines(*text, io::Comments::kWholeLine);
   Trajectory trajectory;
-  trajectory.reserve(lines->size());
-  for (const TextLine& line : *lines) {
-    const auto fields = split_fields(line.text);
-    if (fields.size() < kGroundtruthPoseFields) {
-      return input_error(where(path, line.number) + ": expected timestamp_ns, p_RS_R xyz, q_RS wxyz");
+  trajectory.reserve(lines.size());
+  PoseFields fields;
+  for (const io::TextLine& line : lines) {
+    const std::string where = io::location(path.string(), line.number);
+    if (io::split_fields(line.text, fields) < static_cast<int>(kGroundtruthPoseFields)) {
+      return input_error(where + "expected timestamp_ns, p_RS_R xyz, q_RS wxyz");
     }
     auto t_ns = parse_integer_ns(fields[0]);
-    if (!t_ns) return input_error(where(path, line.number) + ": " + t_ns.error().message);
+    if (!t_ns) return input_error(where + t_ns.error().message);
     if (!trajectory.empty()) UNO_TRY(check_increasing(trajectory.back().t_ns, *t_ns, path, line.number));
     auto T_world_body = parse_body_pose(fields);
-    if (!T_world_body) return input_error(where(path, line.number) + ": " + T_world_body.error().message);
+    if (!T_world_body) return input_error(where + T_world_body.error().message);
     trajectory.push_back({*t_ns, *T_world_body * T_body_cam});
   }
   return trajectory;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "uno/result.hpp"
@@ -18,5 +19,10 @@ Result<std::vector<TimeNs>> read_times_file(const std::filesystem::path& path);
 // decreasing times would make frame association and the pipeline's clock
 // ambiguous.
 Status check_increasing(TimeNs previous_t_ns, TimeNs t_ns, const std::filesystem::path& path, int line_number);
+
+// The text of a dataset index (times.txt, rgb.txt, data.csv, ground truth),
+// for io::data_lines(text, io::Comments::kWholeLine). A missing file is a
+// kInput error naming it.
+Result<std::string> read_index_text(const std::filesystem::path& path);
 
 }  // namespace uno::dataset

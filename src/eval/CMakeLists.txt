@@ -1,5 +1,4 @@
 target_sources(uno PRIVATE
-  text_fields.cpp
   trajectory_io.cpp
   trajectory_file_sink.cpp
   association.cpp

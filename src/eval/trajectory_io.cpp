@@ -4,14 +4,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <string_view>
 
 #include <Eigen/SVD>
 
 #include "core/seconds_text.hpp"
-#include "eval/text_fields.hpp"
+#include "io/text_lines.hpp"
 
 namespace uno {
 namespace {
@@ -24,24 +23,20 @@ constexpr double kMaxSingularValueDeviation = 1e-2;
 // A quaternion this short has lost its direction to rounding.
 constexpr double kMinQuaternionNorm = 1e-9;
 
-std::string where(const std::string& path, int line) { return path + ":" + std::to_string(line) + ": "; }
-
 Error field_count_error(const std::string& path, int line, TrajectoryFormat format, int found) {
   const char* layout = format == TrajectoryFormat::kTum ? "8 numbers (TUM: t tx ty tz qx qy qz qw)"
                                                         : "12 numbers (KITTI: 3x4 row-major pose)";
-  return input_error(where(path, line) + "expected " + layout + ", found " + std::to_string(found));
+  return input_error(io::location(path, line) + "expected " + layout + ", found " + std::to_string(found));
 }
 
 // Parses fields[first..first+count) as doubles into values.
 Status parse_numbers(const std::string& path, int line, const std::string_view* fields, int first, int count,
                      double* values) {
   for (int i = 0; i < count; ++i) {
-    const std::optional<double> v = eval::parse_double_field(fields[first + i]);
-    if (!v) {
-      return input_error(where(path, line) + "field " + std::to_string(first + i + 1) + " '" +
+    if (!io::parse_double(fields[first + i], &values[i])) {
+      return input_error(io::location(path, line) + "field " + std::to_string(first + i + 1) + " '" +
                          std::string(fields[first + i]) + "' is not a number");
     }
-    values[i] = *v;
   }
   return ok_status();
 }
@@ -49,17 +44,17 @@ Status parse_numbers(const std::string& path, int line, const std::string_view* 
 Result<StampedPose> parse_tum_line(const std::string& path, int line, const std::string_view* fields) {
   StampedPose pose;
   const std::optional<TimeNs> t_ns = parse_seconds_text(fields[0]);
-  if (!t_ns) return input_error(where(path, line) + "bad timestamp '" + std::string(fields[0]) + "'");
+  if (!t_ns) return input_error(io::location(path, line) + "bad timestamp '" + std::string(fields[0]) + "'");
   pose.t_ns = *t_ns;
 
   std::array<double, kTumFields - 1> v{};
   UNO_TRY(parse_numbers(path, line, fields, 1, kTumFields - 1, v.data()));
   const Vec3 position(v[0], v[1], v[2]);
-  if (!position.allFinite()) return input_error(where(path, line) + "non-finite position");
+  if (!position.allFinite()) return input_error(io::location(path, line) + "non-finite position");
   Quat q(v[6], v[3], v[4], v[5]);  // the file says qx qy qz qw; Eigen takes w first
   const double norm = q.norm();
   if (!std::isfinite(norm) || norm < kMinQuaternionNorm) {
-    return input_error(where(path, line) + "quaternion has zero or non-finite norm");
+    return input_error(io::location(path, line) + "quaternion has zero or non-finite norm");
   }
   q.coeffs() /= norm;
   pose.T_world_cam = SE3(q.toRotationMatrix(), position);
@@ -73,7 +68,7 @@ Result<Mat3> nearest_rotation(const std::string& path, int line, const Mat3& M) 
   const Vec3 sigma = svd.singularValues();
   if (!sigma.allFinite() || (sigma.array() - 1.0).abs().maxCoeff() > kMaxSingularValueDeviation ||
       M.determinant() <= 0.0) {
-    return input_error(where(path, line) + "the 3x3 part is not a rotation matrix");
+    return input_error(io::location(path, line) + "the 3x3 part is not a rotation matrix");
   }
   return Mat3(svd.matrixU() * svd.matrixV().transpose());
 }
@@ -85,16 +80,14 @@ Result<StampedPose> parse_kitti_line(const std::string& path, int line, const st
   Mat3 M;
   M << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
   const Vec3 position(v[3], v[7], v[11]);
-  if (!position.allFinite()) return input_error(where(path, line) + "non-finite position");
+  if (!position.allFinite()) return input_error(io::location(path, line) + "non-finite position");
   Result<Mat3> R = nearest_rotation(path, line, M);
   if (!R.ok()) return R.error();
   return StampedPose{index * kNsPerSecond, SE3(*R, position)};
 }
 
-Result<std::ifstream> open_for_reading(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return input_error(path + ": cannot open: " + std::strerror(errno));
-  return in;
+Result<std::string> read_text(const std::string& path) {
+  return io::read_text_file(path, io::kMaxDataFileBytes, "a trajectory file");
 }
 
 int print_tum(char* buf, int capacity, const StampedPose& pose) {
@@ -126,17 +119,14 @@ Result<TrajectoryFormat> parse_trajectory_format(const std::string& name) {
 }
 
 Result<Trajectory> read_trajectory(const std::string& path, TrajectoryFormat format) {
-  Result<std::ifstream> in = open_for_reading(path);
-  if (!in.ok()) return in.error();
+  Result<std::string> text = read_text(path);
+  if (!text.ok()) return text.error();
   const int n_expected = format == TrajectoryFormat::kTum ? kTumFields : kKittiFields;
   Trajectory trajectory;
-  std::string text;
-  int line = 0;
   std::array<std::string_view, kKittiFields> fields;
-  while (std::getline(*in, text)) {
-    ++line;
-    if (!eval::is_data_line(text)) continue;
-    const int n_found = eval::split_fields(text, fields.data(), static_cast<int>(fields.size()));
+  for (const io::TextLine& data : io::data_lines(*text, io::Comments::kWholeLine)) {
+    const int line = data.number;
+    const int n_found = io::split_fields(data.text, fields);
     if (n_found != n_expected) return field_count_error(path, line, format, n_found);
     Result<StampedPose> pose = format == TrajectoryFormat::kTum
                                    ? parse_tum_line(path, line, fields.data())
@@ -145,23 +135,19 @@ Result<Trajectory> read_trajectory(const std::string& path, TrajectoryFormat for
     if (!pose.ok()) return pose.error();
     trajectory.push_back(*pose);
   }
-  if (in->bad()) return input_error(path + ":" + std::to_string(line + 1) + ": read error");
   return trajectory;
 }
 
 Result<TrajectoryFormat> detect_trajectory_format(const std::string& path) {
-  Result<std::ifstream> in = open_for_reading(path);
-  if (!in.ok()) return in.error();
-  std::string text;
-  int line = 0;
+  Result<std::string> text = read_text(path);
+  if (!text.ok()) return text.error();
   std::array<std::string_view, kKittiFields> fields;
-  while (std::getline(*in, text)) {
-    ++line;
-    if (!eval::is_data_line(text)) continue;
-    const int n = eval::split_fields(text, fields.data(), static_cast<int>(fields.size()));
+  for (const io::TextLine& data : io::data_lines(*text, io::Comments::kWholeLine)) {
+    const int n = io::split_fields(data.text, fields);
     if (n == kTumFields) return TrajectoryFormat::kTum;
     if (n == kKittiFields) return TrajectoryFormat::kKitti;
-    return input_error(where(path, line) + "expected 8 (TUM) or 12 (KITTI) numbers, found " + std::to_string(n));
+    return input_error(io::location(path, data.number) + "expected 8 (TUM) or 12 (KITTI) numbers, found " +
+                       std::to_string(n));
   }
   return input_error(path + ": no pose lines, cannot tell its format");
 }
