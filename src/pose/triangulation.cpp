@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "geometry/triangulation.hpp"
 #include "pose/reprojection_jacobian.hpp"
 #include "uno/det_math.hpp"
 
@@ -72,14 +73,11 @@ Triangulated triangulate_two_view(const SE3& T_cur_ref, const Vec2& xy_ref, cons
   const Vec3 c_cur = -(R.transpose() * t);
   out.parallax_deg = ray_angle_deg(f_ref, g_cur);
 
-  // Closest points: minimise |d_ref f_ref - d_cur g_cur - c_cur|^2 (2x2 normal equations).
-  const double ff = f_ref.squaredNorm(), gg = g_cur.squaredNorm(), fg = f_ref.dot(g_cur);
-  const double det = ff * gg - fg * fg;  // = |f x g|^2
-  if (!(det > kMinRaySine2 * ff * gg)) return out;
-  const double fc = f_ref.dot(c_cur), gc = g_cur.dot(c_cur);
-  const double d_ref = (gg * fc - fg * gc) / det;
-  const double d_cur = (fg * fc - ff * gc) / det;
-  if (!(d_ref > 0.0) || !(d_cur > 0.0)) return out;  // a ray would run backwards
+  // Closest points: minimise |d_ref f_ref - d_cur g_cur - c_cur|^2.
+  const RayApproach ray = closest_approach(f_ref, g_cur, c_cur, kMinRaySine2);
+  const double d_ref = ray.s;
+  const double d_cur = ray.r;
+  if (ray.parallel || !(d_ref > 0.0) || !(d_cur > 0.0)) return out;  // parallel, or a ray would run backwards
 
   out.p_ref = 0.5 * (d_ref * f_ref + (c_cur + d_cur * g_cur));
   out.depth_ref = out.p_ref.z();
@@ -96,6 +94,7 @@ bool triangulate_multi_view(std::span<const SE3> T_cam_world, std::span<const Ve
   double cost = reprojection_cost(T_cam_world, xy, p);
   if (!std::isfinite(cost)) return false;
 
+  // Own Gauss-Newton loop, not minimize_lm: it also stops on an LDLT failure and on a small relative step.
   for (int it = 0; it < kMultiViewGaussNewtonIterations; ++it) {
     Mat3 H = Mat3::Zero();
     Vec3 g = Vec3::Zero();
