@@ -2,6 +2,7 @@
 #include "geometry/eigen_dense.hpp"
 
 #include "geometry/five_point.hpp"
+#include "geometry/levenberg_marquardt.hpp"
 
 #include <array>
 #include <cmath>
@@ -118,23 +119,37 @@ void evaluate_monomials(const Vec3& p, Eigen::Matrix<double, kNumMonomials, 1>& 
 // (good to ~1e-9) to what the constraints' conditioning allows (~1e-14).
 constexpr int kPolishIterations = 2;
 
-void polish_root(const Constraints& M, Vec3& xyz) {
-  Eigen::Matrix<double, kNumMonomials, 1> m;
-  Eigen::Matrix<double, kNumMonomials, 3> dm;
-  evaluate_monomials(xyz, m, dm);
-  Eigen::Matrix<double, kNumCubic, 1> F = M * m;
-  for (int it = 0; it < kPolishIterations; ++it) {
+// The 10 constraints at (x, y, z) as a least-squares problem for minimize_lm.
+struct RootPolish {
+  using State = Vec3;
+  static constexpr int kDim = 3;
+  const Constraints& M;
+
+  double linearize(const Vec3& xyz, Mat3& JtJ, Vec3& Jtr) const {
+    Eigen::Matrix<double, kNumMonomials, 1> m;
+    Eigen::Matrix<double, kNumMonomials, 3> dm;
+    evaluate_monomials(xyz, m, dm);
+    const Eigen::Matrix<double, kNumCubic, 1> F = M * m;
     const Eigen::Matrix<double, kNumCubic, 3> J = M * dm;
-    const Mat3 JtJ = J.transpose() * J;
-    const Vec3 step = JtJ.ldlt().solve(-(J.transpose() * F));
-    if (!step.allFinite()) return;
-    const Vec3 candidate = xyz + step;
-    evaluate_monomials(candidate, m, dm);
-    const Eigen::Matrix<double, kNumCubic, 1> F_candidate = M * m;
-    if (!(F_candidate.squaredNorm() < F.squaredNorm())) return;
-    xyz = candidate;
-    F = F_candidate;
+    JtJ = J.transpose() * J;
+    Jtr = J.transpose() * F;
+    return F.squaredNorm();
   }
+  double cost(const Vec3& xyz) const {
+    Eigen::Matrix<double, kNumMonomials, 1> m;
+    Eigen::Matrix<double, kNumMonomials, 3> dm;
+    evaluate_monomials(xyz, m, dm);
+    return (M * m).squaredNorm();
+  }
+  Vec3 retract(const Vec3& xyz, const Vec3& step) const { return xyz + step; }
+};
+
+void polish_root(const Constraints& M, Vec3& xyz) {
+  LmOptions gauss_newton;
+  gauss_newton.max_iterations = kPolishIterations;
+  gauss_newton.initial_lambda = 0.0;
+  gauss_newton.min_relative_decrease = 0.0;  // both steps are wanted: each gains digits
+  minimize_lm(RootPolish{M}, xyz, gauss_newton);
 }
 
 // The 10 cubic constraints on (x, y, z): det(E) = 0 and the trace

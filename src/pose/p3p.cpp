@@ -34,6 +34,7 @@ Vec3 cosine_residual(const CosineSystem& s, const Vec3& l) {
 }
 
 // Gauss-Newton (square system: Newton) on the depths; stops when a step no longer helps.
+// Own loop, not minimize_lm: the system is square and solved by LU, not through the normal equations.
 Vec3 polish_depths(const CosineSystem& s, Vec3 l) {
   Vec3 f = cosine_residual(s, l);
   for (int it = 0; it < kLambdaPolishIterations; ++it) {

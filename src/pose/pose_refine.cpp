@@ -121,6 +121,8 @@ RefineSummary refine_pose(std::span<const Vec3> p_world, std::span<const Vec2> x
   double cost = robust_cost(p_world, xy, use_mask, T, loss);
   double damping = kInitialDamping;
   Linearization lin;
+  // Own LM loop, not minimize_lm: damping retries per linearisation behind a predicted-decrease test, a damping floor
+  // and step/cost convergence tests, none of which minimize_lm has (switching would change the results).
   for (s.iterations = 0; s.iterations < options.max_iterations && !s.converged; ++s.iterations) {
     lin = linearize(p_world, xy, use_mask, T, loss);
     if (lin.used < kMinObservations) return fail(s, "fewer than 3 points in front of the camera");
