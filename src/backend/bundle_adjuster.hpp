@@ -125,6 +125,9 @@ class BundleAdjuster {
   };
 
   const char* prepare(const BundleProblem& problem, bool free_first_pose = false);
+  void group_observations();           // observations by landmark (counting sort)
+  void select_residuals();             // obs_used_, prior_used_ at the start
+  const char* choose_scale_gauge();    // gauge_a_, gauge_b_, gauge_distance_m_
   // delta and J_l^-1(delta) of each prior block at state.
   void prior_deltas(const WindowState& state);
   void load_state(const BundleProblem& problem, WindowState* state) const;
@@ -139,10 +142,24 @@ class BundleAdjuster {
   // Linearises landmark l at state (relative poses computed) into block and
   // adds its camera-camera blocks to H_cc_ / g_c_.
   void linearize_landmark(int l, const WindowState& state, LandmarkBlock* block);
+  void add_camera_blocks(const Eigen::Matrix<double, 2, 6>& J_host, const Eigen::Matrix<double, 2, 6>& J_target,
+                         const Vec2& residual, double w, int ph, int pt);
+  void add_depth_prior(int l, const WindowState& state, LandmarkBlock* block);
+  // Linearises landmark l and adds W W^T / H_ll (damped) to schur_.
+  void add_landmark(int l, const WindowState& state, double lambda);
+  void eliminate_landmark(const LandmarkBlock& block, double H_ll);
+  void add_edges(const WindowState& state);
+  void add_scale_gauge(const WindowState& state);
+  void add_marginal_prior(const WindowState& state);
   void build_system(const WindowState& state, double lambda);
   void compute_trial(const WindowState& state);
   double predicted_reduction() const;
   int count_inliers(const WindowState& state);
+  double max_gradient() const;
+  double max_step() const;
+  // The LM loop from state_ at cost; returns the final cost.
+  double iterate(double cost, BundleReport* report);
+  void write_back(BundleProblem& problem) const;
 
   BundleAdjusterOptions options_;
   const BundleProblem* problem_ = nullptr;

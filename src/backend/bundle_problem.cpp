@@ -65,12 +65,15 @@ Vec3 BundleProblem::landmark_point_world(int l) const {
   return keyframe(lm.host_keyframe).T_cam_world.inverse() * p_host;
 }
 
-void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
-  if (num_keyframes_ == 0) return;
-  auto at = [](int i) { return static_cast<std::size_t>(i); };
-  constexpr int kDropped = -1;
-  prior_.num_blocks = 0;  // dropped with the rest of keyframe 0's information
+namespace {
 
+constexpr int kDropped = -1;
+
+std::size_t at(int i) { return static_cast<std::size_t>(i); }
+
+}  // namespace
+
+void BundleProblem::reanchor_first_keyframe_landmarks(ObservationFlags& remove_obs, LandmarkFlags& keep_landmark) {
   // First observation of each landmark outside keyframe 0: the new anchor
   // of the landmarks keyframe 0 hosts.
   std::array<int, kMaxWindowLandmarks> first_obs;
@@ -79,8 +82,6 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     const BundleObservation& ob = observations_[at(o)];
     if (ob.keyframe != 0 && first_obs[at(ob.landmark)] == kDropped) first_obs[at(ob.landmark)] = o;
   }
-  std::array<std::uint8_t, kMaxWindowObservations> remove_obs{};
-  std::array<std::uint8_t, kMaxWindowLandmarks> keep_landmark{};
   for (int l = 0; l < num_landmarks_; ++l) {
     BundleLandmark& lm = landmarks_[at(l)];
     keep_landmark[at(l)] = 1;
@@ -105,7 +106,10 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     lm.prior_weight = 0.0;
     remove_obs[at(o)] = 1;
   }
+}
 
+int BundleProblem::compact_landmarks(ObservationFlags& remove_obs, const LandmarkFlags& keep_landmark,
+                                     LandmarkIndices& remap) {
   // Observations that stay: not in keyframe 0, not an anchor, of a kept landmark.
   std::array<int, kMaxWindowLandmarks> remaining{};
   for (int o = 0; o < num_observations_; ++o) {
@@ -113,8 +117,6 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     if (ob.keyframe == 0 || !keep_landmark[at(ob.landmark)]) remove_obs[at(o)] = 1;
     if (!remove_obs[at(o)]) ++remaining[at(ob.landmark)];
   }
-
-  std::array<int, kMaxWindowLandmarks> remap{};
   int n_landmarks = 0;
   for (int l = 0; l < num_landmarks_; ++l) {
     if (!keep_landmark[at(l)] || remaining[at(l)] == 0) {
@@ -126,9 +128,10 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     lm.host_keyframe -= 1;
     landmarks_[at(n_landmarks++)] = lm;
   }
-  for (int l = 0; l < num_landmarks_ && l < static_cast<int>(landmark_remap.size()); ++l)
-    landmark_remap[at(l)] = remap[at(l)];
+  return n_landmarks;
+}
 
+int BundleProblem::compact_observations(const ObservationFlags& remove_obs, const LandmarkIndices& remap) {
   int n_obs = 0;
   for (int o = 0; o < num_observations_; ++o) {
     if (remove_obs[at(o)] || remap[at(observations_[at(o)].landmark)] == kDropped) continue;
@@ -137,7 +140,10 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     ob.keyframe -= 1;
     observations_[at(n_obs++)] = ob;
   }
+  return n_obs;
+}
 
+int BundleProblem::compact_edges() {
   int n_edges = 0;
   for (int e = 0; e < num_edges_; ++e) {
     RelativePoseEdge edge = edges_[at(e)];
@@ -146,6 +152,22 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
     edge.keyframe_j -= 1;
     edges_[at(n_edges++)] = edge;
   }
+  return n_edges;
+}
+
+void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
+  if (num_keyframes_ == 0) return;
+  prior_.num_blocks = 0;  // dropped with the rest of keyframe 0's information
+
+  ObservationFlags remove_obs{};
+  LandmarkFlags keep_landmark{};
+  reanchor_first_keyframe_landmarks(remove_obs, keep_landmark);
+  LandmarkIndices remap{};
+  const int n_landmarks = compact_landmarks(remove_obs, keep_landmark, remap);
+  for (int l = 0; l < num_landmarks_ && l < static_cast<int>(landmark_remap.size()); ++l)
+    landmark_remap[at(l)] = remap[at(l)];
+  const int n_obs = compact_observations(remove_obs, remap);
+  const int n_edges = compact_edges();
 
   for (int k = 1; k < num_keyframes_; ++k) keyframes_[at(k - 1)] = keyframes_[at(k)];
   num_keyframes_ -= 1;

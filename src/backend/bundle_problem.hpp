@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <span>
 
@@ -119,6 +120,15 @@ class BundleProblem {
   void drop_oldest_keyframe(std::span<int> landmark_remap);
 
  private:
+  using ObservationFlags = std::array<std::uint8_t, kMaxWindowObservations>;
+  using LandmarkFlags = std::array<std::uint8_t, kMaxWindowLandmarks>;
+  using LandmarkIndices = std::array<int, kMaxWindowLandmarks>;
+  // The steps of drop_oldest_keyframe, in order.
+  void reanchor_first_keyframe_landmarks(ObservationFlags& remove_obs, LandmarkFlags& keep_landmark);
+  int compact_landmarks(ObservationFlags& remove_obs, const LandmarkFlags& keep_landmark, LandmarkIndices& remap);
+  int compact_observations(const ObservationFlags& remove_obs, const LandmarkIndices& remap);
+  int compact_edges();
+
   std::array<BundleKeyframe, kMaxWindowKeyframes> keyframes_{};
   std::array<BundleLandmark, kMaxWindowLandmarks> landmarks_{};
   std::array<BundleObservation, kMaxWindowObservations> observations_{};
