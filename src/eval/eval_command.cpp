@@ -1,6 +1,5 @@
 #include "eval/eval_command.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -9,6 +8,7 @@
 #include <string_view>
 
 #include "core/seconds_text.hpp"
+#include "io/text_lines.hpp"
 #include "uno/eval.hpp"
 #include "uno/trajectory_io.hpp"
 
@@ -44,8 +44,7 @@ const char* format_name(TrajectoryFormat format) { return format == TrajectoryFo
 
 Result<int> parse_frames(std::string_view text) {
   int value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size() || value < 1) {
+  if (!io::parse_int(text, &value) || value < 1) {
     return usage_error("--rpe-delta needs a whole number of frames >= 1, got '" + std::string(text) + "'");
   }
   return value;

@@ -40,6 +40,8 @@ enum class LmStatus {
 struct LmSummary {
   LmStatus status = LmStatus::kMaxIterations;
   double initial_cost = 0;
+  // The cost at the final state: linearize's, or cost()'s when the last step
+  // was accepted (the final state is not linearised only to report it).
   double final_cost = 0;
   int iterations = 0;
   int accepted_steps = 0;
@@ -55,11 +57,16 @@ LmSummary minimize_lm(const Problem& problem, typename Problem::State& state, co
   LmSummary summary;
   double cost = problem.linearize(state, JtJ, Jtr);
   summary.initial_cost = cost;
+  bool linearized = true;  // JtJ, Jtr and cost are linearize's at state
   double lambda = options.initial_lambda;
   for (int it = 0; it < options.max_iterations; ++it) {
     if (!(lambda <= options.max_lambda)) {
       summary.status = LmStatus::kNoDescent;
       break;
+    }
+    if (!linearized) {
+      cost = problem.linearize(state, JtJ, Jtr);
+      linearized = true;
     }
     ++summary.iterations;
     MatD A = JtJ;
@@ -85,7 +92,8 @@ LmSummary minimize_lm(const Problem& problem, typename Problem::State& state, co
     state = candidate;
     ++summary.accepted_steps;
     lambda /= options.lambda_factor;
-    cost = problem.linearize(state, JtJ, Jtr);
+    cost = candidate_cost;
+    linearized = false;
     if (decrease < options.min_relative_decrease) {
       summary.status = LmStatus::kConverged;
       break;
