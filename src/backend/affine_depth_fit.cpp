@@ -31,11 +31,13 @@ const char* gather(std::span<const double> prior_depth, std::span<const double> 
   for (int i = 0; i < n; ++i) {
     const std::size_t s = static_cast<std::size_t>(i);
     const int idx = indices[s];
-    if (idx < 0 || static_cast<std::size_t>(idx) >= prior_depth.size() || static_cast<std::size_t>(idx) >= depth_m.size())
-      return "affine depth fit: index out of range";
-    samples->x[s] = prior_depth[static_cast<std::size_t>(idx)];
-    samples->y[s] = depth_m[static_cast<std::size_t>(idx)];
-    if (!(samples->y[s] > 0.0) || !std::isfinite(samples->x[s])) return "affine depth fit: depths must be finite and > 0";
+    const std::size_t at = static_cast<std::size_t>(idx);
+    if (idx < 0 || at >= prior_depth.size() || at >= depth_m.size()) return "affine depth fit: index out of range";
+    samples->x[s] = prior_depth[at];
+    samples->y[s] = depth_m[at];
+    if (!(samples->y[s] > 0.0) || !std::isfinite(samples->x[s])) {
+      return "affine depth fit: depths must be finite and > 0";
+    }
   }
   return "";
 }
@@ -62,7 +64,10 @@ const char* initial_line(Samples& v, double* A, double* B) {
   const double dx = median(hi_x, n_hi) - median(lo_x, n_lo);
   if (!(dx > 0.0)) return "affine depth fit: priors do not vary";
   *A = (median(hi_y, n_hi) - median(lo_y, n_lo)) / dx;
-  for (int i = 0; i < n; ++i) v.scratch[static_cast<std::size_t>(i)] = v.y[static_cast<std::size_t>(i)] - *A * v.x[static_cast<std::size_t>(i)];
+  for (int i = 0; i < n; ++i) {
+    const std::size_t s = static_cast<std::size_t>(i);
+    v.scratch[s] = v.y[s] - *A * v.x[s];
+  }
   *B = median(v.scratch, n);
   return "";
 }

@@ -43,9 +43,11 @@ const char* BundleAdjuster::prepare(const BundleProblem& problem, bool free_firs
   }
 
   const MarginalPrior& prior = problem.marginal_prior();
-  if (prior.num_blocks < 0 || prior.num_blocks > kMaxPriorBlocks) return "bundle adjuster: marginal prior has too many blocks";
+  if (prior.num_blocks < 0 || prior.num_blocks > kMaxPriorBlocks)
+    return "bundle adjuster: marginal prior has too many blocks";
   for (int b = 0; b < prior.num_blocks; ++b) {
-    if (prior.keyframe[at(b)] < 0 || prior.keyframe[at(b)] >= K) return "bundle adjuster: marginal prior on an unknown keyframe";
+    if (prior.keyframe[at(b)] < 0 || prior.keyframe[at(b)] >= K)
+      return "bundle adjuster: marginal prior on an unknown keyframe";
   }
 
   group_observations();
@@ -93,7 +95,8 @@ const char* BundleAdjuster::choose_scale_gauge() {
       (pose_offset_[at(gauge.keyframe_a)] >= 0 || pose_offset_[at(gauge.keyframe_b)] >= 0)) {
     gauge_a_ = gauge.keyframe_a;
     gauge_b_ = gauge.keyframe_b;
-    const Vec3 baseline = camera_centre(state_.T_cam_world[at(gauge_b_)]) - camera_centre(state_.T_cam_world[at(gauge_a_)]);
+    const Vec3 baseline =
+        camera_centre(state_.T_cam_world[at(gauge_b_)]) - camera_centre(state_.T_cam_world[at(gauge_a_)]);
     if (baseline.norm() < kMinGaugeDistance_m) return "bundle adjuster: scale-gauge keyframes share one centre";
     gauge_distance_m_ = gauge.distance_m > 0.0 ? gauge.distance_m : baseline.norm();
   }

@@ -33,7 +33,8 @@ void BundleAdjuster::compute_relative_poses(const WindowState& state) {
   const int K = problem_->num_keyframes();
   for (int h = 0; h < K; ++h) {
     const SE3 T_world_host = state.T_cam_world[at(h)].inverse();
-    for (int t = 0; t < K; ++t) T_target_host_[at(t * kMaxWindowKeyframes + h)] = state.T_cam_world[at(t)] * T_world_host;
+    for (int t = 0; t < K; ++t)
+      T_target_host_[at(t * kMaxWindowKeyframes + h)] = state.T_cam_world[at(t)] * T_world_host;
   }
 }
 
@@ -66,12 +67,13 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
   }
   for (int e = 0; e < p.num_edges(); ++e) {
     const RelativePoseEdge& edge = p.edge(e);
-    const Vec6 r = relative_pose_residual(state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)],
-                                          edge.T_j_i);
+    const Vec6 r = relative_pose_residual(state.T_cam_world[at(edge.keyframe_i)],
+                                          state.T_cam_world[at(edge.keyframe_j)], edge.T_j_i);
     cost += r.dot(edge.information * r);
   }
   if (gauge_a_ >= 0) {
-    const double d = (camera_centre(state.T_cam_world[at(gauge_b_)]) - camera_centre(state.T_cam_world[at(gauge_a_)])).norm();
+    const double d =
+        (camera_centre(state.T_cam_world[at(gauge_b_)]) - camera_centre(state.T_cam_world[at(gauge_a_)])).norm();
     cost += options_.scale_gauge_weight * (d - gauge_distance_m_) * (d - gauge_distance_m_);
   }
   if (p.marginal_prior().num_blocks > 0) {
@@ -91,7 +93,8 @@ int BundleAdjuster::count_inliers(const WindowState& state) {
     const BundleObservation& ob = p.observation(o);
     const BundleLandmark& lm = p.landmark(ob.landmark);
     Vec2 r;
-    if (inverse_depth_residual(relative_pose(ob.keyframe, lm.host_keyframe), lm.xy_host, state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
+    if (inverse_depth_residual(relative_pose(ob.keyframe, lm.host_keyframe), lm.xy_host,
+                               state.inv_depth_per_m[at(ob.landmark)], ob.xy, &r) &&
         r.squaredNorm() <= delta2)
       ++inliers;
   }

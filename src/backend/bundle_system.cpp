@@ -264,7 +264,8 @@ void BundleAdjuster::compute_trial(const WindowState& state) {
     double coupling = 0.0;  // W^T dx_c over the touched unknowns
     for (int k = 0; k < p.num_keyframes(); ++k) {
       if (block.touches_pose[at(k)])
-        coupling += Eigen::Map<const Vec6>(block.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
+        coupling +=
+            Eigen::Map<const Vec6>(block.W.data() + pose_offset_[at(k)]).dot(dx_c_.segment<6>(pose_offset_[at(k)]));
       if (block.touches_affine[at(k)]) {
         const int pa = affine_offset_[at(k)];
         coupling += block.W[at(pa)] * dx_c_[pa] + block.W[at(pa + 1)] * dx_c_[pa + 1];
