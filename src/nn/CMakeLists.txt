@@ -23,7 +23,8 @@ add_library(uno_nn STATIC
   kernels/reference/depthwise_conv.cpp
   kernels/reference/fully_connected.cpp
   kernels/reference/gru.cpp
-  kernels/reference/pooling.cpp)
+  kernels/reference/pooling.cpp
+  kernels/reference/resample.cpp)
 add_library(uno::nn ALIAS uno_nn)
 target_include_directories(uno_nn PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(uno_nn PUBLIC uno_build_flags)
@@ -36,3 +37,4 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(${uno_nn_avx2_sources} PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(uno_nn PUBLIC UNO_NN_HAVE_AVX2=1)
 endif()
+add_subdirectory(networks)  # uno_nn_networks: the network definitions and their runners

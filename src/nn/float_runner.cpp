@@ -53,6 +53,10 @@ void FloatRunner::run_layer(const Layer& layer) {
                                        layer.units, out.data);
     case LayerKind::kCorrelation:
       return reference::correlation_float(in, input(1), layer.max_displacement, out);
+    case LayerKind::kUpsample2x:
+      return reference::upsample2x_float(in, out);
+    case LayerKind::kGridPool:
+      return reference::grid_pool_float(in, out);
   }
 }
 

@@ -130,6 +130,30 @@ std::int32_t Graph::add_global_average_pool(std::int32_t input, QuantParams out)
   return add_layer(layer, Shape{1, 1, in.c}, out);
 }
 
+std::int32_t Graph::add_upsample2x(std::int32_t input) {
+  if (!check_tensor(input)) return -1;
+  const TensorDesc in = tensor(input);
+  Layer layer;
+  layer.kind = LayerKind::kUpsample2x;
+  layer.inputs[0] = input;
+  layer.input_count = 1;
+  return add_layer(layer, Shape{2 * in.shape.h, 2 * in.shape.w, in.shape.c}, in.quant);
+}
+
+std::int32_t Graph::add_grid_pool(std::int32_t input, std::int32_t rows, std::int32_t cols) {
+  if (!check_tensor(input)) return -1;
+  const TensorDesc in = tensor(input);
+  if (!check(rows >= 1 && cols >= 1 && rows <= in.shape.h && cols <= in.shape.w, ErrorKind::kBadShape,
+             "grid pool: the map is smaller than the grid", layer_count_)) {
+    return -1;
+  }
+  Layer layer;
+  layer.kind = LayerKind::kGridPool;
+  layer.inputs[0] = input;
+  layer.input_count = 1;
+  return add_layer(layer, Shape{rows, cols, in.shape.c}, in.quant);
+}
+
 std::int32_t Graph::add_concatenation(std::span<const std::int32_t> inputs, QuantParams out) {
   if (!check(!inputs.empty() && inputs.size() <= kMaxLayerInputs, ErrorKind::kCapacity,
              "concatenation takes 1 to kMaxLayerInputs inputs", layer_count_)) {

@@ -28,6 +28,8 @@ enum class LayerKind : std::uint8_t {
   kGru = 7,
   kCorrelation = 8,
   kGlobalAveragePool = 9,  // the mean of each channel over the whole map, requantised
+  kUpsample2x = 10,        // nearest neighbour, twice the height and width
+  kGridPool = 11,          // the mean over each of rows x cols cells (PyTorch's AdaptiveAvgPool2d)
 };
 
 struct TensorDesc {
@@ -61,6 +63,10 @@ class Graph {
   std::int32_t add_average_pool(std::int32_t input, PoolGeometry g);
   // The mean of every channel, requantised to `out`.
   std::int32_t add_global_average_pool(std::int32_t input, QuantParams out);
+  // Nearest-neighbour 2x upsampling and the rows x cols grid mean keep the
+  // input's quantisation (they copy or average values).
+  std::int32_t add_upsample2x(std::int32_t input);
+  std::int32_t add_grid_pool(std::int32_t input, std::int32_t rows, std::int32_t cols);
   std::int32_t add_concatenation(std::span<const std::int32_t> inputs, QuantParams out);
   // h: a graph input of units values with kGruStateQuant; the output is h'.
   std::int32_t add_gru(std::int32_t x, std::int32_t h, std::int32_t units, const GruWeights& w);

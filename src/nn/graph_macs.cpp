@@ -20,6 +20,8 @@ std::int64_t layer_macs(const Layer& layer, const Graph& graph) {
     case LayerKind::kMaxPool:
     case LayerKind::kAveragePool:
     case LayerKind::kGlobalAveragePool:
+    case LayerKind::kUpsample2x:
+    case LayerKind::kGridPool:
     case LayerKind::kConcatenation:
       return 0;
   }

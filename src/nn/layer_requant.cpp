@@ -45,6 +45,8 @@ std::size_t multiplier_count(const Layer& layer, const Graph& graph) {
       return 1;
     case LayerKind::kMaxPool:
     case LayerKind::kAveragePool:
+    case LayerKind::kUpsample2x:
+    case LayerKind::kGridPool:
       return 0;
   }
   return 0;
@@ -78,6 +80,8 @@ void compute_multipliers(const Layer& layer, const Graph& graph, std::span<Quant
     }
     case LayerKind::kMaxPool:
     case LayerKind::kAveragePool:
+    case LayerKind::kUpsample2x:
+    case LayerKind::kGridPool:
       return;
   }
 }

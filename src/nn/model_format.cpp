@@ -15,6 +15,8 @@ int weight_block_count(LayerKind kind) {
     case LayerKind::kGlobalAveragePool:
     case LayerKind::kConcatenation:
     case LayerKind::kCorrelation:
+    case LayerKind::kUpsample2x:
+    case LayerKind::kGridPool:
       return 0;
   }
   return 0;
@@ -40,6 +42,6 @@ WeightBlockSize expected_block_size(const Layer& layer, const Graph& graph, int 
   }
 }
 
-bool known_layer_kind(std::uint8_t kind) { return kind >= 1 && kind <= 9; }
+bool known_layer_kind(std::uint8_t kind) { return kind >= 1 && kind <= 11; }
 
 }  // namespace uno::nn

@@ -153,6 +153,10 @@ class ModelLoader {
         return g.add_gru(x, rec.inputs[1], rec.output.shape.c, GruWeights{rec.blocks[0], rec.blocks[1]});
       case LayerKind::kCorrelation:
         return g.add_correlation(x, rec.inputs[1], rec.params[3], rec.output.quant);
+      case LayerKind::kUpsample2x:
+        return g.add_upsample2x(x);
+      case LayerKind::kGridPool:
+        return g.add_grid_pool(x, rec.output.shape.h, rec.output.shape.w);
     }
     return -1;
   }

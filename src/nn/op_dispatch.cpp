@@ -75,6 +75,12 @@ void run_int8_layer(const Layer& layer, const LayerRun& run) {
       kernels::correlation(in, in_view(run, layer.inputs[1]), layer.max_displacement, run.multipliers[0],
                            run.graph->tensor(layer.output).quant.zero_point, out);
       return;
+    case LayerKind::kUpsample2x:
+      kernels::upsample2x(in, out);
+      return;
+    case LayerKind::kGridPool:
+      kernels::grid_pool(in, out);
+      return;
   }
 }
 

@@ -13,6 +13,7 @@
 #include "nn/kernels/reference/fully_connected.hpp"
 #include "nn/kernels/reference/gru.hpp"
 #include "nn/kernels/reference/pooling.hpp"
+#include "nn/kernels/reference/resample.hpp"
 
 namespace uno::nn::kernels {
 
@@ -21,8 +22,10 @@ using reference::concatenation;
 using reference::depthwise_conv2d;
 using reference::fully_connected;
 using reference::global_average_pool;
+using reference::grid_pool;
 using reference::gru_cell;
 using reference::max_pool;
+using reference::upsample2x;
 
 void conv2d(const Int8In& in, const std::int8_t* weights, const std::int32_t* bias, const ConvGeometry& g,
             const ChannelRequant& rq, const Int8Out& out);

@@ -1,0 +1,10 @@
+# uno_nn_networks: the definitions of UNO's networks (read by the runtime and
+# by the training tool) and the runtime classes that run them. Depends on the
+# engine (uno_nn) and on uno's core headers (the portable PRNG, Result).
+add_library(uno_nn_networks STATIC
+  encoder.cpp
+  network_spec.cpp)
+add_library(uno::nn_networks ALIAS uno_nn_networks)
+target_include_directories(uno_nn_networks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(uno_nn_networks PUBLIC uno_nn uno_build_flags)
