@@ -2,8 +2,15 @@
 # by the training tool) and the runtime classes that run them. Depends on the
 # engine (uno_nn) and on uno's core headers (the portable PRNG, Result).
 add_library(uno_nn_networks STATIC
+  build_graph.cpp
+  depth_prior.cpp
   encoder.cpp
-  network_spec.cpp)
+  gate.cpp
+  graph_scorer.cpp
+  input_geometry.cpp
+  network_spec.cpp
+  pair_correlation.cpp
+  pose_expert.cpp)
 add_library(uno::nn_networks ALIAS uno_nn_networks)
 target_include_directories(uno_nn_networks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
