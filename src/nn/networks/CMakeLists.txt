@@ -3,6 +3,11 @@
 # engine (uno_nn) and on uno's core headers (the portable PRNG, Result).
 add_library(uno_nn_networks STATIC
   build_graph.cpp
+  expert_runner.cpp
+  frame_encoder.cpp
+  gate_runner.cpp
+  graph_runner.cpp
+  network_runner.cpp
   depth_prior.cpp
   encoder.cpp
   gate.cpp
