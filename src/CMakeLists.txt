@@ -9,7 +9,7 @@ target_link_libraries(uno PUBLIC Eigen3::Eigen uno_build_flags
                           PRIVATE PNG::PNG JPEG::JPEG uno_opencv_core Threads::Threads)
 target_compile_definitions(uno PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")
 
-foreach(area core camera io dataset eval frontend geometry pose backend synthetic vo pipeline)
+foreach(area core camera io dataset eval frontend geometry pose backend experts synthetic vo pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -4,15 +4,9 @@
 // two-view geometry has no scale).
 #pragma once
 
-#include <cstdint>
-
-#include "uno/se3.hpp"
+#include "experts/pose_hypothesis.hpp"
 
 namespace uno {
-
-enum class RelativePoseModel : std::uint8_t { kEssential, kHomography, kRotationOnly, kFailed };
-
-const char* to_string(RelativePoseModel model);
 
 struct RelativePoseParams {
   // Inlier threshold on the Sampson distance in normalised image units, e.g.
@@ -27,21 +21,8 @@ struct RelativePoseParams {
   int refine_iterations = 10;      // Levenberg-Marquardt iterations per refinement
 };
 
-struct RelativePose {
-  RelativePoseModel model = RelativePoseModel::kFailed;
-  Mat3 R_cur_ref = Mat3::Identity();
-  Vec3 t_cur_ref = Vec3::Zero();  // unit norm (zero for kRotationOnly and kFailed)
-  int inliers = 0;
-  // In [0, 1]: inlier ratio x parallax (saturating at 3x min_parallax_deg) x
-  // model-selection margin (GRIC difference per point, 0.5 when tied).
-  // For kRotationOnly it is the trust in R alone: t is unknown, not zero.
-  double confidence = 0;
-  double median_parallax_deg = 0;  // median angle between the rays of the inliers
-  bool planar = false;             // the homography explains the inliers (scene plane or rotation)
-  bool low_parallax = false;
-  // Why kFailed, or why a fallback model was chosen; "" for a plain essential
-  // result. Points into the expert: valid until its next estimate().
-  const char* reason = "";
-};
+// The geometric expert answers with the hypothesis every expert gives
+// (experts/pose_hypothesis.hpp); scale is always empty.
+using RelativePose = PoseHypothesis;
 
 }  // namespace uno

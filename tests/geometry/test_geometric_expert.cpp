@@ -96,6 +96,9 @@ TEST(GeometricExpert, RecoversMotionWithThirtyPercentOutliersAndHalfPixelNoise) 
       const test::Scene scene = test::make_scene(noisy_scene(so3_exp(m.rotation_vector), m.translation_m, scene_seed));
       const Outcome r = solve(scene, 1234);
       ASSERT_EQ(r.pose.model, RelativePoseModel::kEssential) << r.reason;
+      EXPECT_EQ(r.pose.status, ExpertStatus::kPose);
+      EXPECT_FALSE(r.pose.scale.has_value());  // geometry alone has no scale
+      EXPECT_EQ(r.pose.points, static_cast<int>(scene.xy_ref.size()));
       EXPECT_LT(test::rotation_error_deg(r.pose.R_cur_ref, scene.R_cur_ref), kRotationToleranceDeg);
       EXPECT_LT(test::direction_error_deg(r.pose.t_cur_ref, scene.t_cur_ref), 1.0);
       EXPECT_NEAR(r.pose.t_cur_ref.norm(), 1.0, 1e-12);
@@ -114,6 +117,7 @@ TEST(GeometricExpert, RecoversMotionWithThirtyPercentOutliersAndHalfPixelNoise) 
 }
 
 void expect_identical(const Outcome& a, const Outcome& b) {
+  EXPECT_EQ(a.pose.status, b.pose.status);
   EXPECT_EQ(a.pose.model, b.pose.model);
   EXPECT_EQ(0, std::memcmp(a.pose.R_cur_ref.data(), b.pose.R_cur_ref.data(), sizeof(double) * 9));
   EXPECT_EQ(0, std::memcmp(a.pose.t_cur_ref.data(), b.pose.t_cur_ref.data(), sizeof(double) * 3));
@@ -159,6 +163,8 @@ TEST(GeometricExpert, PureRotationIsRotationOnly) {
     const test::Scene scene = test::make_scene(noisy_scene(R, Vec3::Zero(), scene_seed));
     const Outcome r = solve(scene, 7);
     ASSERT_EQ(r.pose.model, RelativePoseModel::kRotationOnly) << r.reason;
+    EXPECT_EQ(r.pose.status, ExpertStatus::kRotationOnly);
+    EXPECT_TRUE(r.pose.answered());
     EXPECT_LT(test::rotation_error_deg(r.pose.R_cur_ref, R), 0.05);
     EXPECT_EQ(r.pose.t_cur_ref, Vec3::Zero());
     EXPECT_TRUE(r.pose.low_parallax);
@@ -206,6 +212,7 @@ void expect_right_or_refused(const PlaneCase& c, RelativePoseModel expected, int
     const test::Scene scene = plane_scene(c, scene_seed);
     const Outcome r = solve(scene, 11);
     if (r.pose.model == RelativePoseModel::kFailed) {
+      EXPECT_EQ(r.pose.status, ExpertStatus::kAmbiguousPlane);
       EXPECT_NE(r.reason.find("two decompositions"), std::string::npos) << r.reason;
       continue;
     }
@@ -254,6 +261,8 @@ TEST(GeometricExpert, AmbiguousPlaneFailsInsteadOfGuessing) {
   const PlaneCase ground{"ground", Vec3(0.0, 1.0, 0.4), 1.5, Vec3(0.01, 0.02, 0.0), Vec3(0.05, 0.0, 0.6), 0.0};
   const Outcome r = solve(plane_scene(ground, 1), 11);
   EXPECT_EQ(r.pose.model, RelativePoseModel::kFailed);
+  EXPECT_EQ(r.pose.status, ExpertStatus::kAmbiguousPlane);
+  EXPECT_FALSE(r.pose.answered());
   EXPECT_NE(r.reason.find("two decompositions"), std::string::npos) << r.reason;
   EXPECT_EQ(r.pose.confidence, 0.0);
   EXPECT_EQ(r.mask, std::vector<std::uint8_t>(r.mask.size(), 0));
@@ -269,6 +278,7 @@ TEST(GeometricExpert, TooFewPointsFailWithAReason) {
   std::vector<std::uint8_t> mask(10, 1);
   const RelativePose pose = expert.estimate(ref, cur, 1, mask);
   EXPECT_EQ(pose.model, RelativePoseModel::kFailed);
+  EXPECT_EQ(pose.status, ExpertStatus::kTooFewPoints);
   EXPECT_NE(std::string(pose.reason).find("too few points"), std::string::npos) << pose.reason;
   EXPECT_EQ(pose.confidence, 0.0);
   EXPECT_EQ(mask, std::vector<std::uint8_t>(10, 0));
@@ -287,6 +297,7 @@ TEST(GeometricExpert, AllOutliersFailWithAReason) {
     std::vector<std::uint8_t> mask(n, 1);
     const RelativePose pose = expert.estimate(ref, cur, 1, mask);
     EXPECT_EQ(pose.model, RelativePoseModel::kFailed) << n;
+    EXPECT_EQ(pose.status, ExpertStatus::kTooFewInliers);
     EXPECT_NE(std::string(pose.reason).find("too few inliers"), std::string::npos) << pose.reason;
     EXPECT_EQ(pose.confidence, 0.0);
     EXPECT_EQ(mask, std::vector<std::uint8_t>(n, 0));
@@ -299,11 +310,13 @@ TEST(GeometricExpert, BadInputsFailWithoutTouchingMemoryOutOfBounds) {
   GeometricExpert unconfigured;
   std::vector<std::uint8_t> mask(scene.xy_ref.size());
   EXPECT_EQ(unconfigured.estimate(scene.xy_ref, scene.xy_cur, 1, mask).model, RelativePoseModel::kFailed);
+  EXPECT_EQ(unconfigured.estimate(scene.xy_ref, scene.xy_cur, 1, mask).status, ExpertStatus::kNotConfigured);
 
   GeometricExpert expert;
   ASSERT_TRUE(expert.configure(100, default_params()).ok());
   RelativePose pose = expert.estimate(scene.xy_ref, scene.xy_cur, 1, mask);  // 300 > 100
   EXPECT_EQ(pose.model, RelativePoseModel::kFailed);
+  EXPECT_EQ(pose.status, ExpertStatus::kBadInput);
   EXPECT_NE(std::string(pose.reason).find("exceed"), std::string::npos) << pose.reason;
 
   const std::span<const Vec2> ref(scene.xy_ref.data(), 50);
@@ -320,6 +333,7 @@ TEST(GeometricExpert, BadInputsFailWithoutTouchingMemoryOutOfBounds) {
   with_nan[17].x() = std::numeric_limits<double>::quiet_NaN();
   pose = expert.estimate(ref, with_nan, 1, mask);
   EXPECT_EQ(pose.model, RelativePoseModel::kFailed);
+  EXPECT_EQ(pose.status, ExpertStatus::kBadInput);
   EXPECT_NE(std::string(pose.reason).find("non-finite"), std::string::npos) << pose.reason;
 }
 
@@ -343,11 +357,51 @@ TEST(GeometricExpert, ConfigureRejectsBadParameters) {
   EXPECT_EQ(expert.capacity(), 100);
 }
 
+// Through the PoseExpert interface the expert gives the same answer, bit
+// for bit, as estimate() with the edge's correspondences and seed, and the
+// odometry's ExpertConfig lands in its parameters.
+TEST(GeometricExpert, ProposeThroughTheInterfaceIsEstimate) {
+  const test::Scene scene =
+      test::make_scene(noisy_scene(so3_exp(kMotions[2].rotation_vector), kMotions[2].translation_m, 2));
+  ExpertConfig config;
+  config.max_points = kMaxGeometryPoints;
+  config.inlier_threshold_norm = 1.0 / kFocalPx;
+  config.min_inliers = 40;
+  config.min_parallax_deg = 0.8;
+  GeometricExpert geometric;
+  PoseExpert& expert = geometric;
+  ASSERT_TRUE(expert.configure(config).ok());
+  EXPECT_EQ(geometric.params().min_inliers, 40);
+  EXPECT_EQ(geometric.params().min_parallax_deg, 0.8);
+  EXPECT_EQ(geometric.params().inlier_threshold_norm, 1.0 / kFocalPx);
+  EXPECT_EQ(geometric.params().max_iterations, RelativePoseParams{}.max_iterations);
+
+  ExpertInput edge;
+  edge.xy_ref = scene.xy_ref;
+  edge.xy_cur = scene.xy_cur;
+  edge.seed = 99;
+  Outcome proposed;
+  proposed.mask.assign(scene.xy_ref.size(), 0xAA);
+  proposed.pose = expert.propose(edge, proposed.mask);
+  proposed.reason = proposed.pose.reason;
+  RelativePoseParams params = default_params();
+  params.min_inliers = 40;
+  params.min_parallax_deg = 0.8;
+  GeometricExpert direct;
+  ASSERT_TRUE(direct.configure(kMaxGeometryPoints, params).ok());
+  const Outcome estimated = solve(direct, scene, 99);
+  ASSERT_EQ(proposed.pose.status, ExpertStatus::kPose) << proposed.reason;
+  expect_identical(proposed, estimated);
+}
+
 TEST(GeometricExpert, ModelNamesAreStable) {
   EXPECT_STREQ(to_string(RelativePoseModel::kEssential), "essential");
   EXPECT_STREQ(to_string(RelativePoseModel::kHomography), "homography");
   EXPECT_STREQ(to_string(RelativePoseModel::kRotationOnly), "rotation-only");
   EXPECT_STREQ(to_string(RelativePoseModel::kFailed), "failed");
+  EXPECT_STREQ(to_string(ExpertStatus::kPose), "pose");
+  EXPECT_STREQ(to_string(ExpertStatus::kAmbiguousPlane), "ambiguous-plane");
+  EXPECT_STREQ(to_string(ExpertStatus::kNoAnswer), "no-answer");
 }
 
 }  // namespace

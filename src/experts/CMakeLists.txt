@@ -1,0 +1,1 @@
+target_sources(uno PRIVATE pose_hypothesis.cpp)
