@@ -1,1 +1,14 @@
-target_sources(uno PRIVATE odometry.cpp odometry_config.cpp track_set.cpp visual_odometry.cpp window_bundle.cpp)
+target_sources(uno PRIVATE
+  backend_scheduler.cpp
+  depth_prior_fitter.cpp
+  initialiser.cpp
+  keyframe_policy.cpp
+  landmark_triangulation.cpp
+  odometry.cpp
+  odometry_config.cpp
+  pending_frame_poser.cpp
+  track_pnp.cpp
+  track_set.cpp
+  tracker.cpp
+  visual_odometry.cpp
+  window_bundle.cpp)

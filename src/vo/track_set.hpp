@@ -46,6 +46,8 @@ class TrackSet {
   std::span<const Vec2> xy_norm() const { return {xy_norm_.data(), count()}; }
 
   std::uint32_t id(int i) const { return id_[i]; }
+  // Ascending (tracks are added with increasing ids and compacted in order).
+  std::span<const std::uint32_t> ids() const { return {id_.data(), count()}; }
   const TrackOrigin& origin(int i) const { return origin_[i]; }
   TrackOrigin& origin(int i) { return origin_[i]; }
   // Invalid until the owner makes it (add() leaves it so).

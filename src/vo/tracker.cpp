@@ -1,0 +1,97 @@
+#include "vo/tracker.hpp"
+
+#include <algorithm>
+
+namespace uno {
+
+Status Tracker::configure(const OdometryConfig& config, const PnpParams& pnp) {
+  const int w = camera_.width();
+  const int h = camera_.height();
+  const int n = config.max_features;
+  affine_refinement_ = config.affine_refinement;
+  for (auto& pyramid : pyramids_) UNO_TRY(pyramid.configure(w, h, config.pyramid_levels));
+  UNO_TRY(detector_.configure(w, h, config.grid_cell_px, kCornerBorderPx));
+  UNO_TRY(klt_.configure(n, KltParams{}));
+  UNO_TRY(pnp_.configure(n, pnp));
+  guess_uv_.resize(n);
+  klt_status_.resize(n);
+  keep_.resize(n);
+  // A detector returns at most one corner per grid cell.
+  corners_.resize(detector_.cells_x() * detector_.cells_y());
+  existing_uv_.resize(n);
+  return ok_status();
+}
+
+void Tracker::next_frame(const ImageView& image, TrackSet& tracks, const SE3* T_cam_world_pred) {
+  current_pyramid_ ^= 1;
+  pyramids_[current_pyramid_].build(image);
+  if (have_previous_) track_features(tracks, T_cam_world_pred);
+  have_previous_ = true;
+}
+
+void Tracker::track_features(TrackSet& tracks, const SE3* T_cam_world_pred) {
+  const int n = tracks.size();
+  if (n == 0) return;
+  const std::span<Vec2f> uv = tracks.uv_px();
+  for (int i = 0; i < n; ++i) {
+    guess_uv_[i] = uv[i];
+    if (T_cam_world_pred == nullptr || !tracks.has_point(i)) continue;
+    Vec2 predicted;
+    if (camera_.project(*T_cam_world_pred * tracks.p_world(i), &predicted) && camera_.in_image(predicted)) {
+      guess_uv_[i] = predicted.cast<float>();
+    }
+  }
+  const ImagePyramid& prev = pyramids_[current_pyramid_ ^ 1];
+  const ImagePyramid& cur = pyramids_[current_pyramid_];
+  klt_.track(prev, cur, uv, std::span<Vec2f>(guess_uv_.data(), n), std::span<TrackStatus>(klt_status_.data(), n));
+
+  const std::span<Vec2> xy = tracks.xy_norm();
+  for (int i = 0; i < n; ++i) {
+    keep_[i] = 0;
+    if (klt_status_[i] != TrackStatus::kTracked) continue;
+    Vec2 xy_new;
+    // A refinement that fails leaves the KLT position (see the refiner).
+    if (affine_refinement_) (void)refiner_.refine(cur.level(0), &tracks.patch(i), &guess_uv_[i]);
+    if (!camera_.undistort(guess_uv_[i].cast<double>(), &xy_new)) continue;
+    uv[i] = guess_uv_[i];
+    xy[i] = xy_new;
+    keep_[i] = 1;
+  }
+  tracks.compact(std::span<const std::uint8_t>(keep_.data(), n));
+}
+
+bool Tracker::detect(TrackSet& tracks, const TrackOrigin& origin) {
+  const int free_slots = tracks.capacity() - tracks.size();
+  if (free_slots <= 0) return false;
+  const int n = tracks.size();
+  const ImageView& image = pyramids_[current_pyramid_].level(0);
+  std::copy(tracks.uv_px().begin(), tracks.uv_px().end(), existing_uv_.begin());
+  const int found = detector_.detect(image, std::span<const Vec2f>(existing_uv_.data(), n),
+                                     std::span<Corner>(corners_.data(), corners_.size()));
+  const int added = std::min(found, free_slots);
+  for (int k = 0; k < added; ++k) {
+    Vec2 xy;
+    if (!camera_.undistort(corners_[k].uv_px.cast<double>(), &xy)) continue;
+    TrackOrigin o = origin;
+    o.xy_norm = xy;
+    tracks.add(next_track_id_++, corners_[k].uv_px, xy, o);
+    if (affine_refinement_) refiner_.make_template(image, corners_[k].uv_px, &tracks.patch(tracks.size() - 1));
+  }
+  return found > free_slots;
+}
+
+std::optional<SE3> Tracker::locate(TrackSet& tracks, const SE3& T_world_pred, std::uint64_t seed) {
+  const int n = tracks.size();
+  const int m = pnp_.gather(tracks, tracks.ids(), tracks.xy_norm());
+  PnpResult r = pnp_.refine(m, T_world_pred.inverse());
+  if (!r.ok || 2 * r.inliers < m) r = pnp_.solve(m, seed);
+  if (!r.ok) return std::nullopt;
+  for (int i = 0; i < n; ++i) keep_[i] = 1;
+  for (int k = 0; k < m; ++k) {
+    if (!pnp_.inlier(k)) keep_[pnp_.track_of(k)] = 0;
+  }
+  tracks.compact(std::span<const std::uint8_t>(keep_.data(), n));
+  return r.T_cam_world.inverse();
+}
+
+}  // namespace uno
