@@ -5,6 +5,7 @@ target_sources(uno PRIVATE
   essential_refinement.cpp
   five_point.cpp
   geometric_expert.cpp
+  geometric_expert_fit.cpp
   homography.cpp
   homography_decomposition.cpp
   homography_ransac.cpp

@@ -17,6 +17,7 @@
 #include "core/prng.hpp"
 #include "experts/pose_expert.hpp"
 #include "geometry/capacity.hpp"
+#include "geometry/essential.hpp"
 #include "geometry/ransac.hpp"
 #include "geometry/relative_pose.hpp"
 #include "uno/result.hpp"
@@ -44,7 +45,14 @@ class GeometricExpert final : public PoseExpert {
   int capacity() const { return capacity_; }
 
  private:
-  struct Fits;
+  // The fit stage's output (geometric_expert_fit.cpp): E's pose and H,
+  // with their inlier counts (masks and errors in the member buffers).
+  struct Fits {
+    PoseCandidate e_pose;
+    int e_inliers = 0;
+    Mat3 H = Mat3::Identity();
+    int h_inliers = 0;
+  };
   struct Selection;
   std::optional<RelativePose> check_input(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur,
                                           std::span<const std::uint8_t> inlier_mask);
@@ -61,6 +69,8 @@ class GeometricExpert final : public PoseExpert {
                                             std::span<std::uint8_t> inlier_mask);
   RelativePose decide_essential(const Fits& fits, const Selection& sel, const char* fallback,
                                 std::span<std::uint8_t> inlier_mask);
+  RelativePose pose_answer(RelativePoseModel model, const PoseCandidate& pose, int inliers, double parallax_deg,
+                           const Selection& sel, const char* reason, std::span<std::uint8_t> inlier_mask) const;
   RelativePose rotation_only(const Selection& sel, const Mat3& R, double parallax_deg, const char* why,
                              std::span<std::uint8_t> inlier_mask) const;
   double median_parallax_deg(const Mat3& R_cur_ref, std::span<const std::uint8_t> mask);
@@ -69,6 +79,19 @@ class GeometricExpert final : public PoseExpert {
   const char* format_reason(const char* format, ...) __attribute__((format(printf, 2, 3)));
 
   static constexpr int kReasonCapacity = 128;
+  // 95 % quantiles of chi^2 with 1 and 2 degrees of freedom: the essential
+  // Sampson error has one, the homography's two. The threshold is read as
+  // the essential one; sigma follows from it.
+  static constexpr double kChi2Dof1 = 3.841;
+  static constexpr double kChi2Dof2 = 5.991;
+  // Refinement runs on the points within kRefineGate thresholds (and in
+  // front of both cameras), under a Cauchy loss of one threshold: a hard
+  // 1-threshold set chosen around the RANSAC model would keep confirming
+  // that model's bias, and outliers that happen to sit near it would pull
+  // further. Model selection counts coverage within the same gate.
+  static constexpr double kRefineGate = 2.0;
+  // H inliers >= this share of E inliers: treat the scene as planar.
+  static constexpr double kPlanarCoverage = 0.9;
 
   RelativePoseParams params_;
   int capacity_ = 0;
