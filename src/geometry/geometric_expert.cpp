@@ -203,11 +203,9 @@ std::optional<RelativePose> GeometricExpert::decide_rotation(const Selection& se
   const std::span<double> err2_r(err2_r_.data(), n);
   for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(*R_rot, xr[i], xc[i]);
   const GricScore gric_rot = compute_gric(kGricRotation, err2_r, sel.support, sel.sigma);
-  const GricScore gric_won = sel.use_h
-                                 ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n), sel.support,
-                                                sel.sigma)
-                                 : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n), sel.support,
-                                                sel.sigma);
+  const GricScore gric_won =
+      sel.use_h ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n), sel.support, sel.sigma)
+                : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n), sel.support, sel.sigma);
   if (!(gric_rot.score <= gric_won.score)) return std::nullopt;
   const double parallax = median_parallax_deg(*R_rot, sel.support);
   return rotation_only(sel, *R_rot, parallax,
@@ -267,8 +265,8 @@ std::optional<RelativePose> GeometricExpert::decide_planar(const Fits& fits, con
                                 planar.alternative_rotation_deg));
   }
   if (low_parallax) {
-    return rotation_only(sel, planar.pose.R_cur_ref, parallax, format_reason("rotation only: parallax %.3f deg", parallax),
-                         inlier_mask);
+    return rotation_only(sel, planar.pose.R_cur_ref, parallax,
+                         format_reason("rotation only: parallax %.3f deg", parallax), inlier_mask);
   }
   return pose_answer(RelativePoseModel::kHomography, planar.pose, inliers, parallax, sel,
                      "planar: the homography explains the inliers", inlier_mask);
@@ -290,8 +288,8 @@ RelativePose GeometricExpert::decide_essential(const Fits& fits, const Selection
   }
   const double parallax = median_parallax_deg(fits.e_pose.R_cur_ref, chosen);
   if (parallax < params_.min_parallax_deg) {
-    return rotation_only(sel, fits.e_pose.R_cur_ref, parallax, format_reason("rotation only: parallax %.3f deg", parallax),
-                         inlier_mask);
+    return rotation_only(sel, fits.e_pose.R_cur_ref, parallax,
+                         format_reason("rotation only: parallax %.3f deg", parallax), inlier_mask);
   }
   return pose_answer(RelativePoseModel::kEssential, fits.e_pose, inliers, parallax, sel, fallback, inlier_mask);
 }

@@ -43,8 +43,9 @@ bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std
   edge.seed = seed;
   hypothesis_ = expert_->propose(edge, std::span<std::uint8_t>(inlier_mask_.data(), n));
   if (hypothesis_.answered()) last_R_ref_cam_ = hypothesis_.R_cur_ref.transpose();
-  const double min_parallax_deg = n < vo_params::kInitFadingSurvival * ref_tracks_ ? vo_params::kInitMinParallaxFadingDeg
-                                                                                 : vo_params::kInitMinParallaxDeg;
+  const double min_parallax_deg = n < vo_params::kInitFadingSurvival * ref_tracks_
+                                      ? vo_params::kInitMinParallaxFadingDeg
+                                      : vo_params::kInitMinParallaxDeg;
   return hypothesis_.status == ExpertStatus::kPose && hypothesis_.median_parallax_deg >= min_parallax_deg;
 }
 

@@ -36,12 +36,14 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
 }
 
-std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const { return Prng::mix(config_.ransac_seed, frame_index); }
+std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {
+  return Prng::mix(config_.ransac_seed, frame_index);
+}
 
 Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
   if (frame.image.width != camera_.width() || frame.image.height != camera_.height()) {
-    return input_error("frame " + std::to_string(frame.index) + ": image is " + std::to_string(frame.image.width) + "x" +
-                       std::to_string(frame.image.height) + ", the camera is calibrated for " +
+    return input_error("frame " + std::to_string(frame.index) + ": image is " + std::to_string(frame.image.width) +
+                       "x" + std::to_string(frame.image.height) + ", the camera is calibrated for " +
                        std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
   }
   ++stats_.frames;

@@ -229,7 +229,8 @@ TEST(VoWithOracleExpert, RotationOnlyAnswersPoseTheFramesWithTheOraclesRotation)
   std::printf("[ drone, rotation-only oracle ] %d frame(s) posed by the oracle's rotation, %d restart(s)\n", exact,
               restarts);
   EXPECT_GE(exact, kFrames / 2);
-  EXPECT_GT(rotation_angle_rad(R_true(0), R_true(kFrames - 1)), 0.05) << "the drone never turned: the test checks nothing";
+  EXPECT_GT(rotation_angle_rad(R_true(0), R_true(kFrames - 1)), 0.05)
+      << "the drone never turned: the test checks nothing";
 }
 
 }  // namespace
