@@ -7,13 +7,8 @@
 #include <numbers>
 
 #include "core/median.hpp"
-#include "core/prng.hpp"
 #include "geometry/cheirality.hpp"
-#include "geometry/essential_ransac.hpp"
-#include "geometry/essential_refinement.hpp"
 #include "geometry/homography.hpp"
-#include "geometry/homography_ransac.hpp"
-#include "geometry/homography_refinement.hpp"
 #include "geometry/model_selection.hpp"
 #include "geometry/planar_pose.hpp"
 #include "geometry/rotation_fit.hpp"
@@ -26,30 +21,9 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// 95 % quantiles of chi^2 with 1 and 2 degrees of freedom: the essential
-// Sampson error has one, the homography's two. The threshold is read as the
-// essential one; sigma follows from it.
-constexpr double kChi2Dof1 = 3.841;
-constexpr double kChi2Dof2 = 5.991;
-
-// Independent PRNG streams for the two RANSACs, derived from the caller's seed.
-constexpr std::uint64_t kEssentialStream = 0xE55E;
-constexpr std::uint64_t kHomographyStream = 0x4030;
-
-constexpr int kMinRansacIterations = 8;
-// Refinement alternates with re-classification. It runs on the points
-// within kRefineGate thresholds (and in front of both cameras), under a
-// Cauchy loss of one threshold: a hard 1-threshold set chosen around the
-// RANSAC model would keep confirming that model's bias, and outliers that
-// happen to sit near it would pull further.
-constexpr int kRefineRounds = 3;
-constexpr double kRefineGate = 2.0;
-
 // The noise estimate for GRIC stays within this factor of the one implied
 // by the threshold (a handful of residuals must not swing it arbitrarily).
 constexpr double kSigmaRange = 4.0;
-// H inliers >= this share of E inliers: treat the scene as planar.
-constexpr double kPlanarCoverage = 0.9;
 // Two ambiguous plane decompositions whose rotations agree this closely
 // still give a usable rotation-only answer.
 constexpr double kRotationAgreementDeg = 0.1;
@@ -60,132 +34,18 @@ constexpr double kGricMarginForFullTrust = 1.0;  // GRIC units per scored point
 
 }  // namespace
 
-const char* to_string(RelativePoseModel model) {
-  switch (model) {
-    case RelativePoseModel::kEssential:
-      return "essential";
-    case RelativePoseModel::kHomography:
-      return "homography";
-    case RelativePoseModel::kRotationOnly:
-      return "rotation-only";
-    case RelativePoseModel::kFailed:
-      return "failed";
-  }
-  return "unknown";
-}
-
-struct GeometricExpert::Fits {
-  PoseCandidate e_pose;
-  int e_inliers = 0;
-  Mat3 H = Mat3::Identity();
-  int h_inliers = 0;
+// The outcome of model selection, and what every decision after it reads.
+struct GeometricExpert::Selection {
+  int n = 0;
+  int min_support = 0;
+  bool h_ok = false;
+  bool use_h = false;         // the homography won (or E has too little support)
+  bool planar_scene = false;  // H covers nearly all of E's inliers
+  double selection_trust = 1.0;
+  double sigma = 0.0;         // noise estimate for GRIC
+  std::span<const std::uint8_t> support;  // the winner's inliers
+  int support_inliers = 0;
 };
-
-Status GeometricExpert::configure(int max_points, const RelativePoseParams& params) {
-  if (max_points < 1 || max_points > kMaxGeometryPoints) {
-    return usage_error("geometric expert: max_points " + std::to_string(max_points) + " outside [1, " +
-                       std::to_string(kMaxGeometryPoints) + "]");
-  }
-  if (!(params.inlier_threshold_norm > 0) || !std::isfinite(params.inlier_threshold_norm)) {
-    return usage_error("geometric expert: inlier_threshold_norm must be positive and finite");
-  }
-  if (params.max_iterations < 1) return usage_error("geometric expert: max_iterations must be >= 1");
-  if (!(params.confidence > 0 && params.confidence < 1)) {
-    return usage_error("geometric expert: confidence must be in (0, 1)");
-  }
-  if (params.min_inliers < kFivePointSampleSize) {
-    return usage_error("geometric expert: min_inliers must be >= " + std::to_string(kFivePointSampleSize));
-  }
-  if (!(params.min_parallax_deg >= 0) || !std::isfinite(params.min_parallax_deg)) {
-    return usage_error("geometric expert: min_parallax_deg must be >= 0");
-  }
-  if (!(params.min_inlier_ratio >= 0 && params.min_inlier_ratio <= 1)) {
-    return usage_error("geometric expert: min_inlier_ratio must be in [0, 1]");
-  }
-  if (params.refine_iterations < 0) return usage_error("geometric expert: refine_iterations must be >= 0");
-
-  params_ = params;
-  capacity_ = max_points;
-  const auto n = static_cast<std::size_t>(max_points);
-  x_ref_.assign(n, Vec3::Zero());
-  x_cur_.assign(n, Vec3::Zero());
-  mask_e_.assign(n, 0);
-  mask_h_.assign(n, 0);
-  mask_union_.assign(n, 0);
-  err2_e_.assign(n, 0.0);
-  err2_h_.assign(n, 0.0);
-  err2_r_.assign(n, 0.0);
-  scratch_.assign(n, 0.0);
-  return ok_status();
-}
-
-bool GeometricExpert::load(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur) {
-  for (std::size_t i = 0; i < xy_ref.size(); ++i) {
-    if (!xy_ref[i].allFinite() || !xy_cur[i].allFinite()) return false;
-    x_ref_[i] = Vec3(xy_ref[i].x(), xy_ref[i].y(), 1.0);
-    x_cur_[i] = Vec3(xy_cur[i].x(), xy_cur[i].y(), 1.0);
-  }
-  return true;
-}
-
-GeometricExpert::Fits GeometricExpert::fit_models(int n, std::uint64_t seed) {
-  const std::span<const Vec3> xr(x_ref_.data(), n);
-  const std::span<const Vec3> xc(x_cur_.data(), n);
-  const std::span<std::uint8_t> mask_e(mask_e_.data(), n);
-  const std::span<std::uint8_t> mask_h(mask_h_.data(), n);
-  const std::span<double> err2_e(err2_e_.data(), n);
-  const std::span<double> err2_h(err2_h_.data(), n);
-  const double thr2_e = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
-  const double thr2_h = thr2_e * (kChi2Dof2 / kChi2Dof1);
-  LmOptions lm;
-  lm.max_iterations = params_.refine_iterations;
-
-  RansacParams ransac;
-  ransac.max_iterations = params_.max_iterations;
-  ransac.min_iterations = std::min(kMinRansacIterations, params_.max_iterations);
-  ransac.confidence = params_.confidence;
-  Fits fits;
-
-  ransac.threshold_sq = thr2_e;
-  Prng prng_e(Prng::mix(seed, kEssentialStream));
-  constexpr double gate2 = kRefineGate * kRefineGate;
-  LocalOptimization lo;
-  lo.scratch_mask = std::span<std::uint8_t>(mask_union_.data(), n);
-  lo.gate_threshold_sq = thr2_e * gate2;
-  lo.cauchy_scale = params_.inlier_threshold_norm;
-  const EssentialHypothesis eh = ransac_essential(xr, xc, ransac, prng_e, &lo);
-  if (eh.valid()) {
-    classify_essential(eh.E, xr, xc, thr2_e, mask_e);
-    fits.e_pose = choose_essential_pose(eh.E, xr, xc, mask_e).pose;
-    for (int round = 0; round < kRefineRounds; ++round) {
-      const Mat3 E = essential_from_pose(fits.e_pose.R_cur_ref, fits.e_pose.t_cur_ref);
-      classify_essential(E, xr, xc, thr2_e * gate2, mask_e);
-      keep_in_front(fits.e_pose, xr, xc, mask_e);
-      refine_essential_pose(xr, xc, mask_e, fits.e_pose, lm, params_.inlier_threshold_norm);
-    }
-    const Mat3 E = essential_from_pose(fits.e_pose.R_cur_ref, fits.e_pose.t_cur_ref);
-    fits.e_inliers = classify_essential(E, xr, xc, thr2_e, mask_e, err2_e);
-  } else {
-    std::fill(mask_e.begin(), mask_e.end(), 0);
-  }
-
-  ransac.threshold_sq = thr2_h;
-  Prng prng_h(Prng::mix(seed, kHomographyStream));
-  // Were the scene planar, the plane would carry (nearly) all of E's inliers.
-  const double expected_plane_share = kPlanarCoverage * fits.e_inliers / n;
-  const HomographyHypothesis hh = ransac_homography(xr, xc, ransac, prng_h, expected_plane_share);
-  if (hh.valid()) {
-    fits.H = hh.H;
-    for (int round = 0; round < kRefineRounds; ++round) {
-      classify_homography(fits.H, xr, xc, thr2_h * gate2, mask_h);
-      refine_homography(xr, xc, mask_h, fits.H, lm, std::sqrt(thr2_h));
-    }
-    fits.h_inliers = classify_homography(fits.H, xr, xc, thr2_h, mask_h, err2_h);
-  } else {
-    std::fill(mask_h.begin(), mask_h.end(), 0);
-  }
-  return fits;
-}
 
 double GeometricExpert::median_parallax_deg(const Mat3& R_cur_ref, std::span<const std::uint8_t> mask) {
   int count = 0;
@@ -196,6 +56,11 @@ double GeometricExpert::median_parallax_deg(const Mat3& R_cur_ref, std::span<con
   return upper_median_in_place(std::span<double>(scratch_.data(), static_cast<std::size_t>(count))) * kRadToDeg;
 }
 
+double GeometricExpert::parallax_trust(double parallax_deg) const {
+  if (params_.min_parallax_deg <= 0) return 1.0;
+  return std::min(1.0, parallax_deg / (kFullTrustParallaxMultiple * params_.min_parallax_deg));
+}
+
 const char* GeometricExpert::format_reason(const char* format, ...) {
   va_list args;
   va_start(args, format);
@@ -204,66 +69,108 @@ const char* GeometricExpert::format_reason(const char* format, ...) {
   return reason_;
 }
 
-RelativePose GeometricExpert::failed(const char* reason) {
+RelativePose GeometricExpert::failed(ExpertStatus status, const char* reason) {
   RelativePose out;
+  out.status = status;
   out.model = RelativePoseModel::kFailed;
   out.reason = reason;
   return out;
+}
+
+std::optional<RelativePose> GeometricExpert::check_input(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur,
+                                                         std::span<const std::uint8_t> inlier_mask) {
+  if (capacity_ == 0) return failed(ExpertStatus::kNotConfigured, "not configured");
+  if (xy_ref.size() != xy_cur.size()) {
+    return failed(ExpertStatus::kBadInput, "bad input: reference and current point counts differ");
+  }
+  if (inlier_mask.size() < xy_ref.size()) {
+    return failed(ExpertStatus::kBadInput, "bad input: inlier_mask shorter than the point list");
+  }
+  if (xy_ref.size() > static_cast<std::size_t>(capacity_)) {
+    return failed(ExpertStatus::kBadInput,
+                  format_reason("bad input: %zu points exceed the configured %d", xy_ref.size(), capacity_));
+  }
+  const int n = static_cast<int>(xy_ref.size());
+  if (n < params_.min_inliers) {
+    return failed(ExpertStatus::kTooFewPoints, format_reason("too few points: %d, need %d", n, params_.min_inliers));
+  }
+  if (!load(xy_ref, xy_cur)) return failed(ExpertStatus::kBadInput, "bad input: non-finite coordinates");
+  return std::nullopt;
+}
+
+PoseHypothesis GeometricExpert::propose(const ExpertInput& edge, std::span<std::uint8_t> inlier_mask) {
+  return estimate(edge.xy_ref, edge.xy_cur, edge.seed, inlier_mask);
 }
 
 RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<const Vec2> xy_cur, std::uint64_t seed,
                                        std::span<std::uint8_t> inlier_mask) {
   std::fill(inlier_mask.begin(), inlier_mask.end(), 0);
   reason_[0] = '\0';
-  if (capacity_ == 0) return failed("not configured");
-  if (xy_ref.size() != xy_cur.size()) return failed("bad input: reference and current point counts differ");
-  if (inlier_mask.size() < xy_ref.size()) return failed("bad input: inlier_mask shorter than the point list");
-  if (xy_ref.size() > static_cast<std::size_t>(capacity_)) {
-    return failed(format_reason("bad input: %zu points exceed the configured %d", xy_ref.size(), capacity_));
-  }
-  const int n = static_cast<int>(xy_ref.size());
+  std::optional<RelativePose> out = check_input(xy_ref, xy_cur, inlier_mask);
+  if (!out) out = estimate_loaded(static_cast<int>(xy_ref.size()), seed, inlier_mask);
+  out->points = static_cast<int>(xy_ref.size());
+  return *out;
+}
+
+RelativePose GeometricExpert::estimate_loaded(int n, std::uint64_t seed, std::span<std::uint8_t> inlier_mask) {
   const int min_support =
       std::max(params_.min_inliers, static_cast<int>(std::ceil(params_.min_inlier_ratio * static_cast<double>(n))));
-  if (n < params_.min_inliers) {
-    return failed(format_reason("too few points: %d, need %d", n, params_.min_inliers));
-  }
-  if (!load(xy_ref, xy_cur)) return failed("bad input: non-finite coordinates");
-
-  const std::span<const Vec3> xr(x_ref_.data(), n);
-  const std::span<const Vec3> xc(x_cur_.data(), n);
-  const std::span<const std::uint8_t> mask_e(mask_e_.data(), n);
-  const std::span<const std::uint8_t> mask_h(mask_h_.data(), n);
-  const std::span<std::uint8_t> chosen(mask_union_.data(), n);
   const Fits fits = fit_models(n, seed);
-  const bool e_ok = fits.e_inliers >= min_support;
-  const bool h_ok = fits.h_inliers >= min_support;
-  if (!e_ok && !h_ok) {
-    return failed(format_reason("too few inliers: essential %d, homography %d of %d points, need %d", fits.e_inliers,
+  if (fits.e_inliers < min_support && fits.h_inliers < min_support) {
+    return failed(ExpertStatus::kTooFewInliers,
+                  format_reason("too few inliers: essential %d, homography %d of %d points, need %d", fits.e_inliers,
                                 fits.h_inliers, n, min_support));
   }
-
-  // Model selection on the points either model explains: points both reject
-  // say nothing about which is right, and would favour E by their lower cap.
-  // sigma comes from the essential residuals (one constraint, least biased
-  // by the choice of model), within the refinement gate.
-  const std::span<const double> err2_e(err2_e_.data(), n);
-  const std::span<const double> err2_h(err2_h_.data(), n);
-  const double thr2 = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
-  const double thr2_h = thr2 * (kChi2Dof2 / kChi2Dof1);
-  const double sigma_nominal = params_.inlier_threshold_norm / std::sqrt(kChi2Dof1);
-  double sigma = sigma_nominal;
-  if (e_ok) {
-    for (int i = 0; i < n; ++i) chosen[i] = err2_e[i] < kRefineGate * kRefineGate * thr2 ? 1 : 0;
-    sigma = std::clamp(robust_sigma(err2_e, chosen, 1, std::span<double>(scratch_.data(), n)),
-                       sigma_nominal / kSigmaRange, sigma_nominal * kSigmaRange);
+  const Selection sel = select_model(fits, n, min_support);
+  Mat3 R_rot;
+  if (std::optional<RelativePose> out = decide_rotation(sel, inlier_mask, &R_rot)) return *out;
+  const char* fallback = "";
+  Selection essential = sel;
+  if (sel.use_h) {
+    if (std::optional<RelativePose> out = decide_planar(fits, sel, R_rot, inlier_mask)) return *out;
+    if (sel.planar_scene) {
+      return failed(ExpertStatus::kNoPlanarDecomposition, "planar: no physically possible homography decomposition");
+    }
+    fallback = "planar decomposition failed: essential used";
+    essential.selection_trust = 0.5;
   }
-  bool use_h = !e_ok;
-  bool planar_scene = !e_ok;
-  double selection_trust = 1.0;
-  if (e_ok && h_ok) {
+  return decide_essential(fits, essential, fallback, inlier_mask);
+}
+
+// sigma comes from the essential residuals (one constraint, least biased
+// by the choice of model), within the refinement gate.
+double GeometricExpert::noise_sigma(int n, bool e_ok) {
+  const double thr2 = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
+  const double sigma_nominal = params_.inlier_threshold_norm / std::sqrt(kChi2Dof1);
+  if (!e_ok) return sigma_nominal;
+  const std::span<const double> err2_e(err2_e_.data(), n);
+  const std::span<std::uint8_t> chosen(mask_union_.data(), n);
+  for (int i = 0; i < n; ++i) chosen[i] = err2_e[i] < kRefineGate * kRefineGate * thr2 ? 1 : 0;
+  return std::clamp(robust_sigma(err2_e, chosen, 1, std::span<double>(scratch_.data(), n)),
+                    sigma_nominal / kSigmaRange, sigma_nominal * kSigmaRange);
+}
+
+// Model selection on the points either model explains: points both reject
+// say nothing about which is right, and would favour E by their lower cap.
+GeometricExpert::Selection GeometricExpert::select_model(const Fits& fits, int n, int min_support) {
+  Selection sel;
+  sel.n = n;
+  sel.min_support = min_support;
+  const bool e_ok = fits.e_inliers >= min_support;
+  sel.h_ok = fits.h_inliers >= min_support;
+  sel.sigma = noise_sigma(n, e_ok);
+  sel.use_h = !e_ok;
+  sel.planar_scene = !e_ok;
+  if (e_ok && sel.h_ok) {
+    const std::span<const std::uint8_t> mask_e(mask_e_.data(), n);
+    const std::span<const std::uint8_t> mask_h(mask_h_.data(), n);
+    const std::span<const double> err2_e(err2_e_.data(), n);
+    const std::span<const double> err2_h(err2_h_.data(), n);
+    const std::span<std::uint8_t> chosen(mask_union_.data(), n);
+    const double thr2_h = params_.inlier_threshold_norm * params_.inlier_threshold_norm * (kChi2Dof2 / kChi2Dof1);
     for (int i = 0; i < n; ++i) chosen[i] = (mask_e[i] | mask_h[i]) != 0 ? 1 : 0;
-    const GricScore gric_e = compute_gric(kGricEssential, err2_e, chosen, sigma);
-    const GricScore gric_h = compute_gric(kGricHomography, err2_h, chosen, sigma);
+    const GricScore gric_e = compute_gric(kGricEssential, err2_e, chosen, sel.sigma);
+    const GricScore gric_h = compute_gric(kGricHomography, err2_h, chosen, sel.sigma);
     // A homography that also covers nearly all of E's inliers means a
     // (nearly) planar scene, where the five-point pose has a twin: the
     // planar path, which knows how to tell them apart or refuse, takes it.
@@ -272,112 +179,136 @@ RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<c
     // faster than E's.
     int covered = 0;
     for (int i = 0; i < n; ++i) covered += mask_e[i] != 0 && err2_h[i] < kRefineGate * kRefineGate * thr2_h ? 1 : 0;
-    planar_scene = covered >= kPlanarCoverage * fits.e_inliers;
-    use_h = planar_scene || gric_h.score < gric_e.score;
+    sel.planar_scene = covered >= kPlanarCoverage * fits.e_inliers;
+    sel.use_h = sel.planar_scene || gric_h.score < gric_e.score;
     const double margin = std::abs(gric_h.score - gric_e.score) / std::max(gric_e.points, 1);
-    selection_trust = std::clamp(0.5 + 0.5 * margin / kGricMarginForFullTrust, 0.5, 1.0);
+    sel.selection_trust = std::clamp(0.5 + 0.5 * margin / kGricMarginForFullTrust, 0.5, 1.0);
   }
+  sel.support = std::span<const std::uint8_t>(sel.use_h ? mask_h_.data() : mask_e_.data(), n);
+  sel.support_inliers = sel.use_h ? fits.h_inliers : fits.e_inliers;
+  return sel;
+}
 
-  // Pure rotation is a third model: if it explains the winner's support as
-  // well (GRIC, 3 parameters), no translation is observable at all.
-  const std::span<const std::uint8_t> support = use_h ? mask_h : mask_e;
-  Mat3 R_rot;
-  if (!fit_rotation(xr, xc, support, R_rot)) return failed("degenerate: the inlier bearings do not fix a rotation");
+// Pure rotation is a third model: if it explains the winner's support as
+// well (GRIC, 3 parameters), no translation is observable at all. R_rot
+// (the Kabsch fit) is also the rotation the planar decision falls back to.
+std::optional<RelativePose> GeometricExpert::decide_rotation(const Selection& sel, std::span<std::uint8_t> inlier_mask,
+                                                             Mat3* R_rot) {
+  const int n = sel.n;
+  const std::span<const Vec3> xr(x_ref_.data(), n);
+  const std::span<const Vec3> xc(x_cur_.data(), n);
+  if (!fit_rotation(xr, xc, sel.support, *R_rot)) {
+    return failed(ExpertStatus::kDegenerate, "degenerate: the inlier bearings do not fix a rotation");
+  }
   const std::span<double> err2_r(err2_r_.data(), n);
-  for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(R_rot, xr[i], xc[i]);
-  const GricScore gric_rot = compute_gric(kGricRotation, err2_r, support, sigma);
-  const GricScore gric_won = use_h ? compute_gric(kGricHomography, err2_h, support, sigma)
-                                   : compute_gric(kGricEssential, err2_e, support, sigma);
-  // R is the Kabsch fit when no translation is detectable at all, and the
-  // accepted model's own R when a translation is detected but too small to
-  // triangulate with: there the model still accounts for the translation's
-  // flow, which a pure rotation would absorb into R.
-  auto rotation_only = [&](const Mat3& R, double parallax_deg, const char* why) {
-    std::copy(support.begin(), support.end(), inlier_mask.begin());
-    RelativePose out;
-    out.model = RelativePoseModel::kRotationOnly;
-    out.R_cur_ref = R;
-    out.inliers = use_h ? fits.h_inliers : fits.e_inliers;
-    out.confidence = static_cast<double>(out.inliers) / n;
-    out.median_parallax_deg = parallax_deg;
-    out.planar = h_ok;
-    out.low_parallax = true;
-    out.reason = why;
-    return out;
-  };
-  if (gric_rot.score <= gric_won.score) {
-    const double parallax = median_parallax_deg(R_rot, support);
-    return rotation_only(R_rot, parallax,
-                         format_reason("rotation only: parallax %.3f deg, no translation detected", parallax));
-  }
+  for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(*R_rot, xr[i], xc[i]);
+  const GricScore gric_rot = compute_gric(kGricRotation, err2_r, sel.support, sel.sigma);
+  const GricScore gric_won =
+      sel.use_h ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n), sel.support, sel.sigma)
+                : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n), sel.support, sel.sigma);
+  if (!(gric_rot.score <= gric_won.score)) return std::nullopt;
+  const double parallax = median_parallax_deg(*R_rot, sel.support);
+  return rotation_only(sel, *R_rot, parallax,
+                       format_reason("rotation only: parallax %.3f deg, no translation detected", parallax),
+                       inlier_mask);
+}
+
+// R is the Kabsch fit when no translation is detectable at all, and the
+// accepted model's own R when a translation is detected but too small to
+// triangulate with: there the model still accounts for the translation's
+// flow, which a pure rotation would absorb into R.
+RelativePose GeometricExpert::rotation_only(const Selection& sel, const Mat3& R, double parallax_deg, const char* why,
+                                            std::span<std::uint8_t> inlier_mask) const {
+  std::copy(sel.support.begin(), sel.support.end(), inlier_mask.begin());
+  RelativePose out;
+  out.status = ExpertStatus::kRotationOnly;
+  out.model = RelativePoseModel::kRotationOnly;
+  out.R_cur_ref = R;
+  out.inliers = sel.support_inliers;
+  out.confidence = static_cast<double>(out.inliers) / sel.n;
+  out.median_parallax_deg = parallax_deg;
+  out.planar = sel.h_ok;
+  out.low_parallax = true;
+  out.reason = why;
+  return out;
+}
+
+// nullopt: the homography has no physically possible decomposition.
+std::optional<RelativePose> GeometricExpert::decide_planar(const Fits& fits, const Selection& sel, const Mat3& R_rot,
+                                                           std::span<std::uint8_t> inlier_mask) {
+  const int n = sel.n;
+  const std::span<const Vec3> xr(x_ref_.data(), n);
+  const std::span<const Vec3> xc(x_cur_.data(), n);
+  const std::span<const std::uint8_t> mask_h(mask_h_.data(), n);
+  const std::span<std::uint8_t> chosen(mask_union_.data(), n);
+  PlanarPoseParams planar_params;
+  planar_params.essential_threshold_sq = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
+  const PlanarPose planar = choose_planar_pose(fits.H, xr, xc, mask_h, planar_params);
+  if (!planar.ok) return std::nullopt;
   const double tan_min_parallax = det_tan(params_.min_parallax_deg * kDegToRad);
-  auto parallax_trust = [&](double parallax_deg) {
-    if (params_.min_parallax_deg <= 0) return 1.0;
-    return std::min(1.0, parallax_deg / (kFullTrustParallaxMultiple * params_.min_parallax_deg));
-  };
-
-  const char* fallback = "";
-  if (use_h) {
-    PlanarPoseParams planar_params;
-    planar_params.essential_threshold_sq = params_.inlier_threshold_norm * params_.inlier_threshold_norm;
-    const PlanarPose planar = choose_planar_pose(fits.H, xr, xc, mask_h, planar_params);
-    if (planar.ok && (planar.pure_rotation || planar.translation_over_depth < tan_min_parallax)) {
-      return rotation_only(R_rot, median_parallax_deg(R_rot, support),
-                           format_reason("rotation only: homography translation %.4f of the plane depth",
-                                         planar.translation_over_depth));
-    }
-    if (planar.ok) {
-      std::copy(mask_h.begin(), mask_h.end(), chosen.begin());
-      const int inliers = keep_in_front(planar.pose, xr, xc, chosen);
-      const double parallax = median_parallax_deg(planar.pose.R_cur_ref, chosen);
-      const bool low_parallax = parallax < params_.min_parallax_deg;
-      if (planar.ambiguous && !(low_parallax && planar.alternative_rotation_deg < kRotationAgreementDeg)) {
-        // Both decompositions reproduce every correspondence and keep every
-        // point visible; the five-point model has the same two-fold
-        // ambiguity on a plane. Picking one would be a coin toss.
-        return failed(format_reason("planar: two decompositions fit equally well (rotations %.1f deg apart)",
-                                    planar.alternative_rotation_deg));
-      }
-      if (low_parallax) {
-        return rotation_only(planar.pose.R_cur_ref, parallax,
-                             format_reason("rotation only: parallax %.3f deg", parallax));
-      }
-      std::copy(chosen.begin(), chosen.end(), inlier_mask.begin());
-      RelativePose out;
-      out.model = RelativePoseModel::kHomography;
-      out.R_cur_ref = planar.pose.R_cur_ref;
-      out.t_cur_ref = planar.pose.t_cur_ref;
-      out.inliers = inliers;
-      out.median_parallax_deg = parallax;
-      out.planar = true;
-      out.confidence = static_cast<double>(inliers) / n * parallax_trust(parallax) * selection_trust;
-      out.reason = "planar: the homography explains the inliers";
-      return out;
-    }
-    if (planar_scene) return failed("planar: no physically possible homography decomposition");
-    fallback = "planar decomposition failed: essential used";
-    selection_trust = 0.5;
+  if (planar.pure_rotation || planar.translation_over_depth < tan_min_parallax) {
+    return rotation_only(sel, R_rot, median_parallax_deg(R_rot, sel.support),
+                         format_reason("rotation only: homography translation %.4f of the plane depth",
+                                       planar.translation_over_depth),
+                         inlier_mask);
   }
+  std::copy(mask_h.begin(), mask_h.end(), chosen.begin());
+  const int inliers = keep_in_front(planar.pose, xr, xc, chosen);
+  const double parallax = median_parallax_deg(planar.pose.R_cur_ref, chosen);
+  const bool low_parallax = parallax < params_.min_parallax_deg;
+  if (planar.ambiguous && !(low_parallax && planar.alternative_rotation_deg < kRotationAgreementDeg)) {
+    // Both decompositions reproduce every correspondence and keep every
+    // point visible; the five-point model has the same two-fold
+    // ambiguity on a plane. Picking one would be a coin toss.
+    return failed(ExpertStatus::kAmbiguousPlane,
+                  format_reason("planar: two decompositions fit equally well (rotations %.1f deg apart)",
+                                planar.alternative_rotation_deg));
+  }
+  if (low_parallax) {
+    return rotation_only(sel, planar.pose.R_cur_ref, parallax,
+                         format_reason("rotation only: parallax %.3f deg", parallax), inlier_mask);
+  }
+  return pose_answer(RelativePoseModel::kHomography, planar.pose, inliers, parallax, sel,
+                     "planar: the homography explains the inliers", inlier_mask);
+}
 
+RelativePose GeometricExpert::decide_essential(const Fits& fits, const Selection& sel, const char* fallback,
+                                               std::span<std::uint8_t> inlier_mask) {
+  const int n = sel.n;
+  const std::span<const Vec3> xr(x_ref_.data(), n);
+  const std::span<const Vec3> xc(x_cur_.data(), n);
+  const std::span<const std::uint8_t> mask_e(mask_e_.data(), n);
+  const std::span<std::uint8_t> chosen(mask_union_.data(), n);
   std::copy(mask_e.begin(), mask_e.end(), chosen.begin());
   const int inliers = keep_in_front(fits.e_pose, xr, xc, chosen);
-  if (inliers < min_support) {
-    return failed(format_reason("cheirality: %d of %d inliers in front of both cameras, need %d", inliers,
-                                fits.e_inliers, min_support));
+  if (inliers < sel.min_support) {
+    return failed(ExpertStatus::kCheirality,
+                  format_reason("cheirality: %d of %d inliers in front of both cameras, need %d", inliers,
+                                fits.e_inliers, sel.min_support));
   }
   const double parallax = median_parallax_deg(fits.e_pose.R_cur_ref, chosen);
   if (parallax < params_.min_parallax_deg) {
-    return rotation_only(fits.e_pose.R_cur_ref, parallax, format_reason("rotation only: parallax %.3f deg", parallax));
+    return rotation_only(sel, fits.e_pose.R_cur_ref, parallax,
+                         format_reason("rotation only: parallax %.3f deg", parallax), inlier_mask);
   }
-  std::copy(chosen.begin(), chosen.end(), inlier_mask.begin());
+  return pose_answer(RelativePoseModel::kEssential, fits.e_pose, inliers, parallax, sel, fallback, inlier_mask);
+}
+
+// A full answer (R and unit t) on the inliers in mask_union_.
+RelativePose GeometricExpert::pose_answer(RelativePoseModel model, const PoseCandidate& pose, int inliers,
+                                          double parallax_deg, const Selection& sel, const char* reason,
+                                          std::span<std::uint8_t> inlier_mask) const {
+  std::copy_n(mask_union_.begin(), sel.n, inlier_mask.begin());
   RelativePose out;
-  out.model = RelativePoseModel::kEssential;
-  out.R_cur_ref = fits.e_pose.R_cur_ref;
-  out.t_cur_ref = fits.e_pose.t_cur_ref;
+  out.status = ExpertStatus::kPose;
+  out.model = model;
+  out.R_cur_ref = pose.R_cur_ref;
+  out.t_cur_ref = pose.t_cur_ref;
   out.inliers = inliers;
-  out.median_parallax_deg = parallax;
-  out.confidence = static_cast<double>(inliers) / n * parallax_trust(parallax) * selection_trust;
-  out.reason = fallback;
+  out.median_parallax_deg = parallax_deg;
+  out.planar = model == RelativePoseModel::kHomography;
+  out.confidence = static_cast<double>(inliers) / sel.n * parallax_trust(parallax_deg) * sel.selection_trust;
+  out.reason = reason;
   return out;
 }
 
