@@ -5,11 +5,12 @@ function(uno_add_bench name)
   add_executable(${name} ${ARGN})
   # tests/support: the data-directory lookup the tests use too (data_dir.hpp);
   # tests/: the scenes' random draws (support/random_draws.hpp).
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support
                                              ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests)
   # Real frames when the shared data is there ($UNO_DATA_DIR overrides).
   target_compile_definitions(${name} PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  target_link_libraries(${name} PRIVATE uno benchmark::benchmark benchmark::benchmark_main)
+  # uno_tools (and through it uno): the benchmarks read datasets and render scenes.
+  target_link_libraries(${name} PRIVATE uno_tools benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
 foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration)

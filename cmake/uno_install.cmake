@@ -1,5 +1,5 @@
 # cmake --install: the CLI, the static libraries, the public headers, the
-# CMake package (find_package(uno) -> uno::uno) and the deployment examples
+# CMake package (find_package(uno) -> uno::uno, uno::uno_tools) and the deployment examples
 # (platform/deploy). Two components, which are also the two .deb packages
 # (cmake/uno_package.cmake): runtime (what a board needs) and dev (what a
 # program linking uno needs). Without --component both are installed.
@@ -25,17 +25,22 @@ install(CODE "
 install(FILES ${PROJECT_BINARY_DIR}/deploy/uno.service DESTINATION lib/systemd/system COMPONENT runtime)
 
 # ---- dev: static libraries, headers, CMake package ----
-# uno (libuno.a) links uno_pipeline (libuno_pipeline.a) and the build's
-# ABI settings (uno_build_flags: EIGEN_DONT_VECTORIZE, EIGEN_MAX_ALIGN_BYTES=0,
-# -ffp-contract=off, C++20); users link uno::uno alone.
-set_target_properties(uno_pipeline PROPERTIES EXPORT_NAME pipeline)
+# uno (libuno.a, the estimator) carries the build's ABI settings
+# (uno_build_flags: EIGEN_DONT_VECTORIZE, EIGEN_MAX_ALIGN_BYTES=0,
+# -ffp-contract=off, C++20); uno_tools (libuno_tools.a) links uno. Two export
+# sets, so that find_package(uno) imports uno::uno without the tools'
+# libraries (cmake/unoConfig.cmake.in).
 set_target_properties(uno_build_flags PROPERTIES EXPORT_NAME build_flags)
-install(TARGETS uno uno_pipeline uno_build_flags EXPORT unoTargets
+install(TARGETS uno uno_build_flags EXPORT unoTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS uno_tools EXPORT unoToolsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/uno DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT unoTargets NAMESPACE uno:: DESTINATION ${UNO_INSTALL_CMAKEDIR} COMPONENT dev)
+install(EXPORT unoToolsTargets NAMESPACE uno:: DESTINATION ${UNO_INSTALL_CMAKEDIR} COMPONENT dev)
 configure_package_config_file(cmake/unoConfig.cmake.in ${PROJECT_BINARY_DIR}/cmake/unoConfig.cmake
                               INSTALL_DESTINATION ${UNO_INSTALL_CMAKEDIR})
 # 0.x: minor versions may break the API.

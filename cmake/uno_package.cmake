@@ -1,7 +1,7 @@
 # CPack: two Debian packages per architecture, from the install components
 # of cmake/uno_install.cmake:
 #   uno      the CLI, the example systemd unit and config (what a board needs)
-#   uno-dev  libuno.a, libuno_pipeline.a, include/uno, find_package(uno)
+#   uno-dev  libuno.a, libuno_tools.a, include/uno, find_package(uno)
 # The architecture is the target's (a cross build dir packages for the
 # board), not the build machine's:
 #   cmake --build build --target package         -> build/uno_0.1.0_amd64.deb, uno-dev_...
@@ -43,7 +43,7 @@ if(UNO_WITH_LIBCAMERA)
   string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS ", libcamera0.0.3")
   set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "libcamera-ipa")
 endif()
-# Linking libuno.a needs the headers and the libraries behind its link interface.
+# Linking libuno.a needs Eigen; libuno_tools.a also OpenCV core, libpng and libjpeg.
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev, libopencv-core-dev, libpng-dev, libjpeg62-turbo-dev")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "uno command-line tool (uno run/record/eval), example systemd unit and config")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "uno static libraries, C++ headers and CMake package (find_package(uno))")

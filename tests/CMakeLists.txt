@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Shared test helpers (data directory lookup, temporary folders).
 add_library(uno_test_support INTERFACE)
-target_include_directories(uno_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(uno_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 # Tests look for ../shared/data next to the project unless UNO_DATA_DIR says otherwise.
 target_compile_definitions(uno_test_support INTERFACE
   UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -17,7 +17,8 @@ target_link_libraries(uno_allocation_counter PRIVATE uno_build_flags)
 add_library(uno_malloc_counter OBJECT support/malloc_counter.cpp)
 target_link_libraries(uno_malloc_counter PRIVATE uno_build_flags)
 
-# uno_add_test(NAME source... [LABELS label...])
+# uno_add_test(NAME source... [LABELS label...]): links the estimator (uno);
+# a test of the tools links uno_tools as well.
 function(uno_add_test name)
   cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
@@ -30,3 +31,5 @@ foreach(area core camera io dataset eval frontend geometry pose backend syntheti
     add_subdirectory(${area})
   endif()
 endforeach()
+# The estimator links alone: no libpng, libjpeg or OpenCV (tests/link).
+add_subdirectory(link)

@@ -1,5 +1,4 @@
 # focal_check: a plain program (no Google Benchmark): it prints a figure
 # about the data, not a timing.
 add_executable(focal_check focal_check.cpp)
-target_include_directories(focal_check PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(focal_check PRIVATE uno)
+target_link_libraries(focal_check PRIVATE uno_tools)

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "eval/focal_consistency.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
 #include "uno/image.hpp"
-#include "uno/image_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 namespace uno {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno::bench {
 namespace {

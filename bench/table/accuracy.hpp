@@ -1,5 +1,5 @@
 // Accuracy of an estimated trajectory against ground truth, with uno's own
-// evaluation (include/uno/eval.hpp), as `uno eval` computes it.
+// evaluation (include/uno/tools/eval.hpp), as `uno eval` computes it.
 #pragma once
 
 #include "run_metrics.hpp"

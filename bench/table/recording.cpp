@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "uno/dataset.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/dataset.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::bench {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <system_error>
 
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace uno::bench {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::bench {
 

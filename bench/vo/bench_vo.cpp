@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "bench_data.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 #include "uno/image.hpp"
 #include "uno/odometry.hpp"
 #include "uno/pose_sink.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

@@ -1,6 +1,7 @@
 // OdometryConfig: every tunable of the pipeline with its default. Loaded
-// from a YAML file (uno run --config FILE) whose keys are the member names;
-// unknown keys are an error so that typos do not pass silently.
+// from a YAML file (uno run --config FILE; the reader is the tools',
+// uno/tools/odometry_config_io.hpp) whose keys are the member names; unknown
+// keys are an error so that typos do not pass silently.
 #pragma once
 
 #include <cstdint>
@@ -46,6 +47,20 @@ struct OdometryConfig {
   bool depth_prior_one_map = false;
 };
 
-Result<OdometryConfig> load_odometry_config(const std::string& path);
+// One "key: value" of a configuration file as the file's reader typed it:
+// the keys, their types and their bounds are the estimator's, the file
+// format is not.
+struct OdometryConfigValue {
+  enum class Type { kInteger, kReal, kText, kOther };
+  Type type = Type::kOther;
+  int integer = 0;    // kInteger
+  double real = 0.0;  // kReal
+  std::string text;   // kText
+};
+
+// Sets `key` of *config. kUsage naming the key ("'threads' = 99 is outside
+// [1, 64]", "unknown key 'x'") when the key, the type or the value is wrong;
+// the reader puts the file's name in front.
+Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config);
 
 }  // namespace uno

@@ -8,4 +8,4 @@ add_library(uno_platform_v4l2 STATIC
   v4l2_ioctl.cpp v4l2_device.cpp camera_list.cpp)
 target_include_directories(uno_platform_v4l2 PUBLIC ${PROJECT_SOURCE_DIR}/platform)
 # libjpeg-turbo decodes MJPEG (mjpeg_decoder.hpp says why this library).
-target_link_libraries(uno_platform_v4l2 PUBLIC uno uno_platform_capture PRIVATE JPEG::JPEG)
+target_link_libraries(uno_platform_v4l2 PUBLIC uno_tools uno_platform_capture PRIVATE JPEG::JPEG)

@@ -23,7 +23,7 @@
 #include <optional>
 #include <string>
 
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/frame_source.hpp"
 #include "uno/result.hpp"

@@ -1,4 +1,7 @@
-target_sources(uno PRIVATE
+uno_area(backend)
+target_sources(uno_backend PRIVATE
   affine_depth_fit.cpp
   bundle_adjuster.cpp
   bundle_problem.cpp)
+# The robust loss and the reprojection Jacobian are the pose solver's.
+target_link_libraries(uno_backend PUBLIC uno_core uno_pose)

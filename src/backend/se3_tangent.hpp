@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {

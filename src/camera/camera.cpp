@@ -9,7 +9,7 @@
 #include "camera/kannala_brandt_model.hpp"
 #include "camera/pinhole_model.hpp"
 #include "camera/radtan_model.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno::camera {
 namespace {

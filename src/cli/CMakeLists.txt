@@ -3,8 +3,8 @@
 # child process of another architecture could not be started).
 add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp
             camera_source.cpp cameras_command.cpp)
-target_include_directories(uno_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uno_cli_commands PUBLIC uno)
+target_include_directories(uno_cli_commands PUBLIC ${UNO_INCLUDE_ROOTS}/cli)
+target_link_libraries(uno_cli_commands PUBLIC uno_tools)
 # --realtime (platform/realtime) where the platform has it.
 if(TARGET uno_platform_realtime)
   target_link_libraries(uno_cli_commands PRIVATE uno_platform_realtime)

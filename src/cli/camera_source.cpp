@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 #if defined(UNO_HAVE_V4L2) || defined(UNO_HAVE_LIBCAMERA)
 #include "capture/default_camera.hpp"
 #endif

@@ -5,9 +5,9 @@
 #include "cli/camera_source.hpp"
 #include "io/unolog_format.hpp"
 #include "io/unolog_reader.hpp"
-#include "uno/calibration_io.hpp"
-#include "uno/dataset.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/calibration_io.hpp"
+#include "uno/tools/dataset.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::cli {
 namespace {

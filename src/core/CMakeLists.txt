@@ -1,1 +1,2 @@
-target_sources(uno PRIVATE pose_estimate.cpp seconds_text.cpp)
+uno_area(core)
+target_sources(uno_core PRIVATE pose_estimate.cpp se3.cpp seconds_text.cpp)

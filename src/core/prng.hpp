@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 

@@ -1,4 +1,5 @@
-target_sources(uno PRIVATE
+uno_area(dataset)
+target_sources(uno_dataset PRIVATE
   dataset.cpp
   dataset_parts.cpp
   decimal_time.cpp
@@ -12,3 +13,5 @@ target_sources(uno PRIVATE
   times_file.cpp
   tum_intrinsics.cpp
   tum_layout.cpp)
+# eval: the ground truth is read with the trajectory reader.
+target_link_libraries(uno_dataset PUBLIC uno_core PRIVATE uno_camera uno_io uno_eval)

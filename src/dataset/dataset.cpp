@@ -1,4 +1,4 @@
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 
 #include <filesystem>
 

@@ -5,8 +5,8 @@
 #include "dataset/image_folder.hpp"
 #include "dataset/text_lines.hpp"
 #include "dataset/times_file.hpp"
-#include "uno/image_io.hpp"
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/image_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno::dataset {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "dataset/image_list_source.hpp"
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 #include "uno/camera/camera.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 #include "uno/result.hpp"
 
 namespace uno::dataset {

@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "dataset/decimal_time.hpp"
-#include "uno/image_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 namespace uno::dataset {
 namespace {

@@ -3,7 +3,7 @@
 // poses (12 numbers per line, cam0-to-world, one per image, no times).
 #include "dataset/dataset_parts.hpp"
 #include "dataset/layout_readers.hpp"
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno::dataset {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 #include "uno/result.hpp"
 
 namespace uno::dataset {

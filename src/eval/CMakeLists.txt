@@ -1,4 +1,5 @@
-target_sources(uno PRIVATE
+uno_area(eval)
+target_sources(uno_eval PRIVATE
   text_fields.cpp
   trajectory_io.cpp
   trajectory_file_sink.cpp
@@ -10,3 +11,5 @@ target_sources(uno PRIVATE
   trajectory_svg.cpp
   eval_command.cpp
   focal_consistency.cpp)
+# focal_consistency tracks corners with the front-end's KLT and triangulates them.
+target_link_libraries(uno_eval PUBLIC uno_core uno_frontend PRIVATE uno_camera uno_pose)

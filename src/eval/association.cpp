@@ -4,7 +4,7 @@
 #include <numeric>
 #include <optional>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno {
 namespace {

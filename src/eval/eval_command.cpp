@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "core/seconds_text.hpp"
-#include "uno/eval.hpp"
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/eval.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno {
 namespace {

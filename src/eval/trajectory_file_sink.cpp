@@ -2,7 +2,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno {
 

@@ -1,4 +1,4 @@
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 #include <array>
 #include <cerrno>

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno {
 namespace {

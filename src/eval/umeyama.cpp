@@ -6,7 +6,7 @@
 
 #include <Eigen/SVD>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno {
 namespace {

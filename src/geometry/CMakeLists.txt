@@ -1,4 +1,5 @@
-target_sources(uno PRIVATE
+uno_area(geometry)
+target_sources(uno_geometry PRIVATE
   cheirality.cpp
   essential.cpp
   essential_ransac.cpp
@@ -12,3 +13,4 @@ target_sources(uno PRIVATE
   model_selection.cpp
   planar_pose.cpp
   rotation_fit.cpp)
+target_link_libraries(uno_geometry PUBLIC uno_core)

@@ -18,7 +18,7 @@
 #include "geometry/planar_pose.hpp"
 #include "geometry/rotation_fit.hpp"
 #include "geometry/triangulation.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

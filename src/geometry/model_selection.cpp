@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/median.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

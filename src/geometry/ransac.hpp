@@ -9,7 +9,7 @@
 #include <span>
 
 #include "core/prng.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {

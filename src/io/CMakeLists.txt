@@ -1,6 +1,8 @@
-# Image decoding (libpng, libjpeg-turbo), calibration files (text formats,
-# YAML through OpenCV core's FileStorage) and replay logs (.unolog).
-target_sources(uno PRIVATE
+# Image decoding (libpng, libjpeg-turbo), calibration and configuration
+# files (text formats, YAML through OpenCV core's FileStorage) and replay
+# logs (.unolog).
+uno_area(io)
+target_sources(uno_io PRIVATE
   c_file.cpp
   image_format.cpp
   png_codec.cpp
@@ -21,4 +23,6 @@ target_sources(uno PRIVATE
   unolog_header.cpp
   unolog_writer.cpp
   unolog_reader.cpp
-  depth_folder_prior.cpp)
+  depth_folder_prior.cpp
+  odometry_config_yaml.cpp)
+target_link_libraries(uno_io PUBLIC uno_core PRIVATE uno_camera PNG::PNG JPEG::JPEG uno_opencv_core)

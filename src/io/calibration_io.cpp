@@ -1,6 +1,6 @@
 // load_calibration: read the text, recognise the format from its content,
 // parse, then apply the size hint and let Camera::create validate.
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 
 #include <string_view>
 #include <vector>

@@ -5,7 +5,7 @@
 
 #include "io/text_lines.hpp"
 #include "io/yaml_fields.hpp"
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 
 namespace uno {
 namespace {

@@ -1,5 +1,5 @@
 // Public image entry points: open, sniff the format, hand to the codec.
-#include "uno/image_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 #include "io/c_file.hpp"
 #include "io/image_format.hpp"

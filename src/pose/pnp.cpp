@@ -9,7 +9,7 @@
 #include "pose/p3p.hpp"
 #include "pose/point_set_geometry.hpp"
 #include "pose/reprojection_jacobian.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

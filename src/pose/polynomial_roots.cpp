@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "pose/reprojection_jacobian.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

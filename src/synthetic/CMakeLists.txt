@@ -1,4 +1,5 @@
-target_sources(uno PRIVATE
+uno_area(synthetic)
+target_sources(uno_synthetic PRIVATE
   scene.cpp
   texture_synthesis.cpp
   texture_atlas.cpp
@@ -11,3 +12,4 @@ target_sources(uno PRIVATE
   synthetic_sequence.cpp
   depth_png.cpp
   dataset_writer.cpp)
+target_link_libraries(uno_synthetic PUBLIC uno_core PRIVATE uno_camera uno_io)

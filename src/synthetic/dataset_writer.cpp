@@ -7,8 +7,8 @@
 #include <string>
 
 #include "synthetic/depth_png.hpp"
-#include "uno/image_io.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/image_io.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

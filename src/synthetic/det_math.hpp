@@ -1,9 +1,9 @@
 // The renderer's and the trajectories' math, the same bits on every
 // platform: the synthetic sequences pin hashes of rendered frames, so
-// nothing here may depend on the C library (uno/det_math.hpp says why).
+// nothing here may depend on the C library (core/det_math.hpp says why).
 #pragma once
 
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 #include <bit>
 #include <cmath>

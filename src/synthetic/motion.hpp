@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "uno/se3.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 #include "uno/time.hpp"
 #include "uno/trajectory.hpp"
 

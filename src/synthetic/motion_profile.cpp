@@ -2,7 +2,7 @@
 #include <string>
 
 #include "synthetic/motion.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 

@@ -8,7 +8,7 @@
 
 #include "synthetic/scene.hpp"
 #include "uno/result.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::synthetic {
 

@@ -10,7 +10,7 @@
 #include "synthetic/scene.hpp"
 #include "synthetic/scene_builders.hpp"
 #include "synthetic/texture_atlas.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

@@ -1,16 +1,11 @@
-// Reads OdometryConfig from YAML with OpenCV core's FileStorage. This runs
-// once at configuration time, so catching cv::Exception here is fine: it
-// never reaches the real-time path.
+// The keys of OdometryConfig, their types and bounds. The file formats are
+// the tools' (src/io/odometry_config_yaml.cpp reads YAML).
 #include "uno/odometry_config.hpp"
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <opencv2/core.hpp>
 
 namespace uno {
 namespace {
+
+using Type = OdometryConfigValue::Type;
 
 struct IntKey {
   const char* name;
@@ -31,109 +26,61 @@ constexpr IntKey kIntKeys[] = {
 // Beyond this the prior would drown the reprojection terms entirely.
 constexpr double kMaxDepthPriorWeight = 1000.0;
 
-Status read_bool(const cv::FileNode& node, const std::string& path, bool* value) {
-  // FileStorage hands YAML's true/false over as strings.
-  const std::string text = node.isString() ? static_cast<std::string>(node) : std::string();
-  if (node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1)) {
-    *value = static_cast<int>(node) == 1;
-  } else if (text == "true" || text == "false") {
-    *value = text == "true";
+bool is_number(const OdometryConfigValue& value) { return value.type == Type::kInteger || value.type == Type::kReal; }
+
+double number(const OdometryConfigValue& value) {
+  return value.type == Type::kInteger ? static_cast<double>(value.integer) : value.real;
+}
+
+Status read_bool(const std::string& key, const OdometryConfigValue& value, bool* out) {
+  // YAML's true/false reach here as text.
+  if (value.type == Type::kInteger && (value.integer == 0 || value.integer == 1)) {
+    *out = value.integer == 1;
+  } else if (value.type == Type::kText && (value.text == "true" || value.text == "false")) {
+    *out = value.text == "true";
   } else {
-    return usage_error(path + ": '" + node.name() + "' must be true or false");
+    return usage_error("'" + key + "' must be true or false");
   }
   return ok_status();
 }
 
-Status read_key(const cv::FileNode& node, const std::string& path, OdometryConfig* config) {
-  const std::string key = node.name();
-  if (key == "ransac_seed") {
-    if (!node.isInt() && !node.isReal()) return usage_error(path + ": 'ransac_seed' must be an integer");
-    config->ransac_seed = static_cast<std::uint64_t>(static_cast<double>(node));
-    return ok_status();
+Status read_int_key(const IntKey& k, const OdometryConfigValue& value, OdometryConfig* config) {
+  const std::string key = k.name;
+  if (value.type != Type::kInteger) return usage_error("'" + key + "' must be an integer");
+  if (value.integer < k.min_value || value.integer > k.max_value) {
+    return usage_error("'" + key + "' = " + std::to_string(value.integer) + " is outside [" +
+                       std::to_string(k.min_value) + ", " + std::to_string(k.max_value) + "]");
   }
-  if (key == "bundle_adjustment") return read_bool(node, path, &config->bundle_adjustment);
-  if (key == "marginalise_keyframes") return read_bool(node, path, &config->marginalise_keyframes);
-  if (key == "affine_refinement") return read_bool(node, path, &config->affine_refinement);
-  if (key == "depth_prior_one_map") return read_bool(node, path, &config->depth_prior_one_map);
-  if (key == "depth_prior_weight") {
-    if (!node.isInt() && !node.isReal()) return usage_error(path + ": 'depth_prior_weight' must be a number");
-    const double value = static_cast<double>(node);
-    if (!(value >= 0.0 && value <= kMaxDepthPriorWeight)) {
-      return usage_error(path + ": 'depth_prior_weight' = " + std::to_string(value) + " is outside [0, " +
-                         std::to_string(static_cast<int>(kMaxDepthPriorWeight)) + "]");
-    }
-    config->depth_prior_weight = value;
-    return ok_status();
-  }
-  for (const IntKey& k : kIntKeys) {
-    if (key != k.name) continue;
-    if (!node.isInt()) return usage_error(path + ": '" + key + "' must be an integer");
-    const int value = static_cast<int>(node);
-    if (value < k.min_value || value > k.max_value) {
-      return usage_error(path + ": '" + key + "' = " + std::to_string(value) + " is outside [" +
-                         std::to_string(k.min_value) + ", " + std::to_string(k.max_value) + "]");
-    }
-    config->*k.member = value;
-    return ok_status();
-  }
-  return usage_error(path + ": unknown key '" + key + "'");
-}
-
-// Removes YAML comments: from a '#' at the start of a line or after white
-// space, outside quotes, to the end of the line. OpenCV 4.6's FileStorage
-// keeps a comment after a plain string as part of the value ("true    #
-// ..."), or reads it as a nested mapping when the comment has a colon in it;
-// after numbers it drops them. Stripping them first treats every key alike.
-std::string strip_comments(const std::string& yaml) {
-  std::string out;
-  out.reserve(yaml.size());
-  char quote = 0;
-  bool in_comment = false;
-  char previous = '\n';
-  for (const char c : yaml) {
-    if (c == '\n') {
-      in_comment = false;
-      quote = 0;
-    } else if (in_comment) {
-      continue;
-    } else if (quote != 0) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#' && (previous == '\n' || previous == ' ' || previous == '\t')) {
-      in_comment = true;
-      continue;
-    }
-    out.push_back(c);
-    previous = c;
-  }
-  return out;
+  config->*k.member = value.integer;
+  return ok_status();
 }
 
 }  // namespace
 
-Result<OdometryConfig> load_odometry_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return usage_error("cannot open config file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = strip_comments(text.str());
-  // FileStorage wants the YAML directive; hand-written configs rarely have it.
-  if (yaml.rfind("%YAML", 0) != 0) yaml = "%YAML:1.0\n---\n" + yaml;
-
-  OdometryConfig config;
-  try {
-    cv::FileStorage fs(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) return usage_error(path + ": not a YAML mapping");
-    const cv::FileNode root = fs.root();
-    if (!root.isMap() && !root.empty()) return usage_error(path + ": expected 'key: value' lines");
-    for (const cv::FileNode& node : root) {
-      if (Status s = read_key(node, path, &config); !s) return s.error();
-    }
-  } catch (const cv::Exception& e) {
-    return usage_error(path + ": YAML error: " + e.msg);
+Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config) {
+  if (key == "ransac_seed") {
+    if (!is_number(value)) return usage_error("'ransac_seed' must be an integer");
+    config->ransac_seed = static_cast<std::uint64_t>(number(value));
+    return ok_status();
   }
-  return config;
+  if (key == "bundle_adjustment") return read_bool(key, value, &config->bundle_adjustment);
+  if (key == "marginalise_keyframes") return read_bool(key, value, &config->marginalise_keyframes);
+  if (key == "affine_refinement") return read_bool(key, value, &config->affine_refinement);
+  if (key == "depth_prior_one_map") return read_bool(key, value, &config->depth_prior_one_map);
+  if (key == "depth_prior_weight") {
+    if (!is_number(value)) return usage_error("'depth_prior_weight' must be a number");
+    const double weight = number(value);
+    if (!(weight >= 0.0 && weight <= kMaxDepthPriorWeight)) {
+      return usage_error("'depth_prior_weight' = " + std::to_string(weight) + " is outside [0, " +
+                         std::to_string(static_cast<int>(kMaxDepthPriorWeight)) + "]");
+    }
+    config->depth_prior_weight = weight;
+    return ok_status();
+  }
+  for (const IntKey& k : kIntKeys) {
+    if (key == k.name) return read_int_key(k, value, config);
+  }
+  return usage_error("unknown key '" + key + "'");
 }
 
 }  // namespace uno

@@ -12,7 +12,7 @@
 
 #include "backend/bundle_problem.hpp"
 #include "core/prng.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 #include "uno/se3.hpp"
 #include "support/random_draws.hpp"
 

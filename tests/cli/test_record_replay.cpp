@@ -11,7 +11,7 @@
 
 #include "cli_runner.hpp"
 #include "support/test_data.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::test {
 namespace {

@@ -1,12 +1,12 @@
 // The smallest useful uno program: a synthetic drone flight through the
-// public API (uno/synthetic.hpp, uno/odometry.hpp, uno/eval.hpp), the last
+// public API (uno/tools/synthetic.hpp, uno/odometry.hpp, uno/tools/eval.hpp), the last
 // pose printed and the trajectory's ATE checked. Exit 0 when it is sane.
 #include <cstdio>
 #include <memory>
 
-#include "uno/eval.hpp"
 #include "uno/odometry.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/eval.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace {
 

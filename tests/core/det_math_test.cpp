@@ -1,8 +1,8 @@
-// The platform-independent elementary functions (uno/det_math.hpp): close
+// The platform-independent elementary functions (core/det_math.hpp): close
 // to the C library's, and exact where the value is known. Their point is
 // the same bits everywhere, which the golden replays check across
 // architectures; here, that they are the functions they claim to be.
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 #include <cmath>
 #include <limits>

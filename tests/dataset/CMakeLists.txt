@@ -3,3 +3,4 @@ uno_add_test(test_dataset
   test_dataset_layouts.cpp
   test_dataset_errors.cpp
   test_dataset_shared_data.cpp)
+target_link_libraries(test_dataset PRIVATE uno_tools)

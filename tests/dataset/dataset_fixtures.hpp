@@ -11,7 +11,7 @@
 
 #include "uno/frame.hpp"
 #include "uno/image.hpp"
-#include "uno/image_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 namespace uno::test {
 

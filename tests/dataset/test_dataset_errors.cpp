@@ -6,7 +6,7 @@
 
 #include "dataset_fixtures.hpp"
 #include "support/test_data.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace uno::test {
 namespace {

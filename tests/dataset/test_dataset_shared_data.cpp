@@ -11,7 +11,7 @@
 
 #include "dataset/image_list_source.hpp"
 #include "support/test_data.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace uno::test {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "cli/run_command.hpp"
 #include "support/test_data.hpp"
-#include "uno/odometry_config.hpp"
+#include "uno/tools/odometry_config_io.hpp"
 
 namespace uno::test {
 namespace {

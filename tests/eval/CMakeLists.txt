@@ -8,4 +8,5 @@ uno_add_test(test_eval
   trajectory_svg_test.cpp
   eval_command_test.cpp
   focal_consistency_test.cpp)
+target_link_libraries(test_eval PRIVATE uno_tools)
 target_link_libraries(test_eval PRIVATE uno_allocation_counter)

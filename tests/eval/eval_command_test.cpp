@@ -6,7 +6,7 @@
 #include "eval/eval_command.hpp"
 #include "eval_test_util.hpp"
 #include "support/test_data.hpp"
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno {
 namespace {

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/prng.hpp"
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 #include "uno/trajectory.hpp"
 #include "support/random_draws.hpp"
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::test {
 namespace {

@@ -3,7 +3,7 @@
 #include "support/allocation_counter.hpp"
 #include "eval_test_util.hpp"
 #include "support/test_data.hpp"
-#include "uno/trajectory_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace uno {
 namespace {

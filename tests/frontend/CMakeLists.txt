@@ -8,4 +8,5 @@ uno_add_test(test_frontend
   test_affine_patch_refiner.cpp
   test_klt_drift.cpp
   test_no_allocation.cpp)
+target_link_libraries(test_frontend PRIVATE uno_tools)
 target_link_libraries(test_frontend PRIVATE uno_allocation_counter)

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "core/prng.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 #include "uno/image.hpp"
 
 namespace uno::test {

@@ -27,7 +27,7 @@
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "frontend/klt_tracker.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "fixture_writers.hpp"
 #include "support/test_data.hpp"
-#include "uno/calibration_io.hpp"
+#include "uno/tools/calibration_io.hpp"
 
 namespace uno {
 namespace {

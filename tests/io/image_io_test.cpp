@@ -14,7 +14,7 @@
 
 #include "fixture_writers.hpp"
 #include "support/test_data.hpp"
-#include "uno/image_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 namespace uno {
 namespace {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "support/test_data.hpp"
-#include "uno/calibration_io.hpp"
-#include "uno/image_io.hpp"
+#include "uno/tools/calibration_io.hpp"
+#include "uno/tools/image_io.hpp"
 
 namespace uno {
 namespace {

@@ -10,7 +10,7 @@
 #include "io/unolog_writer.hpp"
 #include "support/test_data.hpp"
 #include "unolog_test_util.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::io {
 namespace {

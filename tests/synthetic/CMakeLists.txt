@@ -6,4 +6,5 @@ uno_add_test(test_synthetic
   test_scene_coverage.cpp
   test_dataset_writer.cpp
   test_no_allocation.cpp)
+target_link_libraries(test_synthetic PRIVATE uno_tools)
 target_link_libraries(test_synthetic PRIVATE uno_allocation_counter)

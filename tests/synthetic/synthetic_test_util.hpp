@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "uno/image_view.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::test {
 

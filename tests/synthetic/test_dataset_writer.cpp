@@ -12,8 +12,8 @@
 #include "support/test_data.hpp"
 #include "synthetic/depth_png.hpp"
 #include "synthetic_test_util.hpp"
-#include "uno/image_io.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/image_io.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

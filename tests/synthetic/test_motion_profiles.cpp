@@ -7,7 +7,7 @@
 
 #include "synthetic/det_math.hpp"
 #include "synthetic/motion.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::synthetic {
 namespace {

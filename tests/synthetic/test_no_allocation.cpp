@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/allocation_counter.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

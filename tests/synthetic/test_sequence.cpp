@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "synthetic_test_util.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/prng.hpp"
 #include "uno/depth_prior.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::test {
 

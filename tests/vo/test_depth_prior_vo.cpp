@@ -11,7 +11,7 @@
 #include "io/depth_folder_prior.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/test_data.hpp"
-#include "uno/dataset.hpp"
+#include "uno/tools/dataset.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "vo_harness.hpp"
 

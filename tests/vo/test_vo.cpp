@@ -11,8 +11,8 @@
 #include "blackout_source.hpp"
 #include "hold_source.hpp"
 #include "support/test_data.hpp"
-#include "uno/dataset.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/dataset.hpp"
+#include "uno/tools/synthetic.hpp"
 #include "vo_harness.hpp"
 
 namespace uno::test {

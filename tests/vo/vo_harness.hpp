@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "uno/eval.hpp"
+#include "uno/tools/eval.hpp"
 #include "uno/frame_source.hpp"
 #include "uno/odometry.hpp"
 

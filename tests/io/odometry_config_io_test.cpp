@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "support/test_data.hpp"
-#include "uno/odometry_config.hpp"
+#include "uno/tools/odometry_config_io.hpp"
 
 namespace uno::test {
 namespace {
