@@ -4,6 +4,7 @@ target_sources(uno_synthetic PRIVATE
   texture_synthesis.cpp
   texture_atlas.cpp
   renderer.cpp
+  renderer_binning.cpp
   motion.cpp
   motion_profile.cpp
   car_scene.cpp

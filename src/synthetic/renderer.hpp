@@ -32,6 +32,7 @@ namespace uno::synthetic {
 inline constexpr int kTileSizePx = 8;
 inline constexpr int kMaxCandidatesPerTile = 32;  // beyond it, a tile tests every visible rectangle
 inline constexpr double kNearClipM = 0.05;        // hits closer than this are ignored
+inline constexpr double kInvNearClip = 1.0 / kNearClipM;
 
 struct PinholeIntrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
