@@ -49,7 +49,8 @@ target_include_directories(uno_tools_api INTERFACE $<BUILD_INTERFACE:${UNO_INCLU
 #   pipeline  -> core (threads)
 #   vo        -> core camera frontend geometry pose backend pipeline
 #                                     (pipeline: the stage worker, clocks, capacities)
-#   nn        -> (to come: add it here, in src/nn/CMakeLists.txt uno_area(nn), and link uno_nn from vo)
+#   nn        -> (to come: src/nn/CMakeLists.txt says uno_area(nn); add nn to this list before vo,
+#                and uno_nn to the links of the areas that use it)
 set(uno_estimator_areas core camera frontend geometry pose backend pipeline vo)
 foreach(area ${uno_estimator_areas})
   add_subdirectory(${area})

@@ -6,4 +6,6 @@
 add_library(uno_platform_libcamera STATIC
   luma_format.cpp wake_fd.cpp camera_manager.cpp libcamera_device.cpp libcamera_camera_list.cpp)
 target_include_directories(uno_platform_libcamera PUBLIC ${PROJECT_SOURCE_DIR}/platform)
-target_link_libraries(uno_platform_libcamera PUBLIC uno_tools uno_platform_capture PRIVATE PkgConfig::LIBCAMERA Threads::Threads)
+# uno_tools: the sources name uno/tools/calibration_io.hpp (--calib files).
+target_link_libraries(uno_platform_libcamera PUBLIC uno_tools uno_platform_capture
+                                             PRIVATE PkgConfig::LIBCAMERA Threads::Threads)

@@ -7,5 +7,6 @@ add_library(uno_platform_v4l2 STATIC
   pixel_format.cpp format_negotiation.cpp mjpeg_decoder.cpp
   v4l2_ioctl.cpp v4l2_device.cpp camera_list.cpp)
 target_include_directories(uno_platform_v4l2 PUBLIC ${PROJECT_SOURCE_DIR}/platform)
-# libjpeg-turbo decodes MJPEG (mjpeg_decoder.hpp says why this library).
+# libjpeg-turbo decodes MJPEG (mjpeg_decoder.hpp says why this library); uno_tools:
+# the sources name uno/tools/calibration_io.hpp (--calib files).
 target_link_libraries(uno_platform_v4l2 PUBLIC uno_tools uno_platform_capture PRIVATE JPEG::JPEG)
