@@ -1,8 +1,9 @@
 # uno_nn: the int8 inference engine. Self-contained: the standard library
-# only, its own include root (src/, so headers are "nn/..."), uno's build
+# only (headers "nn/...", through the area's include root), uno's build
 # flags. Kernels live in kernels/reference/ (every layer, int8 and float);
 # an instruction-set folder beside it overrides a kernel only where it pays.
-add_library(uno_nn STATIC
+uno_include_root(nn nn ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(uno_nn OBJECT
   arena_planner.cpp
   crc32.cpp
   float_runner.cpp
@@ -26,7 +27,7 @@ add_library(uno_nn STATIC
   kernels/reference/pooling.cpp
   kernels/reference/resample.cpp)
 add_library(uno::nn ALIAS uno_nn)
-target_include_directories(uno_nn PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_include_directories(uno_nn PUBLIC $<BUILD_INTERFACE:${UNO_INCLUDE_ROOTS}/nn>)
 target_link_libraries(uno_nn PUBLIC uno_build_flags)
 
 # AVX2 twins of the kernels that pay (bench/nn): only these files are built

@@ -1,4 +1,5 @@
-target_sources(uno PRIVATE
+uno_area(vo)
+target_sources(uno_vo PRIVATE
   backend_scheduler.cpp
   depth_prior_fitter.cpp
   initialiser.cpp
@@ -12,3 +13,6 @@ target_sources(uno PRIVATE
   tracker.cpp
   visual_odometry.cpp
   window_bundle.cpp)
+# pipeline: the back-end's stage worker, the stage clocks and the pipeline capacities.
+target_link_libraries(uno_vo PUBLIC uno_core uno_experts uno_frontend uno_geometry uno_pose uno_backend uno_pipeline
+                      PRIVATE uno_camera)

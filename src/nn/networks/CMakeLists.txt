@@ -1,7 +1,7 @@
 # uno_nn_networks: the definitions of UNO's networks (read by the runtime and
 # by the training tool) and the runtime classes that run them. Depends on the
 # engine (uno_nn) and on uno's core headers (the portable PRNG, Result).
-add_library(uno_nn_networks STATIC
+add_library(uno_nn_networks OBJECT
   build_graph.cpp
   expert_runner.cpp
   frame_encoder.cpp
@@ -17,6 +17,4 @@ add_library(uno_nn_networks STATIC
   pair_correlation.cpp
   pose_expert.cpp)
 add_library(uno::nn_networks ALIAS uno_nn_networks)
-target_include_directories(uno_nn_networks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                                  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(uno_nn_networks PUBLIC uno_nn uno_build_flags)
+target_link_libraries(uno_nn_networks PUBLIC uno_nn uno_core uno_build_flags)
