@@ -12,7 +12,7 @@
 
 #include "core/prng.hpp"
 #include "support/oracle_expert.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 #include "vo/visual_odometry.hpp"
 #include "vo_harness.hpp"
 

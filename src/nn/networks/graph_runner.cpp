@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "nn/networks/graph_scorer.hpp"
-#include "uno/det_math.hpp"
+#include "core/det_math.hpp"
 
 namespace uno::nn {
 
