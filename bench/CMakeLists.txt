@@ -1,5 +1,11 @@
 find_package(benchmark REQUIRED)
 
+# The data folder's path, compiled into data_dir.cpp alone (tests/support/data_dir.hpp
+# says why). Real frames when the shared data is there ($UNO_DATA_DIR overrides).
+add_library(uno_bench_data_dir OBJECT ${PROJECT_SOURCE_DIR}/tests/support/data_dir.cpp)
+target_compile_definitions(uno_bench_data_dir PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(uno_bench_data_dir PRIVATE uno_build_flags)
+
 # uno_add_bench(NAME source...): a Google Benchmark program in bin/.
 function(uno_add_bench name)
   add_executable(${name} ${ARGN})
@@ -7,9 +13,7 @@ function(uno_add_bench name)
   # tests/: the scenes' random draws (support/random_draws.hpp).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support
                                              ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests)
-  # Real frames when the shared data is there ($UNO_DATA_DIR overrides).
-  target_compile_definitions(${name} PRIVATE UNO_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  target_link_libraries(${name} PRIVATE uno benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE uno uno_bench_data_dir benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
 foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration)

@@ -5,5 +5,5 @@ uno_add_test(test_backend
   test_bundle_problem.cpp
   test_marginal_prior.cpp
   test_relative_pose.cpp
-  test_sliding_window.cpp)
+  test_sliding_window.cpp LABELS unit cross)
 target_link_libraries(test_backend PRIVATE uno_allocation_counter)

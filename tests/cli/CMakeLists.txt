@@ -1,4 +1,4 @@
-uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp)
+uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp LABELS cli)
 add_dependencies(test_cli uno_cli)
 # Cross builds: the CLI tests start the target's uno through the emulator
 # that runs the tests themselves (without binfmt_misc a shell cannot).
@@ -13,5 +13,5 @@ if(TARGET uno_platform_libcamera)
 endif()
 # In-process `uno run`, every malloc of the process counted (own binary: the
 # interposed malloc must not change what the other CLI tests measure).
-uno_add_test(test_cli_allocation test_whole_process_allocation.cpp)
+uno_add_test(test_cli_allocation test_whole_process_allocation.cpp LABELS cli)
 target_link_libraries(test_cli_allocation PRIVATE uno_cli_commands uno_malloc_counter)

@@ -9,6 +9,8 @@
 #include <iterator>
 #include <string>
 
+#include "support/build_paths.hpp"
+
 // The cross build's emulator before the binary ("qemu-aarch64 -L / "; see
 // tests/cli/CMakeLists.txt); empty everywhere else.
 #ifndef UNO_CLI_LAUNCHER
@@ -35,14 +37,14 @@ inline CommandResult run_shell(const std::string& command) {
 }
 
 inline CommandResult run_uno(const std::string& args) {
-  return run_shell(std::string(UNO_CLI_LAUNCHER) + UNO_CLI_PATH + " " + args);
+  return run_shell(std::string(UNO_CLI_LAUNCHER) + cli_path() + " " + args);
 }
 
 // `uno ARGS`, sent SIGINT (Ctrl-C) after `seconds` by coreutils' timeout;
 // --preserve-status: the exit code is uno's own.
 inline CommandResult run_uno_interrupted(int seconds, const std::string& args) {
-  return run_shell("timeout --preserve-status -s INT " + std::to_string(seconds) + " " + UNO_CLI_LAUNCHER +
-                   UNO_CLI_PATH + " " + args);
+  return run_shell("timeout --preserve-status -s INT " + std::to_string(seconds) + " " + UNO_CLI_LAUNCHER + cli_path() +
+                   " " + args);
 }
 
 // The counts of the run summary's "frames N  with pose M" (found = false

@@ -4,4 +4,4 @@ uno_add_test(test_core
   median_test.cpp
   prng_test.cpp
   result_test.cpp
-  seconds_text_test.cpp)
+  seconds_text_test.cpp LABELS unit cross)

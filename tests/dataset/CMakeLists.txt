@@ -2,4 +2,4 @@ uno_add_test(test_dataset
   test_decimal_time.cpp
   test_dataset_layouts.cpp
   test_dataset_errors.cpp
-  test_dataset_shared_data.cpp)
+  test_dataset_shared_data.cpp LABELS unit)

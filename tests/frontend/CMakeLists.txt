@@ -7,5 +7,5 @@ uno_add_test(test_frontend
   test_klt_tracker.cpp
   test_affine_patch_refiner.cpp
   test_klt_drift.cpp
-  test_no_allocation.cpp)
+  test_no_allocation.cpp LABELS unit cross)
 target_link_libraries(test_frontend PRIVATE uno_allocation_counter)

@@ -3,5 +3,5 @@ uno_add_test(test_geometry
   test_five_point.cpp
   test_geometric_expert.cpp
   test_geometry_allocation.cpp
-  test_homography.cpp)
+  test_homography.cpp LABELS unit cross)
 target_link_libraries(test_geometry PRIVATE uno_malloc_counter)

@@ -8,4 +8,5 @@ add_executable(test_pipeline spsc_ring_test.cpp stage_worker_test.cpp latency_hi
                ${PROJECT_SOURCE_DIR}/src/camera/radtan_model.cpp ${PROJECT_SOURCE_DIR}/src/camera/kannala_brandt_model.cpp)
 target_link_libraries(test_pipeline PRIVATE uno_pipeline GTest::gtest GTest::gtest_main uno_allocation_counter)
 target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-gtest_discover_tests(test_pipeline TEST_PREFIX "test_pipeline." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pipeline")
+gtest_discover_tests(test_pipeline TEST_PREFIX "test_pipeline." DISCOVERY_TIMEOUT 60)
+uno_label_test_program(test_pipeline unit pipeline)

@@ -3,5 +3,5 @@ uno_add_test(test_pose
   test_pnp.cpp
   test_pose_allocation.cpp
   test_reprojection_jacobian.cpp
-  test_triangulation.cpp)
+  test_triangulation.cpp LABELS unit cross)
 target_link_libraries(test_pose PRIVATE uno_malloc_counter)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "build_paths.hpp"
 #include "data_dir.hpp"
 
 namespace uno::test {
@@ -31,7 +32,7 @@ class ScratchDir {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = tag;
     if (info != nullptr) name += std::string("_") + info->test_suite_name() + "_" + info->name();
-    path_ = std::filesystem::path(UNO_TEST_BINARY_DIR) / "scratch" / name;
+    path_ = std::filesystem::path(test_binary_dir()) / "scratch" / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -5,5 +5,5 @@ uno_add_test(test_synthetic
   test_sequence.cpp
   test_scene_coverage.cpp
   test_dataset_writer.cpp
-  test_no_allocation.cpp)
+  test_no_allocation.cpp LABELS unit)
 target_link_libraries(test_synthetic PRIVATE uno_allocation_counter)

@@ -1,3 +1,10 @@
+# The sanitizer stages of .ci/test never boot the VM: they leave these
+# programs out (UNO_BUILD_VM_TESTS=OFF) rather than build them for nothing.
+option(UNO_BUILD_VM_TESTS "Build the tests that run inside the qemu VM (ctest -L vm)" ON)
+if(NOT UNO_BUILD_VM_TESTS)
+  return()
+endif()
+
 # Tests against real kernel drivers: run_vm_tests.sh boots a Debian kernel
 # under qemu-system-x86_64 (TCG) with a busybox initramfs, loads vivid, and
 # runs test_v4l2_vm inside (README, "Cameras (V4L2)"). The binary is not
@@ -8,6 +15,7 @@ if(TARGET uno_platform_v4l2)
   target_link_libraries(test_v4l2_vm PRIVATE uno_platform_v4l2 uno_test_support uno_allocation_counter
                         GTest::gtest GTest::gtest_main JPEG::JPEG Threads::Threads)
   add_dependencies(test_v4l2_vm uno_cli)
+  uno_label_test_program(test_v4l2_vm vm)
   add_test(NAME vm.v4l2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_tests.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(vm.v4l2 PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
@@ -20,6 +28,7 @@ if(TARGET uno_platform_libcamera)
   target_link_libraries(test_libcamera_vm PRIVATE uno_platform_libcamera uno_test_support uno_allocation_counter
                         GTest::gtest GTest::gtest_main)
   add_dependencies(test_libcamera_vm uno_cli)
+  uno_label_test_program(test_libcamera_vm vm)
   if(TARGET test_v4l2_vm)
     add_dependencies(test_v4l2_vm test_libcamera_vm)
   endif()

@@ -9,7 +9,9 @@
 #include "blackout_source.hpp"
 #include "gt_depth_prior.hpp"
 #include "io/depth_folder_prior.hpp"
+#include "prefix_source.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/short_run.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
 #include "uno/no_depth_prior.hpp"
@@ -77,6 +79,7 @@ Outcome run_synthetic(MotionProfile profile, bool with_prior, const OdometryConf
   SyntheticConfig sequence_config;
   sequence_config.profile = profile;
   sequence_config.render_depth = true;
+  if (short_run()) sequence_config.frames = scenario_frames(default_frame_count(profile));
   auto sequence = SyntheticSequence::create(sequence_config);
   EXPECT_TRUE(sequence.ok());
   if (!sequence.ok()) return {};
@@ -117,6 +120,7 @@ void expect_prior_helps(MotionProfile profile, double one_map_ate_factor) {
   ASSERT_GT(held.ate_m, 0.0);
   EXPECT_NE(with.summary.find("depth prior fitted on"), std::string::npos) << with.summary;
   EXPECT_EQ(with.summary.find("depth prior fitted on 0 "), std::string::npos) << with.summary;
+  if (!judged_in_full("the prior's effect on the ATE and the scale drift")) return;
   EXPECT_LE(with.ate_m, kNotWorseFactor * without.ate_m) << to_string(profile);
   EXPECT_LE(std::abs(std::log(with.drift)), std::abs(std::log(without.drift)) + kDriftTolerance) << to_string(profile);
   EXPECT_LE(held.ate_m, one_map_ate_factor * without.ate_m) << to_string(profile);
@@ -209,7 +213,8 @@ TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
     auto prior = io::DepthFolderPrior::open(dir / "depth", dataset->source->camera().width(),
                                             dataset->source->camera().height(), dataset->source->frame_count());
     ASSERT_TRUE(prior.ok()) << prior.error().message;
-    auto run = run_vo(*dataset->source, OdometryConfig{}, with_prior == 1 ? prior->get() : nullptr);
+    PrefixSource source(*dataset->source, max_test_frames());
+    auto run = run_vo(source, OdometryConfig{}, with_prior == 1 ? prior->get() : nullptr);
     ASSERT_TRUE(run.ok()) << run.error().message;
     auto result = ate_sim3(run->sink.trajectory(), *dataset->groundtruth);
     ASSERT_TRUE(result.ok()) << result.error().message;
@@ -217,7 +222,9 @@ TEST(VoDepthPrior, TartanAirWithGroundTruthDepthFolder) {
     std::printf("[ tartanair ] %s prior: ATE %.4f m  %s\n", with_prior == 1 ? "with" : "without", ate[with_prior],
                 run->summary.c_str());
   }
-  EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
+  if (judged_in_full("the prior's effect on the ATE")) {
+    EXPECT_LE(ate[1], kNotWorseFactor * ate[0]);
+  }
   // The target: 0.271 m measured (2026-12-18) against 0.353 m without;
   // the prior carries the scale across the one re-initialisation.
   EXPECT_LE(ate[1], kTartanAirWithPriorMaxAteM);

@@ -10,6 +10,8 @@
 
 #include "blackout_source.hpp"
 #include "hold_source.hpp"
+#include "prefix_source.hpp"
+#include "support/short_run.hpp"
 #include "support/test_data.hpp"
 #include "uno/dataset.hpp"
 #include "uno/synthetic.hpp"
@@ -23,10 +25,12 @@ constexpr double kSyntheticAteFractionOfPath = 0.005;
 
 constexpr int kProfileLength = 0;  // SyntheticConfig::frames: the profile's default length
 
+// kProfileLength in a short run (support/short_run.hpp) is the profile's first frames.
 Result<std::unique_ptr<SyntheticSequence>> synthetic_sequence(MotionProfile profile, int frames) {
   SyntheticConfig config;
   config.profile = profile;
   config.frames = frames;
+  if (frames == kProfileLength && short_run()) config.frames = scenario_frames(default_frame_count(profile));
   return SyntheticSequence::create(config);
 }
 
@@ -87,7 +91,9 @@ TEST(VoSynthetic, BundleAdjustmentLowersAteOnCarAndDrone) {
                 with_ba);
     ASSERT_GT(front_end, 0.0);
     ASSERT_GT(with_ba, 0.0);
-    EXPECT_LT(with_ba, kBundleAdjustmentAteFactor * front_end) << to_string(profile);
+    if (judged_in_full("the window BA's gain")) {
+      EXPECT_LT(with_ba, kBundleAdjustmentAteFactor * front_end) << to_string(profile);
+    }
   }
 }
 
@@ -111,7 +117,9 @@ TEST(VoSynthetic, AffineRefinementLowersAteOnDroneAndHandheld) {
     }
     std::printf("[ synthetic %s ] ATE KLT only %.5f m, with affine refinement %.5f m\n", to_string(profile), ate_m[0],
                 ate_m[1]);
-    EXPECT_LT(ate_m[1], 0.7 * ate_m[0]) << to_string(profile);
+    if (judged_in_full("the refinement's gain")) {
+      EXPECT_LT(ate_m[1], 0.7 * ate_m[0]) << to_string(profile);
+    }
   }
 }
 
@@ -290,11 +298,14 @@ TEST(VoSynthetic, BackEndThreadStartsThroughTheThreadHook) {
   }
 }
 
+// In a short run over the sequence's first frames: the target, set for all
+// of them, bounds the first ones too.
 void expect_real_accuracy(const std::filesystem::path& dir, double max_ate_m, std::uint64_t max_reinitialisations = 0) {
   auto dataset = open_dataset(dir.string());
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
   ASSERT_TRUE(dataset->groundtruth.has_value());
-  auto run = run_vo(*dataset->source);
+  PrefixSource source(*dataset->source, max_test_frames());
+  auto run = run_vo(source);
   ASSERT_TRUE(run.ok()) << run.error().message;
   const Trajectory est = run->sink.trajectory();
   EXPECT_EQ(run->stats.without_pose, 0u);
@@ -359,7 +370,8 @@ TEST(VoReal, EurocStaticDroneStaysPut) {
   UNO_REQUIRE_SEQUENCE(seq, "euroc_v101_first95");
   auto dataset = open_dataset(seq.string());
   ASSERT_TRUE(dataset.ok()) << dataset.error().message;
-  auto run = run_vo(*dataset->source);
+  PrefixSource source(*dataset->source, max_test_frames());
+  auto run = run_vo(source);
   ASSERT_TRUE(run.ok()) << run.error().message;
   EXPECT_EQ(run->stats.without_pose, 0u);
   EXPECT_EQ(path_length_m(run->sink.trajectory()), 0.0) << run->summary;
