@@ -7,4 +7,5 @@ add_executable(test_pipeline spsc_ring_test.cpp stage_worker_test.cpp latency_hi
 target_link_libraries(test_pipeline PRIVATE uno_pipeline uno_camera uno_core GTest::gtest GTest::gtest_main
                                             uno_allocation_counter)
 target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-gtest_discover_tests(test_pipeline TEST_PREFIX "test_pipeline." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pipeline")
+gtest_discover_tests(test_pipeline TEST_PREFIX "test_pipeline." DISCOVERY_TIMEOUT 60)
+uno_label_test_program(test_pipeline unit pipeline)
