@@ -1,0 +1,85 @@
+// Trainer: the networks being trained (the depth prior and one learned pose
+// expert behind the frame encoder and the pair correlation, all from the
+// shared definitions in src/nn/networks), Adam, one self-supervised step on
+// a batch of frame triplets, and checkpoints. The header is torch-free
+// (pimpl), so the tool's loop, data and reporting compile without torch.
+//
+// Determinism: the parameters' initialisation comes from torch's generator
+// seeded with `seed`; nothing else in a step draws random numbers. A
+// checkpoint holds the parameters, Adam's moments, the step count, torch's
+// generator state and the loss history, so a resumed run continues with
+// the same bits as one that never stopped.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "uno/camera/camera.hpp"
+#include "uno/result.hpp"
+
+namespace uno::train {
+
+struct TrainerConfig {
+  std::uint64_t seed = 1;
+  double learning_rate = 1e-4;  // Adam, betas 0.9 / 0.999 (the paper's)
+  double geometric_weight = 0.1;
+  double smoothness_weight = 1e-3;
+};
+
+inline constexpr int kTripletFrames = 3;  // t-1, t, t+1
+
+// A batch of `size` triplets from one sequence (one camera): images as
+// real = pixel / 255 (the runtime's input quantisation), [b][frame][y][x].
+struct TripletBatch {
+  int size = 0;
+  int camera = 0;  // as registered with add_camera()
+  int depth_width = 0, depth_height = 0;
+  int encoder_width = 0, encoder_height = 0;
+  std::vector<float> depth_frames;
+  std::vector<float> encoder_frames;
+};
+
+struct StepLosses {
+  double total = 0, photometric = 0, geometric = 0, smoothness = 0;
+  double auto_masked = 0;  // share of target pixels auto-masked as static
+};
+
+// One row of the loss history kept in checkpoints and written as CSV.
+struct HistoryRow {
+  std::int64_t step = 0;
+  StepLosses losses;
+  double seconds_per_step = 0;
+};
+
+class Trainer {
+ public:
+  explicit Trainer(const TrainerConfig& config);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  // The camera of a depth input (network_input_intrinsics); its pixel rays
+  // are computed once here.
+  void add_camera(int id, const CameraIntrinsics& depth_input_camera);
+
+  StepLosses step(const TripletBatch& batch);
+  StepLosses evaluate(const TripletBatch& batch);
+  std::int64_t steps_done() const;
+
+  // Written to path + ".tmp" and renamed, so a crash never leaves a broken file.
+  Status save(const std::string& path, std::span<const HistoryRow> history) const;
+  // A checkpoint of another seed or format is a usage error.
+  Status load(const std::string& path, std::vector<HistoryRow>* history);
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace uno::train

@@ -1,0 +1,65 @@
+// The torch side of Trainer (trainer.hpp), shared by the trainer and the
+// exporter: the modules, Adam and the cameras' pixel rays.
+#pragma once
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include <torch/torch.h>
+
+#include "nn/networks/depth_prior.hpp"
+#include "nn/networks/encoder.hpp"
+#include "nn/networks/pair_correlation.hpp"
+#include "nn/networks/pose_expert.hpp"
+#include "train/self_supervised_loss.hpp"
+#include "train/spec_module.hpp"
+#include "train/torch_camera.hpp"
+#include "train/trainer.hpp"
+
+namespace uno::train {
+
+// Predicted depth = 1 / disparity, disparity = kMin + (kMax - kMin) *
+// sigmoid(network output): monodepth2's range (0.1 to 100 scene units). The
+// map is affine in the sigmoid, so the runtime's affine fit applies to
+// sigmoid(output) directly.
+inline constexpr double kMinDisparity = 1.0 / 100.0;
+inline constexpr double kMaxDisparity = 1.0 / 0.1;
+
+// The modules' nominal input sizes: their parameters do not depend on the
+// input size (fully convolutional up to the grid pool), so any size the
+// specs accept runs on the same weights.
+inline constexpr std::int32_t kNominalHeight = 96;
+inline constexpr std::int32_t kNominalWidth = 128;
+
+struct Trainer::Impl {
+  struct CameraEntry {
+    TorchCamera camera;
+    CameraPoints rays;
+  };
+
+  explicit Impl(const TrainerConfig& c);
+
+  TripletPrediction predict(const TripletBatch& b);
+  LossTerms losses(const TripletBatch& b);
+  static StepLosses to_step_losses(const LossTerms& t);
+
+  template <typename Fn>
+  void for_each_module(Fn fn) {
+    fn("depth", *depth);
+    fn("encoder", *encoder);
+    fn("pair", *pair);
+    fn("expert1", *expert);
+  }
+
+  TrainerConfig config;
+  SpecModule depth{nullptr};
+  SpecModule encoder{nullptr};
+  SpecModule pair{nullptr};
+  SpecModule expert{nullptr};  // learned expert 1; the MoE's others and the gate come later
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  std::map<int, CameraEntry> cameras;
+  std::int64_t steps = 0;
+};
+
+}  // namespace uno::train

@@ -1,0 +1,49 @@
+// Training frames: every source `uno run` accepts (dataset folders, replay
+// logs, synthetic:PROFILE) opened through uno's own source, dataset, image
+// and calibration code, each frame turned into the networks' inputs
+// exactly as the runtime does (integer area averaging and a centred crop,
+// nn::area_downsample; real = pixel / 255). Ground truth is never read: the
+// sources' trajectories are dropped as soon as a source is open.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "uno/camera/camera.hpp"
+#include "uno/result.hpp"
+#include "train/trainer.hpp"
+
+namespace uno::train {
+
+struct SequenceFrames {
+  std::string name;              // the source as given
+  CameraIntrinsics depth_camera;  // of the depth input
+  int depth_width = 0, depth_height = 0;
+  int encoder_width = 0, encoder_height = 0;
+  int frames = 0;
+  std::vector<float> depth_images;    // frames x depth_height x depth_width
+  std::vector<float> encoder_images;  // frames x encoder_height x encoder_width
+};
+
+struct DataOptions {
+  std::string calib_path;  // overrides every source's calibration
+  int frame_step = 1;      // keep every frame_step-th frame (larger motion per triplet)
+  int max_frames = 0;      // per source after frame_step; 0 = all
+};
+
+// Errors: usage (a bad option, a live camera, a source too short for a
+// triplet) and input (a missing or corrupt file), naming the source.
+Result<std::vector<SequenceFrames>> load_sequences(const std::vector<std::string>& sources, const DataOptions& options);
+
+// Frames of a sequence usable as a triplet centre.
+inline int triplet_centres(const SequenceFrames& s) { return s.frames - 2; }
+
+// The batch of `size` triplets for a step: a pure function of (seed, step),
+// so that a resumed run draws exactly the batches it would have drawn.
+// The sequence is drawn in proportion to its triplets, the centres
+// uniformly in it.
+TripletBatch sample_batch(const std::vector<SequenceFrames>& sequences, std::uint64_t seed, std::int64_t step,
+                          int size);
+
+}  // namespace uno::train
