@@ -1,6 +1,12 @@
 # The offline training tool (libtorch). Built only with -DUNO_BUILD_TRAINING=ON;
-# the estimator and the CLI never link it.
+# the estimator and the CLI never link it. Torch translation units compile
+# slowly: the torch-free parts (data, options, loop, logs) stay torch-free.
 add_library(uno_train STATIC torch_losses.cpp spec_module.cpp torch_camera.cpp view_synthesis.cpp
-            self_supervised_loss.cpp trainer.cpp)
+            self_supervised_loss.cpp trainer.cpp
+            training_data.cpp train_options.cpp train_run.cpp progress_bar.cpp loss_log.cpp)
 target_include_directories(uno_train PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_nn_networks uno_build_flags)
+target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_nn_networks uno_cli_commands uno_build_flags)
+
+add_executable(uno_train_cli train_main.cpp)
+set_target_properties(uno_train_cli PROPERTIES OUTPUT_NAME uno-train)
+target_link_libraries(uno_train_cli PRIVATE uno_train)

@@ -16,7 +16,7 @@ using torch::indexing::Slice;
 namespace {
 
 constexpr std::int64_t kCheckpointFormat = 1;
-constexpr int kHistoryColumns = 7;
+constexpr int kHistoryColumns = 6;
 
 torch::Tensor frames_tensor(const std::vector<float>& data, int batch, int height, int width) {
   TORCH_CHECK(data.size() == static_cast<std::size_t>(batch) * kTripletFrames * height * width,
@@ -36,8 +36,7 @@ torch::Tensor history_tensor(std::span<const HistoryRow> history) {
   for (std::size_t i = 0; i < history.size(); ++i) {
     const HistoryRow& r = history[i];
     const double row[kHistoryColumns] = {static_cast<double>(r.step), r.losses.total, r.losses.photometric,
-                                         r.losses.geometric, r.losses.smoothness, r.losses.auto_masked,
-                                         r.seconds_per_step};
+                                         r.losses.geometric, r.losses.smoothness, r.losses.auto_masked};
     for (int k = 0; k < kHistoryColumns; ++k) a[static_cast<std::int64_t>(i)][k] = row[k];
   }
   return t;
@@ -47,7 +46,7 @@ std::vector<HistoryRow> history_rows(const torch::Tensor& t) {
   std::vector<HistoryRow> rows;
   auto a = t.accessor<double, 2>();
   for (std::int64_t i = 0; i < t.size(0); ++i) {
-    rows.push_back({static_cast<std::int64_t>(a[i][0]), {a[i][1], a[i][2], a[i][3], a[i][4], a[i][5]}, a[i][6]});
+    rows.push_back({static_cast<std::int64_t>(a[i][0]), {a[i][1], a[i][2], a[i][3], a[i][4], a[i][5]}});
   }
   return rows;
 }
@@ -70,6 +69,45 @@ void init_small_motion(SpecModule& expert) {
   bias->index({kPoseLogScale}).fill_(kInitialLogScale);
 }
 
+// Adam's per-parameter state by parameter position. libtorch's own
+// optimiser archive keys the state by tensor addresses, which differ from
+// run to run: its bytes would not be reproducible.
+std::string adam_key(const torch::Tensor& p) { return c10::guts::to_string(p.unsafeGetTensorImpl()); }
+
+void write_adam_state(Trainer::Impl& impl, torch::serialize::OutputArchive& archive) {
+  auto& state = impl.optimizer->state();
+  for (std::size_t i = 0; i < impl.parameters.size(); ++i) {
+    const auto it = state.find(adam_key(impl.parameters[i]));
+    const std::string name = "adam" + std::to_string(i);
+    // Parameters that never had a gradient (the encoder's GRU, unused by these losses) have no state.
+    archive.write(name + "_has", torch::tensor({it != state.end() ? 1 : 0}, torch::kInt64));
+    if (it == state.end()) continue;
+    const auto& s = static_cast<const torch::optim::AdamParamState&>(*it->second);
+    archive.write(name + "_step", torch::tensor({s.step()}, torch::kInt64));
+    archive.write(name + "_m", s.exp_avg());
+    archive.write(name + "_v", s.exp_avg_sq());
+  }
+}
+
+void read_adam_state(torch::serialize::InputArchive& archive, Trainer::Impl& impl) {
+  auto& state = impl.optimizer->state();
+  state.clear();
+  for (std::size_t i = 0; i < impl.parameters.size(); ++i) {
+    const std::string name = "adam" + std::to_string(i);
+    torch::Tensor has, step, m, v;
+    archive.read(name + "_has", has);
+    if (has.item<std::int64_t>() == 0) continue;
+    archive.read(name + "_step", step);
+    archive.read(name + "_m", m);
+    archive.read(name + "_v", v);
+    auto s = std::make_unique<torch::optim::AdamParamState>();
+    s->step(step.item<std::int64_t>());
+    s->exp_avg(m);
+    s->exp_avg_sq(v);
+    state[adam_key(impl.parameters[i])] = std::move(s);
+  }
+}
+
 }  // namespace
 
 Trainer::Impl::Impl(const TrainerConfig& c) : config(c) {
@@ -82,12 +120,16 @@ Trainer::Impl::Impl(const TrainerConfig& c) : config(c) {
   pair = SpecModule(pair_correlation_spec(fh, fw));
   expert = SpecModule(pose_expert_spec(1, fh, fw));
   init_small_motion(expert);
-  std::vector<torch::Tensor> params;
   for_each_module([&](const char*, torch::nn::Module& m) {
-    for (const auto& p : m.parameters()) params.push_back(p);
+    for (const auto& p : m.parameters()) parameters.push_back(p);
   });
   optimizer = std::make_unique<torch::optim::Adam>(
-      params, torch::optim::AdamOptions(c.learning_rate).betas({0.9, 0.999}));
+      parameters, torch::optim::AdamOptions(c.learning_rate).betas({0.9, 0.999}));
+}
+
+void configure_torch(int threads) {
+  if (threads > 0) torch::set_num_threads(threads);
+  at::globalContext().setDeterministicAlgorithms(true, false);
 }
 
 Trainer::Trainer(const TrainerConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -177,9 +219,7 @@ Status Trainer::save(const std::string& path, std::span<const HistoryRow> histor
       m.save(sub);
       archive.write(name, sub);
     });
-    torch::serialize::OutputArchive adam;
-    impl_->optimizer->save(adam);
-    archive.write("adam", adam);
+    write_adam_state(*impl_, archive);
     archive.save_to(temp);
     std::filesystem::rename(temp, path);
   } catch (const std::exception& e) {
@@ -206,9 +246,7 @@ Status Trainer::load(const std::string& path, std::vector<HistoryRow>* history) 
       archive.read(name, sub);
       m.load(sub);
     });
-    torch::serialize::InputArchive adam;
-    archive.read("adam", adam);
-    impl_->optimizer->load(adam);
+    read_adam_state(archive, *impl_);
     auto generator = at::detail::getDefaultCPUGenerator();
     {
       std::lock_guard<std::mutex> lock(generator.mutex());

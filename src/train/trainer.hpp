@@ -49,11 +49,16 @@ struct StepLosses {
 };
 
 // One row of the loss history kept in checkpoints and written as CSV.
+// Timing is not part of it: a checkpoint must hold the same bits however
+// fast the machine was (train_run.cpp logs time per step on its own).
 struct HistoryRow {
   std::int64_t step = 0;
   StepLosses losses;
-  double seconds_per_step = 0;
 };
+
+// Torch's thread count (0 keeps torch's default) and deterministic
+// algorithms only; call before creating a Trainer.
+void configure_torch(int threads);
 
 class Trainer {
  public:

@@ -57,6 +57,7 @@ struct Trainer::Impl {
   SpecModule encoder{nullptr};
   SpecModule pair{nullptr};
   SpecModule expert{nullptr};  // learned expert 1; the MoE's others and the gate come later
+  std::vector<torch::Tensor> parameters;  // every module's, in for_each_module order
   std::unique_ptr<torch::optim::Adam> optimizer;
   std::map<int, CameraEntry> cameras;
   std::int64_t steps = 0;

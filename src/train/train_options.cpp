@@ -1,0 +1,84 @@
+#include "train/train_options.hpp"
+
+#include <charconv>
+#include <cstring>
+#include <string_view>
+
+namespace uno::train {
+namespace {
+
+template <typename T>
+Status parse_number(std::string_view flag, std::string_view text, T min, T* out) {
+  T value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size() || value < min) {
+    return usage_error(std::string(flag) + " expects a number >= " + std::to_string(min) + ", got '" +
+                       std::string(text) + "'");
+  }
+  *out = value;
+  return ok_status();
+}
+
+Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o) {
+  if (flag == "--out" || flag == "--calib") {
+    (flag == "--out" ? o.out_dir : o.data.calib_path) = value;
+    return ok_status();
+  }
+  if (flag == "--steps") return parse_number<std::int64_t>(flag, value, 1, &o.steps);
+  if (flag == "--batch") return parse_number<int>(flag, value, 1, &o.batch);
+  if (flag == "--lr") return parse_number<double>(flag, value, 0.0, &o.learning_rate);
+  if (flag == "--seed") return parse_number<std::uint64_t>(flag, value, 0, &o.seed);
+  if (flag == "--frame-step") return parse_number<int>(flag, value, 1, &o.data.frame_step);
+  if (flag == "--max-frames") return parse_number<int>(flag, value, 0, &o.data.max_frames);
+  if (flag == "--checkpoint-every") return parse_number<std::int64_t>(flag, value, 1, &o.checkpoint_every);
+  if (flag == "--log-every") return parse_number<std::int64_t>(flag, value, 1, &o.log_every);
+  if (flag == "--threads") return parse_number<int>(flag, value, 0, &o.threads);
+  return usage_error("unknown option '" + std::string(flag) + "' (see --help)");
+}
+
+}  // namespace
+
+const char* train_usage() {
+  return "usage: uno-train [options] SOURCE...\n"
+         "Self-supervised training of UNO's depth prior and learned pose expert (src/nn/networks)\n"
+         "from image sequences alone: ground truth is never read.\n"
+         "  SOURCE               what `uno run` accepts: a dataset folder, a replay log (.unolog)\n"
+         "                       or synthetic:car|drone|handheld; several are mixed\n"
+         "  --out DIR            run directory: checkpoint.pt, loss.csv, loss.svg, timing.csv\n                       (default uno-train-run);\n"
+         "                       a run directory with a checkpoint resumes from it\n"
+         "  --restart            start over even if DIR has a checkpoint (overwrites it)\n"
+         "  --steps N            total optimiser steps (default 2000)\n"
+         "  --batch N            triplets per step (default 4)\n"
+         "  --lr X               Adam learning rate (default 1e-4)\n"
+         "  --seed N             initialisation and batch order (default 1); same seed, same bits\n"
+         "  --calib FILE         calibration for every source (default: each source's own)\n"
+         "  --frame-step N       use every N-th frame (default 1)\n"
+         "  --max-frames N       frames per source after --frame-step, 0 = all (default 0)\n"
+         "  --checkpoint-every N steps between checkpoints (default 100; one is also written at the end\n"
+         "                       and on Ctrl-C)\n"
+         "  --log-every N        steps between loss.csv/loss.svg rows (default 10)\n"
+         "  --threads N          torch threads, 0 = torch's default (default 0)\n"
+         "  --help               this text\n"
+         "Exit codes: 0 done, 2 usage, 3 input, 4 runtime, 130 interrupted (checkpoint written).\n";
+}
+
+Result<TrainOptions> parse_train_options(int argc, const char* const* argv) {
+  TrainOptions o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      o.help = true;
+    } else if (arg == "--restart") {
+      o.restart = true;
+    } else if (arg.rfind("--", 0) == 0) {
+      if (i + 1 >= argc) return usage_error("option '" + std::string(arg) + "' needs a value");
+      UNO_TRY(parse_flag(arg, argv[++i], o));
+    } else {
+      o.sources.emplace_back(arg);
+    }
+  }
+  if (!o.help && o.sources.empty()) return usage_error("no SOURCE given (see --help)");
+  return o;
+}
+
+}  // namespace uno::train
