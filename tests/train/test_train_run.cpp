@@ -116,12 +116,17 @@ TEST(TrainSmoke, LossFallsOnATinySyntheticSequence) {
   Trainer trainer(config);
   trainer.add_camera(0, (*sequences)[0].depth_camera);
   const TripletBatch probe = sample_batch(*sequences, 99, 0, 4);
-  const double before = trainer.evaluate(probe).total;
+  const StepLosses before = trainer.evaluate(probe);
   constexpr int kSteps = 40;
   for (int step = 1; step <= kSteps; ++step) (void)trainer.step(sample_batch(*sequences, 1, step, 4));
-  const double after = trainer.evaluate(probe).total;
-  std::printf("smoke: loss %.5f -> %.5f after %d steps\n", before, after, kSteps);
-  EXPECT_LT(after, 0.95 * before);
+  const StepLosses after = trainer.evaluate(probe);
+  std::printf("smoke: total %.5f -> %.5f, photometric %.5f -> %.5f, geometric %.5f -> %.5f after %d steps\n",
+              before.total, after.total, before.photometric, after.photometric, before.geometric, after.geometric,
+              kSteps);
+  // In a few dozen steps the fall is mostly the depths' consistency (geometric
+  // term): the photometric term needs hundreds of steps (README of the run).
+  EXPECT_LT(after.total, 0.97 * before.total);
+  EXPECT_LT(after.geometric, 0.8 * before.geometric);
 }
 
 }  // namespace
