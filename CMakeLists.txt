@@ -74,11 +74,6 @@ set_target_properties(uno_opencv_core PROPERTIES IMPORTED_LOCATION ${OPENCV_CORE
 add_subdirectory(platform)
 add_subdirectory(src)
 
-if(UNO_BUILD_TRAINING)
-  # Debian's libtorch-dev; offline training only (src/train).
-  find_package(Torch REQUIRED)
-  add_subdirectory(src/train)
-endif()
 
 # ---- install (find_package(uno)) and the .deb packages ------------------------
 include(cmake/uno_install.cmake)

@@ -89,3 +89,11 @@ endforeach()
 # The CLI: both libraries and the platform adapters.
 uno_include_root(cli cli ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 add_subdirectory(cli)
+
+# The offline training tool (Debian's libtorch-dev): -DUNO_BUILD_TRAINING=ON.
+# It links the estimator, the tools and the CLI's source factory; nothing
+# links it.
+if(UNO_BUILD_TRAINING)
+  find_package(Torch REQUIRED)
+  add_subdirectory(train)
+endif()

@@ -4,8 +4,9 @@
 add_library(uno_train STATIC torch_losses.cpp spec_module.cpp torch_camera.cpp view_synthesis.cpp
             self_supervised_loss.cpp trainer.cpp
             training_data.cpp train_options.cpp train_run.cpp progress_bar.cpp loss_log.cpp)
-target_include_directories(uno_train PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_nn_networks uno_cli_commands uno_build_flags)
+uno_include_root(train train ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(uno_train PUBLIC ${UNO_INCLUDE_ROOTS}/train)
+target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_tools uno_cli_commands uno_build_flags)
 
 add_executable(uno_train_cli train_main.cpp)
 set_target_properties(uno_train_cli PROPERTIES OUTPUT_NAME uno-train)

@@ -13,7 +13,7 @@
 #include "train/train_run.hpp"
 #include "train/trainer.hpp"
 #include "train/training_data.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::train {
 namespace {

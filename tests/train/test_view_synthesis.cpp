@@ -9,7 +9,7 @@
 #include "train/torch_losses.hpp"
 #include "train/view_synthesis.hpp"
 #include "uno/se3.hpp"
-#include "uno/synthetic.hpp"
+#include "uno/tools/synthetic.hpp"
 
 namespace uno::train {
 namespace {
