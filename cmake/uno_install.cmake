@@ -10,6 +10,8 @@ set(UNO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/uno)
 # ---- runtime: the CLI and the deployment examples ----
 install(TARGETS uno_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(FILES platform/deploy/uno.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/uno COMPONENT runtime)
+# Debian keeps a package's licence as /usr/share/doc/PACKAGE/copyright.
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/uno RENAME copyright COMPONENT runtime)
 # The unit names the installed CLI and config by absolute path: it is
 # written at install time, so that `cmake --install --prefix P` and the
 # .deb (prefix /usr) each get their own paths.

@@ -2,13 +2,13 @@
 // forward-backward check, the affine refinement of the KLT results, at VGA (640x480, EuRoC / TartanAir size) and
 // KITTI (1241x376) resolution. Images are real frames when the shared data
 // is present ($UNO_DATA_DIR or ../shared/data), else a synthetic texture.
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "bench_data.hpp"
 #include "core/prng.hpp"

@@ -25,10 +25,9 @@ std::int64_t parameters(const Graph& g) {
     for (int b = 0; b < 2; ++b) {
       const Weights& w = b == 0 ? l.weights : l.recurrent;
       if (w.data == nullptr) continue;
-      const std::int64_t rows = l.kind == LayerKind::kGru ? 3 * l.units
-                                : l.kind == LayerKind::kDepthwiseConv2d
-                                    ? g.tensor(l.inputs[0]).shape.c
-                                    : g.tensor(l.output).shape.c;
+      const std::int64_t rows = l.kind == LayerKind::kGru               ? 3 * l.units
+                                : l.kind == LayerKind::kDepthwiseConv2d ? g.tensor(l.inputs[0]).shape.c
+                                                                        : g.tensor(l.output).shape.c;
       const Shape in = g.tensor(l.inputs[0]).shape;
       const std::int64_t k2 = std::int64_t{l.conv.kernel} * l.conv.kernel;
       std::int64_t per_row = in.elements();

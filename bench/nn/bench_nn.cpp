@@ -1,11 +1,11 @@
 // Time and MAC count of the int8 engine's layers on representative shapes
 // (an encoder on a 160 x 120 grey image: KITTI-like frames downsampled 4x)
 // and of the whole test network. MACs: multiply-accumulates per invoke.
-#include <benchmark/benchmark.h>
-
 #include <cstdint>
 #include <functional>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "nn/graph_macs.hpp"
 #include "nn/kernels/kernels.hpp"
@@ -38,8 +38,8 @@ void run_layer(benchmark::State& state, std::int64_t macs,
     benchmark::ClobberMemory();
   }
   state.counters["MACs"] = static_cast<double>(macs);
-  state.counters["MAC/s"] =
-      benchmark::Counter(static_cast<double>(macs), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["MAC/s"] = benchmark::Counter(static_cast<double>(macs),
+                                               benchmark::Counter::kIsIterationInvariantRate);
   state.counters["arena_B"] = static_cast<double>(interp.arena_bytes());
 }
 

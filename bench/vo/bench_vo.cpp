@@ -6,22 +6,22 @@
 // synthetic drone and handheld sequences and, when the shared data is there,
 // TartanAir P000 (640x480); 1241x376: the shared KITTI 06 and 01 clips.
 // Creating the Odometry (all allocation) is outside the timed region.
-#include <benchmark/benchmark.h>
-
 #include <chrono>
-#include <ctime>
 #include <cstdint>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <benchmark/benchmark.h>
+
 #include "bench_data.hpp"
-#include "uno/tools/dataset.hpp"
 #include "uno/image.hpp"
 #include "uno/odometry.hpp"
 #include "uno/pose_sink.hpp"
+#include "uno/tools/dataset.hpp"
 #include "uno/tools/synthetic.hpp"
 
 namespace uno {

@@ -23,10 +23,10 @@
 #include <optional>
 #include <string>
 
-#include "uno/tools/calibration_io.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/frame_source.hpp"
 #include "uno/result.hpp"
+#include "uno/tools/calibration_io.hpp"
 #include "v4l2/pixel_format.hpp"
 
 namespace uno::platform {

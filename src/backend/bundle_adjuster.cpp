@@ -95,8 +95,8 @@ const char* BundleAdjuster::choose_scale_gauge() {
       (pose_offset_[at(gauge.keyframe_a)] >= 0 || pose_offset_[at(gauge.keyframe_b)] >= 0)) {
     gauge_a_ = gauge.keyframe_a;
     gauge_b_ = gauge.keyframe_b;
-    const Vec3 baseline =
-        camera_centre(state_.T_cam_world[at(gauge_b_)]) - camera_centre(state_.T_cam_world[at(gauge_a_)]);
+    const Vec3 baseline = camera_centre(state_.T_cam_world[at(gauge_b_)]) -
+                          camera_centre(state_.T_cam_world[at(gauge_a_)]);
     if (baseline.norm() < kMinGaugeDistance_m) return "bundle adjuster: scale-gauge keyframes share one centre";
     gauge_distance_m_ = gauge.distance_m > 0.0 ? gauge.distance_m : baseline.norm();
   }

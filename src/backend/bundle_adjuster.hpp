@@ -125,9 +125,9 @@ class BundleAdjuster {
   };
 
   const char* prepare(const BundleProblem& problem, bool free_first_pose = false);
-  void group_observations();           // observations by landmark (counting sort)
-  void select_residuals();             // obs_used_, prior_used_ at the start
-  const char* choose_scale_gauge();    // gauge_a_, gauge_b_, gauge_distance_m_
+  void group_observations();         // observations by landmark (counting sort)
+  void select_residuals();           // obs_used_, prior_used_ at the start
+  const char* choose_scale_gauge();  // gauge_a_, gauge_b_, gauge_distance_m_
   // delta and J_l^-1(delta) of each prior block at state.
   void prior_deltas(const WindowState& state);
   void load_state(const BundleProblem& problem, WindowState* state) const;

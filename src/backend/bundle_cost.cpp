@@ -1,7 +1,6 @@
 // The bundle adjuster's cost at a state: the terms of the header's sum, and
 // the inlier count of the report.
 #include "backend/bundle_adjuster.hpp"
-
 #include "backend/bundle_blocks.hpp"
 #include "backend/depth_prior_residual.hpp"
 #include "backend/inverse_depth_reprojection.hpp"
@@ -53,8 +52,7 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
       if (!obs_used_[at(o)]) continue;
       const BundleObservation& ob = p.observation(o);
       Vec2 r;
-      if (!inverse_depth_residual(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &r))
-        return kInfinity;
+      if (!inverse_depth_residual(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &r)) return kInfinity;
       cost += huber.cost(r.squaredNorm());
     }
     if (prior_used_[at(l)]) {

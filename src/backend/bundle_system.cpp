@@ -1,12 +1,11 @@
 // The bundle adjuster's damped normal equations: per-landmark linearisation,
 // the Schur complement of the inverse depths, the pose-only terms (edges,
 // scale gauge, marginal prior), and the back-substitution of a solved step.
-#include "backend/bundle_adjuster.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_blocks.hpp"
 #include "backend/depth_prior_residual.hpp"
 #include "backend/inverse_depth_reprojection.hpp"
@@ -70,8 +69,7 @@ void BundleAdjuster::linearize_landmark(int l, const WindowState& state, Landmar
     const BundleObservation& ob = p.observation(o);
     InverseDepthLinearization lin;
     // A used observation stays projectable: steps that break that are rejected.
-    if (!linearize_inverse_depth(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &lin))
-      continue;
+    if (!linearize_inverse_depth(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &lin)) continue;
     const double w = huber.weight(lin.residual.squaredNorm());
     const int pt = pose_offset_[at(ob.keyframe)];
     block->H_ll += w * lin.J_inv_depth.squaredNorm();
@@ -164,8 +162,8 @@ void BundleAdjuster::add_edges(const WindowState& state) {
   const BundleProblem& p = *problem_;
   for (int e = 0; e < p.num_edges(); ++e) {
     const RelativePoseEdge& edge = p.edge(e);
-    const RelativePoseLinearization lin = linearize_relative_pose(
-        state.T_cam_world[at(edge.keyframe_i)], state.T_cam_world[at(edge.keyframe_j)], edge.T_j_i);
+    const RelativePoseLinearization lin = linearize_relative_pose(state.T_cam_world[at(edge.keyframe_i)],
+                                                                  state.T_cam_world[at(edge.keyframe_j)], edge.T_j_i);
     const int pi = pose_offset_[at(edge.keyframe_i)];
     const int pj = pose_offset_[at(edge.keyframe_j)];
     const Mat6 info_J_i = edge.information * lin.J_i;
@@ -219,8 +217,8 @@ void BundleAdjuster::add_marginal_prior(const WindowState& state) {
     for (int b = 0; b < prior.num_blocks; ++b) {
       const int pb = pose_offset_[at(prior.keyframe[at(b)])];
       if (pb < pa) continue;
-      H_cc_.block<6, 6>(pa, pb) +=
-          prior_J_[at(a)].transpose() * prior.H.block<6, 6>(kPoseDof * a, kPoseDof * b) * prior_J_[at(b)];
+      H_cc_.block<6, 6>(pa, pb) += prior_J_[at(a)].transpose() * prior.H.block<6, 6>(kPoseDof * a, kPoseDof * b) *
+                                   prior_J_[at(b)];
     }
   }
 }
@@ -261,7 +259,7 @@ void BundleAdjuster::compute_trial(const WindowState& state) {
       continue;
     }
     const LandmarkBlock& block = landmark_blocks_[at(l)];  // W from build_system at this state
-    double coupling = 0.0;  // W^T dx_c over the touched unknowns
+    double coupling = 0.0;                                 // W^T dx_c over the touched unknowns
     for (int k = 0; k < p.num_keyframes(); ++k) {
       if (block.touches_pose[at(k)])
         coupling +=

@@ -17,9 +17,9 @@
 #include "realtime/linux_realtime.hpp"
 #endif
 #include "io/depth_folder_prior.hpp"
-#include "uno/tools/eval.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
+#include "uno/tools/eval.hpp"
 #include "uno/tools/odometry_config_io.hpp"
 #include "uno/tools/trajectory_io.hpp"
 

@@ -95,10 +95,22 @@ inline void det_sincos(double x, double* sin_x, double* cos_x) {
   const double s = det_detail::sin_kernel(r);
   const double c = det_detail::cos_kernel(r);
   switch (static_cast<std::int64_t>(k) & 3) {
-    case 0: *sin_x = s; *cos_x = c; break;
-    case 1: *sin_x = c; *cos_x = -s; break;
-    case 2: *sin_x = -s; *cos_x = -c; break;
-    default: *sin_x = -c; *cos_x = s; break;
+    case 0:
+      *sin_x = s;
+      *cos_x = c;
+      break;
+    case 1:
+      *sin_x = c;
+      *cos_x = -s;
+      break;
+    case 2:
+      *sin_x = -s;
+      *cos_x = -c;
+      break;
+    default:
+      *sin_x = -c;
+      *cos_x = s;
+      break;
   }
 }
 

@@ -30,7 +30,7 @@ Vec3 so3_log(const Mat3& R) {
   const Vec3 v = q.w() < 0.0 ? Vec3(-q.vec()) : Vec3(q.vec());  // w >= 0: theta in [0, pi]
   const double w = std::abs(q.w());
   const double sin_half = v.norm();
-  constexpr double kSeriesBelowSinHalf = 1e-8;  // theta / sin(theta/2) = 2 + theta^2 / 12 + ...
+  constexpr double kSeriesBelowSinHalf = 1e-8;               // theta / sin(theta/2) = 2 + theta^2 / 12 + ...
   if (sin_half < kSeriesBelowSinHalf) return (2.0 / w) * v;  // 2 atan(s/w)/s = (2/w)(1 - s^2/(3w^2)): s^2 < 1e-16
   return (2.0 * det_atan2(sin_half, w) / sin_half) * v;
 }

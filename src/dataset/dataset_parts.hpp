@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "dataset/image_list_source.hpp"
-#include "uno/tools/calibration_io.hpp"
 #include "uno/camera/camera.hpp"
-#include "uno/tools/dataset.hpp"
 #include "uno/result.hpp"
+#include "uno/tools/calibration_io.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace uno::dataset {
 

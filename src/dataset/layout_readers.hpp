@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "uno/tools/dataset.hpp"
 #include "uno/result.hpp"
+#include "uno/tools/dataset.hpp"
 
 namespace uno::dataset {
 

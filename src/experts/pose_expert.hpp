@@ -21,10 +21,10 @@ namespace uno {
 
 // What the odometry asks of every expert; each maps it onto its own knobs.
 struct ExpertConfig {
-  int max_points = 0;                     // most correspondences one propose() gets
-  double inlier_threshold_norm = 0.002;   // reprojection noise bound, normalised units (px / focal)
-  int min_inliers = 20;                   // fewer: no answer
-  double min_parallax_deg = 1.0;          // median ray angle below this: rotation only
+  int max_points = 0;                    // most correspondences one propose() gets
+  double inlier_threshold_norm = 0.002;  // reprojection noise bound, normalised units (px / focal)
+  int min_inliers = 20;                  // fewer: no answer
+  double min_parallax_deg = 1.0;         // median ray angle below this: rotation only
 };
 
 // One edge of the pose graph: two frames and their correspondences.

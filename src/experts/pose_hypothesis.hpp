@@ -22,10 +22,10 @@ const char* to_string(RelativePoseModel model);
 // kPose and kRotationOnly are answers; every other value is a failure
 // (model kFailed, zero confidence, no inliers).
 enum class ExpertStatus : std::uint8_t {
-  kPose,                   // R and unit t
-  kRotationOnly,           // R only: no translation observable, or too small to triangulate with
+  kPose,          // R and unit t
+  kRotationOnly,  // R only: no translation observable, or too small to triangulate with
   kNotConfigured,
-  kBadInput,               // mismatched lengths, capacity exceeded, non-finite coordinates
+  kBadInput,  // mismatched lengths, capacity exceeded, non-finite coordinates
   kTooFewPoints,
   kTooFewInliers,
   kDegenerate,             // the inliers do not fix a rotation

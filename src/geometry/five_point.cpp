@@ -1,12 +1,12 @@
 // Eigen first, see eigen_dense.hpp.
-#include "geometry/eigen_dense.hpp"
-
 #include "geometry/five_point.hpp"
-#include "geometry/levenberg_marquardt.hpp"
 
 #include <array>
 #include <cmath>
 #include <complex>
+
+#include "geometry/eigen_dense.hpp"
+#include "geometry/levenberg_marquardt.hpp"
 
 namespace uno {
 namespace {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/det_math.hpp"
 #include "core/median.hpp"
 #include "geometry/cheirality.hpp"
 #include "geometry/homography.hpp"
@@ -13,7 +14,6 @@
 #include "geometry/planar_pose.hpp"
 #include "geometry/rotation_fit.hpp"
 #include "geometry/triangulation.hpp"
-#include "core/det_math.hpp"
 
 namespace uno {
 namespace {
@@ -42,7 +42,7 @@ struct GeometricExpert::Selection {
   bool use_h = false;         // the homography won (or E has too little support)
   bool planar_scene = false;  // H covers nearly all of E's inliers
   double selection_trust = 1.0;
-  double sigma = 0.0;         // noise estimate for GRIC
+  double sigma = 0.0;                     // noise estimate for GRIC
   std::span<const std::uint8_t> support;  // the winner's inliers
   int support_inliers = 0;
 };
@@ -113,8 +113,8 @@ RelativePose GeometricExpert::estimate(std::span<const Vec2> xy_ref, std::span<c
 }
 
 RelativePose GeometricExpert::estimate_loaded(int n, std::uint64_t seed, std::span<std::uint8_t> inlier_mask) {
-  const int min_support =
-      std::max(params_.min_inliers, static_cast<int>(std::ceil(params_.min_inlier_ratio * static_cast<double>(n))));
+  const int min_support = std::max(params_.min_inliers,
+                                   static_cast<int>(std::ceil(params_.min_inlier_ratio * static_cast<double>(n))));
   const Fits fits = fit_models(n, seed);
   if (fits.e_inliers < min_support && fits.h_inliers < min_support) {
     return failed(ExpertStatus::kTooFewInliers,
@@ -146,8 +146,8 @@ double GeometricExpert::noise_sigma(int n, bool e_ok) {
   const std::span<const double> err2_e(err2_e_.data(), n);
   const std::span<std::uint8_t> chosen(mask_union_.data(), n);
   for (int i = 0; i < n; ++i) chosen[i] = err2_e[i] < kRefineGate * kRefineGate * thr2 ? 1 : 0;
-  return std::clamp(robust_sigma(err2_e, chosen, 1, std::span<double>(scratch_.data(), n)),
-                    sigma_nominal / kSigmaRange, sigma_nominal * kSigmaRange);
+  return std::clamp(robust_sigma(err2_e, chosen, 1, std::span<double>(scratch_.data(), n)), sigma_nominal / kSigmaRange,
+                    sigma_nominal * kSigmaRange);
 }
 
 // Model selection on the points either model explains: points both reject
@@ -203,9 +203,10 @@ std::optional<RelativePose> GeometricExpert::decide_rotation(const Selection& se
   const std::span<double> err2_r(err2_r_.data(), n);
   for (int i = 0; i < n; ++i) err2_r[i] = homography_sampson_sq(*R_rot, xr[i], xc[i]);
   const GricScore gric_rot = compute_gric(kGricRotation, err2_r, sel.support, sel.sigma);
-  const GricScore gric_won =
-      sel.use_h ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n), sel.support, sel.sigma)
-                : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n), sel.support, sel.sigma);
+  const GricScore gric_won = sel.use_h ? compute_gric(kGricHomography, std::span<const double>(err2_h_.data(), n),
+                                                      sel.support, sel.sigma)
+                                       : compute_gric(kGricEssential, std::span<const double>(err2_e_.data(), n),
+                                                      sel.support, sel.sigma);
   if (!(gric_rot.score <= gric_won.score)) return std::nullopt;
   const double parallax = median_parallax_deg(*R_rot, sel.support);
   return rotation_only(sel, *R_rot, parallax,

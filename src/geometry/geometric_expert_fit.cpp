@@ -1,7 +1,5 @@
 // The geometric expert's configuration and its fit stage: the essential
 // and homography RANSACs on the loaded correspondences, each refined.
-#include "geometry/geometric_expert.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -10,6 +8,7 @@
 #include "geometry/cheirality.hpp"
 #include "geometry/essential_ransac.hpp"
 #include "geometry/essential_refinement.hpp"
+#include "geometry/geometric_expert.hpp"
 #include "geometry/homography.hpp"
 #include "geometry/homography_ransac.hpp"
 #include "geometry/homography_refinement.hpp"

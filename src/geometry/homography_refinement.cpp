@@ -1,10 +1,9 @@
-#include "geometry/eigen_dense.hpp"
-
 #include "geometry/homography_refinement.hpp"
 
 #include <cmath>
 
 #include "core/det_math.hpp"
+#include "geometry/eigen_dense.hpp"
 
 namespace uno {
 namespace {

@@ -31,10 +31,10 @@ struct LmOptions {
 };
 
 enum class LmStatus {
-  kConverged,          // an accepted step gained less than min_relative_decrease
-  kMaxIterations,      // max_iterations linear solves
-  kNoDescent,          // no step lowers the cost: lambda passed max_lambda (or Gauss-Newton's step failed)
-  kNonFiniteStep,      // the damped normal equations gave a non-finite step (singular or NaN)
+  kConverged,      // an accepted step gained less than min_relative_decrease
+  kMaxIterations,  // max_iterations linear solves
+  kNoDescent,      // no step lowers the cost: lambda passed max_lambda (or Gauss-Newton's step failed)
+  kNonFiniteStep,  // the damped normal equations gave a non-finite step (singular or NaN)
 };
 
 struct LmSummary {

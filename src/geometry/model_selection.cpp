@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/median.hpp"
 #include "core/det_math.hpp"
+#include "core/median.hpp"
 
 namespace uno {
 namespace {

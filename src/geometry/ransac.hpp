@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <span>
 
-#include "core/prng.hpp"
 #include "core/det_math.hpp"
+#include "core/prng.hpp"
 #include "uno/se3.hpp"
 
 namespace uno {

@@ -37,11 +37,9 @@ void FloatRunner::run_layer(const Layer& layer) {
       return reference::depthwise_conv2d_float(in, layer.weights, in_scale, layer.conv, layer.activation, out);
     case LayerKind::kLinear:
       return reference::fully_connected_float(in, layer.weights, in_scale, layer.activation, out);
-    case LayerKind::kMaxPool:
-      return reference::max_pool_float(in, layer.pool, out);
+    case LayerKind::kMaxPool: return reference::max_pool_float(in, layer.pool, out);
     case LayerKind::kAveragePool:
-    case LayerKind::kGlobalAveragePool:
-      return reference::average_pool_float(in, layer.pool, out);
+    case LayerKind::kGlobalAveragePool: return reference::average_pool_float(in, layer.pool, out);
     case LayerKind::kConcatenation: {
       std::array<FloatIn, kMaxLayerInputs> ins{};
       const std::size_t n = std::min(static_cast<std::size_t>(layer.input_count), ins.size());
@@ -51,12 +49,9 @@ void FloatRunner::run_layer(const Layer& layer) {
     case LayerKind::kGru:
       return reference::gru_cell_float(in, input(1).data, GruWeights{layer.weights, layer.recurrent}, in_scale,
                                        layer.units, out.data);
-    case LayerKind::kCorrelation:
-      return reference::correlation_float(in, input(1), layer.max_displacement, out);
-    case LayerKind::kUpsample2x:
-      return reference::upsample2x_float(in, out);
-    case LayerKind::kGridPool:
-      return reference::grid_pool_float(in, out);
+    case LayerKind::kCorrelation: return reference::correlation_float(in, input(1), layer.max_displacement, out);
+    case LayerKind::kUpsample2x: return reference::upsample2x_float(in, out);
+    case LayerKind::kGridPool: return reference::grid_pool_float(in, out);
   }
 }
 

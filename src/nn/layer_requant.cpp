@@ -23,8 +23,8 @@ void gru(const Layer& layer, const Graph& graph, std::span<QuantizedMultiplier> 
   const auto rows = static_cast<std::size_t>(kGruGates * layer.units);
   for (std::size_t r = 0; r < rows; ++r) {
     out[r] = quantize_multiplier(x_scale * static_cast<double>(layer.weights.scales[r]) * q12);
-    out[rows + r] =
-        quantize_multiplier(static_cast<double>(kGruStateScale) * static_cast<double>(layer.recurrent.scales[r]) * q12);
+    out[rows + r] = quantize_multiplier(static_cast<double>(kGruStateScale) *
+                                        static_cast<double>(layer.recurrent.scales[r]) * q12);
   }
 }
 
@@ -34,20 +34,15 @@ std::size_t multiplier_count(const Layer& layer, const Graph& graph) {
   switch (layer.kind) {
     case LayerKind::kConv2d:
     case LayerKind::kDepthwiseConv2d:
-    case LayerKind::kLinear:
-      return static_cast<std::size_t>(graph.tensor(layer.output).shape.c);
-    case LayerKind::kGru:
-      return static_cast<std::size_t>(2 * kGruGates * layer.units);
-    case LayerKind::kConcatenation:
-      return static_cast<std::size_t>(layer.input_count);
+    case LayerKind::kLinear: return static_cast<std::size_t>(graph.tensor(layer.output).shape.c);
+    case LayerKind::kGru: return static_cast<std::size_t>(2 * kGruGates * layer.units);
+    case LayerKind::kConcatenation: return static_cast<std::size_t>(layer.input_count);
     case LayerKind::kCorrelation:
-    case LayerKind::kGlobalAveragePool:
-      return 1;
+    case LayerKind::kGlobalAveragePool: return 1;
     case LayerKind::kMaxPool:
     case LayerKind::kAveragePool:
     case LayerKind::kUpsample2x:
-    case LayerKind::kGridPool:
-      return 0;
+    case LayerKind::kGridPool: return 0;
   }
   return 0;
 }
@@ -57,12 +52,8 @@ void compute_multipliers(const Layer& layer, const Graph& graph, std::span<Quant
   switch (layer.kind) {
     case LayerKind::kConv2d:
     case LayerKind::kDepthwiseConv2d:
-    case LayerKind::kLinear:
-      per_channel(layer, graph, out);
-      return;
-    case LayerKind::kGru:
-      gru(layer, graph, out);
-      return;
+    case LayerKind::kLinear: per_channel(layer, graph, out); return;
+    case LayerKind::kGru: gru(layer, graph, out); return;
     case LayerKind::kConcatenation:
       for (std::size_t i = 0; i < out.size(); ++i)
         out[i] = quantize_multiplier(scale_of(graph, layer.inputs[i]) / out_scale);
@@ -81,8 +72,7 @@ void compute_multipliers(const Layer& layer, const Graph& graph, std::span<Quant
     case LayerKind::kMaxPool:
     case LayerKind::kAveragePool:
     case LayerKind::kUpsample2x:
-    case LayerKind::kGridPool:
-      return;
+    case LayerKind::kGridPool: return;
   }
 }
 

@@ -135,28 +135,19 @@ class ModelLoader {
     const ConvGeometry conv{rec.params[0], rec.params[1], rec.params[2]};
     const PoolGeometry pool{rec.params[0], rec.params[1], rec.params[2]};
     switch (kind) {
-      case LayerKind::kConv2d:
-        return g.add_conv2d(x, rec.output.shape.c, conv, act, rec.blocks[0], rec.output.quant);
-      case LayerKind::kDepthwiseConv2d:
-        return g.add_depthwise_conv2d(x, conv, act, rec.blocks[0], rec.output.quant);
-      case LayerKind::kLinear:
-        return g.add_linear(x, rec.output.shape.c, act, rec.blocks[0], rec.output.quant);
-      case LayerKind::kMaxPool:
-        return g.add_max_pool(x, pool);
-      case LayerKind::kAveragePool:
-        return g.add_average_pool(x, pool);
-      case LayerKind::kGlobalAveragePool:
-        return g.add_global_average_pool(x, rec.output.quant);
+      case LayerKind::kConv2d: return g.add_conv2d(x, rec.output.shape.c, conv, act, rec.blocks[0], rec.output.quant);
+      case LayerKind::kDepthwiseConv2d: return g.add_depthwise_conv2d(x, conv, act, rec.blocks[0], rec.output.quant);
+      case LayerKind::kLinear: return g.add_linear(x, rec.output.shape.c, act, rec.blocks[0], rec.output.quant);
+      case LayerKind::kMaxPool: return g.add_max_pool(x, pool);
+      case LayerKind::kAveragePool: return g.add_average_pool(x, pool);
+      case LayerKind::kGlobalAveragePool: return g.add_global_average_pool(x, rec.output.quant);
       case LayerKind::kConcatenation:
         return g.add_concatenation(std::span(rec.inputs.data(), rec.input_count), rec.output.quant);
       case LayerKind::kGru:
         return g.add_gru(x, rec.inputs[1], rec.output.shape.c, GruWeights{rec.blocks[0], rec.blocks[1]});
-      case LayerKind::kCorrelation:
-        return g.add_correlation(x, rec.inputs[1], rec.params[3], rec.output.quant);
-      case LayerKind::kUpsample2x:
-        return g.add_upsample2x(x);
-      case LayerKind::kGridPool:
-        return g.add_grid_pool(x, rec.output.shape.h, rec.output.shape.w);
+      case LayerKind::kCorrelation: return g.add_correlation(x, rec.inputs[1], rec.params[3], rec.output.quant);
+      case LayerKind::kUpsample2x: return g.add_upsample2x(x);
+      case LayerKind::kGridPool: return g.add_grid_pool(x, rec.output.shape.h, rec.output.shape.w);
     }
     return -1;
   }

@@ -56,31 +56,19 @@ void run_int8_layer(const Layer& layer, const LayerRun& run) {
     case LayerKind::kLinear:
       kernels::fully_connected(in, layer.weights.data, layer.weights.bias, channel_requant(layer, run), out);
       return;
-    case LayerKind::kMaxPool:
-      kernels::max_pool(in, layer.pool, out);
-      return;
-    case LayerKind::kAveragePool:
-      kernels::average_pool(in, layer.pool, out);
-      return;
+    case LayerKind::kMaxPool: kernels::max_pool(in, layer.pool, out); return;
+    case LayerKind::kAveragePool: kernels::average_pool(in, layer.pool, out); return;
     case LayerKind::kGlobalAveragePool:
       kernels::global_average_pool(in, run.multipliers[0], run.graph->tensor(layer.output).quant.zero_point, out);
       return;
-    case LayerKind::kConcatenation:
-      run_concatenation(layer, run);
-      return;
-    case LayerKind::kGru:
-      run_gru(layer, run);
-      return;
+    case LayerKind::kConcatenation: run_concatenation(layer, run); return;
+    case LayerKind::kGru: run_gru(layer, run); return;
     case LayerKind::kCorrelation:
       kernels::correlation(in, in_view(run, layer.inputs[1]), layer.max_displacement, run.multipliers[0],
                            run.graph->tensor(layer.output).quant.zero_point, out);
       return;
-    case LayerKind::kUpsample2x:
-      kernels::upsample2x(in, out);
-      return;
-    case LayerKind::kGridPool:
-      kernels::grid_pool(in, out);
-      return;
+    case LayerKind::kUpsample2x: kernels::upsample2x(in, out); return;
+    case LayerKind::kGridPool: kernels::grid_pool(in, out); return;
   }
 }
 

@@ -26,34 +26,20 @@ ActivationRange activation_range(Activation act, const QuantParams& out) {
 
 const char* error_kind_name(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::kNone:
-      return "ok";
-    case ErrorKind::kCapacity:
-      return "capacity exceeded";
-    case ErrorKind::kBadShape:
-      return "bad shape";
-    case ErrorKind::kBadQuant:
-      return "bad quantisation";
-    case ErrorKind::kBadParams:
-      return "bad layer parameters";
-    case ErrorKind::kBadTensor:
-      return "bad tensor index";
-    case ErrorKind::kMissingWeights:
-      return "missing weights";
-    case ErrorKind::kNotConfigured:
-      return "not configured";
-    case ErrorKind::kTruncated:
-      return "truncated";
-    case ErrorKind::kBadMagic:
-      return "bad magic";
-    case ErrorKind::kBadVersion:
-      return "unsupported version";
-    case ErrorKind::kBadChecksum:
-      return "checksum mismatch";
-    case ErrorKind::kBadLayerKind:
-      return "unknown layer kind";
-    case ErrorKind::kTrailingBytes:
-      return "trailing bytes";
+    case ErrorKind::kNone: return "ok";
+    case ErrorKind::kCapacity: return "capacity exceeded";
+    case ErrorKind::kBadShape: return "bad shape";
+    case ErrorKind::kBadQuant: return "bad quantisation";
+    case ErrorKind::kBadParams: return "bad layer parameters";
+    case ErrorKind::kBadTensor: return "bad tensor index";
+    case ErrorKind::kMissingWeights: return "missing weights";
+    case ErrorKind::kNotConfigured: return "not configured";
+    case ErrorKind::kTruncated: return "truncated";
+    case ErrorKind::kBadMagic: return "bad magic";
+    case ErrorKind::kBadVersion: return "unsupported version";
+    case ErrorKind::kBadChecksum: return "checksum mismatch";
+    case ErrorKind::kBadLayerKind: return "unknown layer kind";
+    case ErrorKind::kTrailingBytes: return "trailing bytes";
   }
   return "unknown";
 }

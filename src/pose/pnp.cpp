@@ -4,12 +4,12 @@
 #include <cmath>
 #include <string>
 
+#include "core/det_math.hpp"
 #include "core/prng.hpp"
 #include "geometry/ransac.hpp"
 #include "pose/p3p.hpp"
 #include "pose/point_set_geometry.hpp"
 #include "pose/reprojection_jacobian.hpp"
-#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

@@ -7,9 +7,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "core/det_math.hpp"
 #include "geometry/triangulation.hpp"
 #include "pose/reprojection_jacobian.hpp"
-#include "core/det_math.hpp"
 
 namespace uno {
 namespace {

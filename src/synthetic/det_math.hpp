@@ -3,12 +3,12 @@
 // nothing here may depend on the C library (core/det_math.hpp says why).
 #pragma once
 
-#include "core/det_math.hpp"
-
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+
+#include "core/det_math.hpp"
 
 namespace uno::synthetic {
 

@@ -13,8 +13,8 @@
 #include <cstdint>
 
 #include "uno/se3.hpp"
-#include "uno/tools/synthetic.hpp"
 #include "uno/time.hpp"
+#include "uno/tools/synthetic.hpp"
 #include "uno/trajectory.hpp"
 
 namespace uno::synthetic {

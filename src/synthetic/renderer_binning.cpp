@@ -2,12 +2,12 @@
 // becomes a Face (its hit conditions as affine functions of the pixel), is
 // binned into the tiles its projection can reach, and the faces hidden
 // behind a tile's covering face are culled (renderer.hpp says why).
-#include "synthetic/renderer.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "synthetic/renderer.hpp"
 
 namespace uno::synthetic {
 namespace {
@@ -27,8 +27,9 @@ Range affine_range(const PixelAffine& f, double u0, double u1, double v0, double
   const double fv0 = f.a_v * v0, fv1 = f.a_v * v1;
   const double lo = (std::min(fu0, fu1) + std::min(fv0, fv1)) + f.a_0;
   const double hi = (std::max(fu0, fu1) + std::max(fv0, fv1)) + f.a_0;
-  const double slack = kTileTestMargin * ((std::max(std::abs(fu0), std::abs(fu1)) +
-                                           std::max(std::abs(fv0), std::abs(fv1))) + std::abs(f.a_0));
+  const double slack = kTileTestMargin *
+                       ((std::max(std::abs(fu0), std::abs(fu1)) + std::max(std::abs(fv0), std::abs(fv1))) +
+                        std::abs(f.a_0));
   return {lo - slack, hi + slack};
 }
 
@@ -59,8 +60,8 @@ void Renderer::setup_face(int quad_index, const SE3& T_world_cam) {
   const Vec3 n_c = R_cam_world * n_w;
 
   // Bounding box of the projection after clipping at the near plane.
-  std::array<Vec3, 4> corners = {p0_c, p0_c + quad.size_s_m * es_c,
-                                 p0_c + quad.size_s_m * es_c + quad.size_t_m * et_c, p0_c + quad.size_t_m * et_c};
+  std::array<Vec3, 4> corners = {p0_c, p0_c + quad.size_s_m * es_c, p0_c + quad.size_s_m * es_c + quad.size_t_m * et_c,
+                                 p0_c + quad.size_t_m * et_c};
   double u_lo = std::numeric_limits<double>::infinity(), u_hi = -u_lo, v_lo = u_lo, v_hi = -u_lo;
   auto extend = [&](const Vec3& p) {
     const double u = k_.fx * (p.x() / p.z()) + k_.cx;

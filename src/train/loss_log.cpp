@@ -92,9 +92,9 @@ Status write_loss_svg(const std::string& path, std::span<const HistoryRow> rows)
           << number(kTop + plot_h - plot_h * s.value(r) / y_max, "%.1f") << ' ';
     }
     const double ly = kTop + 20 + 20 * static_cast<double>(k);
-    svg << "'/>\n<line x1='" << kWidth - kRight + 10 << "' x2='" << kWidth - kRight + 30 << "' y1='" << ly
-        << "' y2='" << ly << "' stroke='" << s.colour << "' stroke-width='2'/>\n<text x='" << kWidth - kRight + 36
-        << "' y='" << ly + 4 << "'>" << s.name << "</text>\n";
+    svg << "'/>\n<line x1='" << kWidth - kRight + 10 << "' x2='" << kWidth - kRight + 30 << "' y1='" << ly << "' y2='"
+        << ly << "' stroke='" << s.colour << "' stroke-width='2'/>\n<text x='" << kWidth - kRight + 36 << "' y='"
+        << ly + 4 << "'>" << s.name << "</text>\n";
   }
   svg << "</svg>\n";
   return write_whole(path, svg.str());

@@ -19,13 +19,13 @@ LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& ca
   std::vector<torch::Tensor> geometric;
   std::vector<torch::Tensor> valid;
   for (int s = 0; s < kSourceFrames; ++s) {
-    const WarpedView view = inverse_warp(p.source_images[s], p.source_depths[s], p.target_depth,
-                                         p.T_source_target[s], camera, rays);
+    const WarpedView view = inverse_warp(p.source_images[s], p.source_depths[s], p.target_depth, p.T_source_target[s],
+                                         camera, rays);
     const auto error = photometric_error_map(view.image, p.target_image);
     reprojection.push_back(torch::where(view.valid > 0, error, torch::full_like(error, kInvalidError)));
     identity.push_back(photometric_error_map(p.source_images[s], p.target_image));
-    geometric.push_back(geometric_error_map(torch::clamp_min(view.projected_depth, kMinProjectedDepth),
-                                            view.sampled_depth));
+    geometric.push_back(
+        geometric_error_map(torch::clamp_min(view.projected_depth, kMinProjectedDepth), view.sampled_depth));
     valid.push_back(view.valid);
   }
   const auto min_reprojection = std::get<0>(torch::stack(reprojection, 0).min(0));

@@ -42,9 +42,10 @@ torch::Tensor uniform_tensor(std::vector<std::int64_t> sizes, double bound) {
 // Pools whose padded taps are skipped, for any padding the graph accepts
 // (torch's own pools take at most half the kernel).
 torch::Tensor max_pool(const torch::Tensor& x, const nn::PoolGeometry& g) {
-  const auto padded = g.pad == 0 ? x
-                                 : F::pad(x, F::PadFuncOptions({g.pad, g.pad, g.pad, g.pad})
-                                                 .value(-std::numeric_limits<float>::infinity()));
+  const auto padded =
+      g.pad == 0
+          ? x
+          : F::pad(x, F::PadFuncOptions({g.pad, g.pad, g.pad, g.pad}).value(-std::numeric_limits<float>::infinity()));
   return F::max_pool2d(padded, F::MaxPool2dFuncOptions(g.kernel).stride(g.stride));
 }
 

@@ -47,13 +47,15 @@ torch::Tensor edge_aware_smoothness(const torch::Tensor& disparity, const torch:
   // depth that has none (monocular) towards zero.
   const auto disp = disparity / (disparity.mean({2, 3}, true) + 1e-7);
   const auto grad_disp_x = (disp.index({Slice(), Slice(), Slice(), Slice(None, -1)}) -
-                            disp.index({Slice(), Slice(), Slice(), Slice(1, None)})).abs();
-  const auto grad_disp_y = (disp.index({Slice(), Slice(), Slice(None, -1)}) -
-                            disp.index({Slice(), Slice(), Slice(1, None)})).abs();
+                            disp.index({Slice(), Slice(), Slice(), Slice(1, None)}))
+                               .abs();
+  const auto grad_disp_y =
+      (disp.index({Slice(), Slice(), Slice(None, -1)}) - disp.index({Slice(), Slice(), Slice(1, None)})).abs();
   const auto grad_img_x = (image.index({Slice(), Slice(), Slice(), Slice(None, -1)}) -
-                           image.index({Slice(), Slice(), Slice(), Slice(1, None)})).abs();
-  const auto grad_img_y = (image.index({Slice(), Slice(), Slice(None, -1)}) -
-                           image.index({Slice(), Slice(), Slice(1, None)})).abs();
+                           image.index({Slice(), Slice(), Slice(), Slice(1, None)}))
+                              .abs();
+  const auto grad_img_y =
+      (image.index({Slice(), Slice(), Slice(None, -1)}) - image.index({Slice(), Slice(), Slice(1, None)})).abs();
   return (grad_disp_x * torch::exp(-grad_img_x)).mean() + (grad_disp_y * torch::exp(-grad_img_y)).mean();
 }
 

@@ -38,8 +38,8 @@ Status prepare_run_dir(const TrainOptions& o, Trainer& trainer, std::vector<Hist
 
 void describe(const std::vector<SequenceFrames>& sequences) {
   for (const SequenceFrames& s : sequences) {
-    std::fprintf(stderr, "uno-train: %s: %d frames, depth input %dx%d, encoder input %dx%d\n", s.name.c_str(),
-                 s.frames, s.depth_width, s.depth_height, s.encoder_width, s.encoder_height);
+    std::fprintf(stderr, "uno-train: %s: %d frames, depth input %dx%d, encoder input %dx%d\n", s.name.c_str(), s.frames,
+                 s.depth_width, s.depth_height, s.encoder_width, s.encoder_height);
   }
 }
 
@@ -77,7 +77,8 @@ struct Loop {
       }
       if (stop) {
         bar.finish();
-        std::fprintf(stderr, "uno-train: interrupted after step %lld; checkpoint written, run the same command to resume\n",
+        std::fprintf(stderr,
+                     "uno-train: interrupted after step %lld; checkpoint written, run the same command to resume\n",
                      static_cast<long long>(step));
         return kExitInterrupted;
       }
@@ -103,7 +104,8 @@ int run_training(const TrainOptions& o, const volatile std::sig_atomic_t* interr
   config.seed = o.seed;
   config.learning_rate = o.learning_rate;
   Trainer trainer(config);
-  for (std::size_t i = 0; i < sequences->size(); ++i) trainer.add_camera(static_cast<int>(i), (*sequences)[i].depth_camera);
+  for (std::size_t i = 0; i < sequences->size(); ++i)
+    trainer.add_camera(static_cast<int>(i), (*sequences)[i].depth_camera);
   std::vector<HistoryRow> history;
   if (auto s = prepare_run_dir(o, trainer, history); !s) return report(s.error());
   if (trainer.steps_done() >= o.steps) {

@@ -19,8 +19,8 @@ constexpr std::int64_t kCheckpointFormat = 1;
 constexpr int kHistoryColumns = 6;
 
 torch::Tensor frames_tensor(const std::vector<float>& data, int batch, int height, int width) {
-  TORCH_CHECK(data.size() == static_cast<std::size_t>(batch) * kTripletFrames * height * width,
-              "triplet batch holds ", data.size(), " values, expected ", batch * kTripletFrames * height * width);
+  TORCH_CHECK(data.size() == static_cast<std::size_t>(batch) * kTripletFrames * height * width, "triplet batch holds ",
+              data.size(), " values, expected ", batch * kTripletFrames * height * width);
   return torch::from_blob(const_cast<float*>(data.data()), {batch * kTripletFrames, 1, height, width}).clone();
 }
 
@@ -35,8 +35,8 @@ torch::Tensor history_tensor(std::span<const HistoryRow> history) {
   auto a = t.accessor<double, 2>();
   for (std::size_t i = 0; i < history.size(); ++i) {
     const HistoryRow& r = history[i];
-    const double row[kHistoryColumns] = {static_cast<double>(r.step), r.losses.total, r.losses.photometric,
-                                         r.losses.geometric, r.losses.smoothness, r.losses.auto_masked};
+    const double row[kHistoryColumns] = {static_cast<double>(r.step), r.losses.total,      r.losses.photometric,
+                                         r.losses.geometric,          r.losses.smoothness, r.losses.auto_masked};
     for (int k = 0; k < kHistoryColumns; ++k) a[static_cast<std::int64_t>(i)][k] = row[k];
   }
   return t;
@@ -123,8 +123,8 @@ Trainer::Impl::Impl(const TrainerConfig& c) : config(c) {
   for_each_module([&](const char*, torch::nn::Module& m) {
     for (const auto& p : m.parameters()) parameters.push_back(p);
   });
-  optimizer = std::make_unique<torch::optim::Adam>(
-      parameters, torch::optim::AdamOptions(c.learning_rate).betas({0.9, 0.999}));
+  optimizer = std::make_unique<torch::optim::Adam>(parameters,
+                                                   torch::optim::AdamOptions(c.learning_rate).betas({0.9, 0.999}));
 }
 
 void configure_torch(int threads) {
@@ -148,10 +148,11 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b) {
   const auto depth_in = frames_tensor(b.depth_frames, n, b.depth_height, b.depth_width);
   const auto encoder_in = frames_tensor(b.encoder_frames, n, b.encoder_height, b.encoder_width);
   const auto raw = depth->forward({depth_in})[0];
-  const auto disparity = F::interpolate(torch::sigmoid(raw), F::InterpolateFuncOptions()
-                                                                 .size(std::vector<std::int64_t>{b.depth_height, b.depth_width})
-                                                                 .mode(torch::kBilinear)
-                                                                 .align_corners(false));
+  const auto disparity = F::interpolate(torch::sigmoid(raw),
+                                        F::InterpolateFuncOptions()
+                                            .size(std::vector<std::int64_t>{b.depth_height, b.depth_width})
+                                            .mode(torch::kBilinear)
+                                            .align_corners(false));
   const auto depth_m = 1.0 / (kMinDisparity + (kMaxDisparity - kMinDisparity) * disparity);
   const auto state = torch::zeros({n * kTripletFrames, nn::networks::kGruUnits, 1, 1});
   const auto features = encoder->forward({encoder_in, state})[nn::networks::kEncoderFeatureOutput];
@@ -184,8 +185,8 @@ LossTerms Trainer::Impl::losses(const TripletBatch& b) {
 }
 
 StepLosses Trainer::Impl::to_step_losses(const LossTerms& t) {
-  return {t.total.item<double>(), t.photometric.item<double>(), t.geometric.item<double>(),
-          t.smoothness.item<double>(), t.auto_masked_share.item<double>()};
+  return {t.total.item<double>(), t.photometric.item<double>(), t.geometric.item<double>(), t.smoothness.item<double>(),
+          t.auto_masked_share.item<double>()};
 }
 
 StepLosses Trainer::step(const TripletBatch& batch) {

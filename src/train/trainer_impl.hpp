@@ -56,7 +56,7 @@ struct Trainer::Impl {
   SpecModule depth{nullptr};
   SpecModule encoder{nullptr};
   SpecModule pair{nullptr};
-  SpecModule expert{nullptr};  // learned expert 1; the MoE's others and the gate come later
+  SpecModule expert{nullptr};             // learned expert 1; the MoE's others and the gate come later
   std::vector<torch::Tensor> parameters;  // every module's, in for_each_module order
   std::unique_ptr<torch::optim::Adam> optimizer;
   std::map<int, CameraEntry> cameras;

@@ -84,7 +84,8 @@ void copy_triplet(const std::vector<float>& images, int pixels, int centre, std:
 
 }  // namespace
 
-Result<std::vector<SequenceFrames>> load_sequences(const std::vector<std::string>& sources, const DataOptions& options) {
+Result<std::vector<SequenceFrames>> load_sequences(const std::vector<std::string>& sources,
+                                                   const DataOptions& options) {
   if (sources.empty()) return usage_error("no SOURCE given (a dataset folder, a replay log or synthetic:PROFILE)");
   if (options.frame_step < 1) return usage_error("--frame-step must be at least 1");
   if (options.max_frames != 0 && options.max_frames < kTripletFrames) {

@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "train/trainer.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/result.hpp"
-#include "train/trainer.hpp"
 
 namespace uno::train {
 
 struct SequenceFrames {
-  std::string name;              // the source as given
+  std::string name;               // the source as given
   CameraIntrinsics depth_camera;  // of the depth input
   int depth_width = 0, depth_height = 0;
   int encoder_width = 0, encoder_height = 0;

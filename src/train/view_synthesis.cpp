@@ -25,8 +25,8 @@ torch::Tensor sampling_grid(const torch::Tensor& uv, std::int64_t height, std::i
 }
 
 torch::Tensor sample(const torch::Tensor& image, const torch::Tensor& grid) {
-  return F::grid_sample(image, grid,
-                        F::GridSampleFuncOptions().mode(torch::kBilinear).padding_mode(torch::kBorder).align_corners(true));
+  return F::grid_sample(
+      image, grid, F::GridSampleFuncOptions().mode(torch::kBilinear).padding_mode(torch::kBorder).align_corners(true));
 }
 
 }  // namespace

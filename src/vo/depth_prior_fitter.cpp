@@ -110,8 +110,8 @@ std::optional<double> DepthPriorFitter::recovery_scale(std::span<const std::uint
   for (int i = 0; i < n && m < capacity; ++i) {
     if (keep[i] == 0 || !(samples_[i] > 0.0f)) continue;
     const double depth_unit = (T_cur_ref_unit * p_ref_unit[i]).z();
-    const double depth_m =
-        recovery_map_->affine_scale * static_cast<double>(samples_[i]) + recovery_map_->affine_shift_m;
+    const double depth_m = recovery_map_->affine_scale * static_cast<double>(samples_[i]) +
+                           recovery_map_->affine_shift_m;
     if (!(depth_unit > 0.0) || !(depth_m > 0.0)) continue;
     fit_prior_[m++] = depth_m / depth_unit;
   }

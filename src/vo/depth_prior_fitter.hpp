@@ -67,7 +67,7 @@ class DepthPriorFitter {
 
   DepthPrior* prior_ = nullptr;
   bool one_map_ = false;
-  std::vector<float> samples_;  // the prior at each track's pixel in the frame sampled last
+  std::vector<float> samples_;     // the prior at each track's pixel in the frame sampled last
   std::vector<double> fit_prior_;  // (prior, triangulated depth) pairs of the affine fit
   std::vector<double> fit_depth_m_;
   std::vector<int> fit_index_;

@@ -86,9 +86,9 @@ double Initialiser::map_scale(std::uint64_t frame_index, int n, DepthPriorFitter
   const double frames = static_cast<double>(frame_index - ref_index_);
   const double step_m = recovery_velocity_m_.norm();
   const double scale = step_m > 0 ? step_m * frames : 1.0;
-  const std::optional<double> prior_scale =
-      fitter.carry_scale(std::span<const std::uint8_t>(keep_.data(), n), std::span<const Vec3>(p_ref_unit_.data(), n),
-                         T_cur_ref_unit);
+  const std::optional<double> prior_scale = fitter.carry_scale(std::span<const std::uint8_t>(keep_.data(), n),
+                                                               std::span<const Vec3>(p_ref_unit_.data(), n),
+                                                               T_cur_ref_unit);
   return prior_scale ? *prior_scale : scale;
 }
 

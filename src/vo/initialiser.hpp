@@ -81,8 +81,8 @@ class Initialiser {
   TrackPnp pnp_;
   std::vector<Vec2> ref_xy_;
   std::vector<std::uint8_t> inlier_mask_;
-  std::vector<std::uint8_t> keep_;   // inliers that triangulate
-  std::vector<Vec3> p_ref_unit_;     // their points, reference frame, unit baseline
+  std::vector<std::uint8_t> keep_;  // inliers that triangulate
+  std::vector<Vec3> p_ref_unit_;    // their points, reference frame, unit baseline
 
   std::uint64_t ref_index_ = 0;
   SE3 T_world_ref_;

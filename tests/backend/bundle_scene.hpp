@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "backend/bundle_problem.hpp"
-#include "core/prng.hpp"
 #include "core/det_math.hpp"
-#include "uno/se3.hpp"
+#include "core/prng.hpp"
 #include "support/random_draws.hpp"
+#include "uno/se3.hpp"
 
 namespace uno::test {
 

@@ -1,9 +1,10 @@
+#include "eval/eval_command.hpp"
+
 #include <filesystem>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "eval/eval_command.hpp"
 #include "eval_test_util.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/trajectory_io.hpp"

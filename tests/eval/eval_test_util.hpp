@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "core/prng.hpp"
+#include "support/random_draws.hpp"
 #include "uno/tools/eval.hpp"
 #include "uno/trajectory.hpp"
-#include "support/random_draws.hpp"
 
 namespace uno::test {
 

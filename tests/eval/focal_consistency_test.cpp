@@ -3,11 +3,11 @@
 // focal length, and the error of a calibration that is 2 % off.
 #include "eval/focal_consistency.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <memory>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "uno/tools/synthetic.hpp"
 

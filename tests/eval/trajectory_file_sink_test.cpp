@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "support/allocation_counter.hpp"
 #include "eval_test_util.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/trajectory_io.hpp"
 

@@ -1,8 +1,9 @@
+#include "uno/tools/trajectory_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include "eval_test_util.hpp"
 #include "support/test_data.hpp"
-#include "uno/tools/trajectory_io.hpp"
 
 namespace uno {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/prng.hpp"
 #include "core/det_math.hpp"
+#include "core/prng.hpp"
 #include "uno/image.hpp"
 
 namespace uno::test {

@@ -1,10 +1,10 @@
 // Front-end on real frames from ../shared/data (skipped when absent).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "frontend/corner_detector.hpp"
 #include "frontend/image_pyramid.hpp"

@@ -16,12 +16,12 @@
 //   handheld 0.032 / 0.083, 0.039 / 0.091, 0.045 / 0.13
 //   drone    0.025 / 0.064, 0.040 / 0.10,  0.058 / 0.16
 //   car      0.046 / 0.15,  0.19 / 0.47,   0.86 / 3.0
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "frontend/affine_patch_refiner.hpp"
 #include "frontend/corner_detector.hpp"

@@ -361,8 +361,8 @@ TEST(GeometricExpert, ConfigureRejectsBadParameters) {
 // for bit, as estimate() with the edge's correspondences and seed, and the
 // odometry's ExpertConfig lands in its parameters.
 TEST(GeometricExpert, ProposeThroughTheInterfaceIsEstimate) {
-  const test::Scene scene =
-      test::make_scene(noisy_scene(so3_exp(kMotions[2].rotation_vector), kMotions[2].translation_m, 2));
+  const test::Scene scene = test::make_scene(
+      noisy_scene(so3_exp(kMotions[2].rotation_vector), kMotions[2].translation_m, 2));
   ExpertConfig config;
   config.max_points = kMaxGeometryPoints;
   config.inlier_threshold_norm = 1.0 / kFocalPx;

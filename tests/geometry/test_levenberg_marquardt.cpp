@@ -1,10 +1,10 @@
 // The shared LM / Gauss-Newton loop: its typed stopping reasons on problems
 // whose answers are known.
-#include "geometry/levenberg_marquardt.hpp"
-
 #include <cmath>
 
 #include <gtest/gtest.h>
+
+#include "geometry/levenberg_marquardt.hpp"
 
 namespace uno {
 namespace {

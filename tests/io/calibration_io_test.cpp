@@ -1,5 +1,7 @@
 // Calibration files: each supported format parsed from fixtures written
 // here, and malformed variants rejected as kInput with "file:line:".
+#include "uno/tools/calibration_io.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -8,7 +10,6 @@
 
 #include "fixture_writers.hpp"
 #include "support/test_data.hpp"
-#include "uno/tools/calibration_io.hpp"
 
 namespace uno {
 namespace {

@@ -1,7 +1,7 @@
 // Image decoding: every PNG layout reduced to 8-bit grey with the documented
 // integer formulas, JPEG within codec tolerance, and every kind of bad file
 // reported as kInput naming the file.
-#include <png.h>
+#include "uno/tools/image_io.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -11,10 +11,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include "fixture_writers.hpp"
 #include "support/test_data.hpp"
-#include "uno/tools/image_io.hpp"
 
 namespace uno {
 namespace {

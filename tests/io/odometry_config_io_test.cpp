@@ -1,10 +1,11 @@
 // OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and map mode, and their errors.
-#include <gtest/gtest.h>
+#include "uno/tools/odometry_config_io.hpp"
 
 #include <fstream>
 
+#include <gtest/gtest.h>
+
 #include "support/test_data.hpp"
-#include "uno/tools/odometry_config_io.hpp"
 
 namespace uno::test {
 namespace {
@@ -19,9 +20,9 @@ TEST(OdometryConfig, BundleAdjustmentSwitch) {
   const ScratchDir dir("config");
   EXPECT_TRUE(OdometryConfig{}.bundle_adjustment);
   // With a trailing comment too, as in the README's example and platform/deploy/uno.yaml.
-  for (const char* off : {"bundle_adjustment: false\n", "bundle_adjustment: 0\n",
-                          "bundle_adjustment: false    # front-end only\n",
-                          "# a comment line\nbundle_adjustment: false  # false: no window BA\n"}) {
+  for (const char* off :
+       {"bundle_adjustment: false\n", "bundle_adjustment: 0\n", "bundle_adjustment: false    # front-end only\n",
+        "# a comment line\nbundle_adjustment: false  # false: no window BA\n"}) {
     auto config = load(dir, off);
     ASSERT_TRUE(config.ok()) << config.error().message;
     EXPECT_FALSE(config->bundle_adjustment) << off;

@@ -9,8 +9,8 @@
 #include "io/unolog_reader.hpp"
 #include "io/unolog_writer.hpp"
 #include "support/test_data.hpp"
-#include "unolog_test_util.hpp"
 #include "uno/tools/synthetic.hpp"
+#include "unolog_test_util.hpp"
 
 namespace uno::io {
 namespace {

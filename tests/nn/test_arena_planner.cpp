@@ -1,8 +1,8 @@
 // The greedy arena planner: dead tensors' memory is reused, buffers alive at
 // the same time never overlap, offsets are aligned.
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/prng.hpp"
 #include "nn/arena_planner.hpp"

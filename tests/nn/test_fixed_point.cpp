@@ -1,9 +1,9 @@
 // Exact values of the fixed-point primitives, computed by hand.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "nn/fixed_point.hpp"
 #include "nn/kernels/reference/activation_lut.hpp"

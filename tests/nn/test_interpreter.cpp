@@ -1,10 +1,10 @@
 // The interpreter on a whole network: int8 against the float reference end
 // to end, no heap allocation in invoke(), the same bits run after run, and
 // an arena smaller than the sum of its tensors.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/allocation_counter.hpp"
 #include "test_network.hpp"
@@ -69,8 +69,8 @@ TEST(Interpreter, EndToEndInt8MatchesFloat) {
         const double err = std::fabs(p.scale * (q.tensor(t)[i] - p.zero_point) - ref) / p.scale;
         worst = std::fmax(worst, err);
       }
-      (t == net.descriptor() ? worst_descriptor : worst_state) =
-          std::fmax(t == net.descriptor() ? worst_descriptor : worst_state, worst);
+      (t == net.descriptor() ? worst_descriptor
+                             : worst_state) = std::fmax(t == net.descriptor() ? worst_descriptor : worst_state, worst);
     }
   }
   std::printf("[ int8 vs float ] 15-layer network: max %.3f LSB (linear output), %.3f LSB (GRU state)\n",

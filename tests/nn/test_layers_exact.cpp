@@ -1,10 +1,10 @@
 // Hand-computed cases: each layer on a few values whose answer is worked out
 // in the comments, run through the interpreter (graph -> arena -> kernel).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <initializer_list>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "nn/graph.hpp"
 #include "nn/graph_macs.hpp"
@@ -167,10 +167,10 @@ TEST(LayersExact, MacCounts) {
   const std::vector<float> s(8, 1.0f);
   Graph g;
   const auto x = g.add_input(Shape{5, 5, 2}, kUnit);
-  const auto c =
-      g.add_conv2d(x, 4, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
-  const auto d =
-      g.add_depthwise_conv2d(c, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
+  const auto c = g.add_conv2d(x, 4, ConvGeometry{3, 1, 1}, Activation::kNone, Weights{w.data(), s.data(), nullptr},
+                              kUnit);
+  const auto d = g.add_depthwise_conv2d(c, ConvGeometry{3, 1, 1}, Activation::kNone,
+                                        Weights{w.data(), s.data(), nullptr}, kUnit);
   const auto f = g.add_linear(d, 3, Activation::kNone, Weights{w.data(), s.data(), nullptr}, kUnit);
   const auto h = g.add_input(Shape{1, 1, 2}, kGruStateQuant);
   g.mark_output(

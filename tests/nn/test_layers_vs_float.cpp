@@ -5,9 +5,9 @@
 // scales: 0.51 LSB); pooling and concatenation round once (0.5 LSB plus
 // 1e-3 for the float reference's own rounding); the GRU, whose gates go
 // through Q.12 / Q0.15 and the lookup tables, within 0.6 LSB of its 1/128 grid.
-#include <gtest/gtest.h>
-
 #include <cstdio>
+
+#include <gtest/gtest.h>
 
 #include "random_model.hpp"
 
@@ -95,8 +95,8 @@ TEST(Int8VsFloat, Linear) {
     const std::int32_t n = 1 + static_cast<std::int32_t>(rw.prng().uniform(300));
     const std::int32_t units = 1 + static_cast<std::int32_t>(rw.prng().uniform(40));
     const QuantParams in_q = random_quant(rw.prng(), 0.05f);
-    const QuantParams out_q =
-        random_quant(rw.prng(), test::output_scale_for(static_cast<std::size_t>(n), in_q.scale, 0.01f));
+    const QuantParams out_q = random_quant(rw.prng(),
+                                           test::output_scale_for(static_cast<std::size_t>(n), in_q.scale, 0.01f));
     Graph g;
     const std::int32_t x = g.add_input(Shape{1, 1, n}, in_q);
     g.mark_output(g.add_linear(x, units, trial % 2 == 0 ? Activation::kNone : Activation::kRelu,

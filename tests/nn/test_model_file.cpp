@@ -2,10 +2,10 @@
 // the same bits, and every kind of damage (truncation at every byte, a
 // flipped byte anywhere, a header that lies, mismatched records) is a typed
 // error, never a crash.
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <string_view>
+
+#include <gtest/gtest.h>
 
 #include "nn/crc32.hpp"
 #include "nn/model.hpp"

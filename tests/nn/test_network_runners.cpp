@@ -3,10 +3,10 @@
 // a chosen pose, a gate forced to expert k, a graph scorer forced to keep or
 // drop, an encoder whose GRU converges to a known state. Also the integer
 // downsampling, the Gumbel vote, and that running allocates nothing.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "constant_network.hpp"
 #include "nn/networks/encoder.hpp"
@@ -53,7 +53,8 @@ struct PairNets {
         gate(networks::gate_spec(3, 12, 16), kQ),
         graph(networks::graph_scorer_spec(), kQ) {
     for (std::int32_t k = 1; k <= 3; ++k) {
-      auto& e = experts.emplace_back(std::make_unique<test::ConstantNetwork>(networks::pose_expert_spec(k, 12, 16), kQ));
+      auto& e = experts.emplace_back(
+          std::make_unique<test::ConstantNetwork>(networks::pose_expert_spec(k, 12, 16), kQ));
       e->set_output_quant("pose", QuantParams{0.01f, 0});
       const std::int32_t bias[] = {2 * k, -4, 1, 6, 0, 8, 10};  // x 0.05 (the input scale)
       for (std::int32_t i = 0; i < 7; ++i) e->set_bias("pose", i, bias[i]);

@@ -3,9 +3,9 @@
 // mismatches that name the layer, parameter budgets, and the two layers the
 // networks added to the engine (2x upsampling, the grid mean) against
 // their float references.
-#include <gtest/gtest.h>
-
 #include <cstring>
+
+#include <gtest/gtest.h>
 
 #include "constant_network.hpp"
 #include "nn/networks/depth_prior.hpp"

@@ -1,9 +1,9 @@
 // The optimised kernels give the reference kernels' bits, on random inputs,
 // weights, zero points and multipliers, for shapes on and off the vector
 // width (tails), with padding and stride, and at the saturation limits.
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "nn/kernels/kernels.hpp"
 #include "random_model.hpp"

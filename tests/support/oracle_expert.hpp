@@ -62,8 +62,8 @@ class OracleExpert final : public PoseExpert {
     if (edge.cur_frame_index < behaviour_.first_answered_frame || scheduled_failure) {
       return failure(out, ExpertStatus::kNoAnswer, "oracle: told to fail");
     }
-    const SE3 T_cur_ref =
-        groundtruth_[edge.cur_frame_index].T_world_cam.inverse() * groundtruth_[edge.ref_frame_index].T_world_cam;
+    const SE3 T_cur_ref = groundtruth_[edge.cur_frame_index].T_world_cam.inverse() *
+                          groundtruth_[edge.ref_frame_index].T_world_cam;
     out.R_cur_ref = T_cur_ref.rotation();
     const double scale_m = T_cur_ref.translation().norm();
     const bool moved = scale_m > 0.0;

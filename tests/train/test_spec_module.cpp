@@ -58,7 +58,8 @@ nn::NetworkValues random_values(const nn::NetworkSpec& spec, Weights& w) {
   for (std::int32_t i = 0; i < spec.layer_count; ++i) {
     const nn::SpecLayer& l = spec.layers[static_cast<std::size_t>(i)];
     const nn::Shape in = spec.tensor_shape(l.inputs[0]);
-    const float in_scale = l.inputs[0] < spec.input_count && spec.inputs[static_cast<std::size_t>(l.inputs[0])].gru_state
+    const float in_scale = l.inputs[0] < spec.input_count &&
+                                   spec.inputs[static_cast<std::size_t>(l.inputs[0])].gru_state
                                ? nn::kGruStateScale
                                : kActivationScale;
     auto& lv = v.layers[static_cast<std::size_t>(i)];
@@ -92,7 +93,8 @@ double worst_relative_error(const nn::NetworkSpec& spec, std::uint64_t seed) {
   std::vector<torch::Tensor> inputs;
   for (std::int32_t i = 0; i < spec.input_count; ++i) {
     const nn::SpecInput& in = spec.inputs[static_cast<std::size_t>(i)];
-    auto hwc = torch::rand({1, in.shape.h, in.shape.w, in.shape.c}) * (in.gru_state ? 1.8 : 1.0) - (in.gru_state ? 0.9 : 0.0);
+    auto hwc = torch::rand({1, in.shape.h, in.shape.w, in.shape.c}) * (in.gru_state ? 1.8 : 1.0) -
+               (in.gru_state ? 0.9 : 0.0);
     std::copy_n(hwc.data_ptr<float>(), hwc.numel(), reference.tensor(i).begin());
     inputs.push_back(hwc.permute({0, 3, 1, 2}).contiguous());
   }

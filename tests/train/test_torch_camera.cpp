@@ -93,7 +93,8 @@ TEST(TorchCamera, UnprojectMatchesUnoCameraOnRandomPixels) {
 
 TEST(TorchCamera, PixelRaysProjectBackToTheirPixels) {
   for (const CameraIntrinsics& k0 : models()) {
-    const CameraIntrinsics k = network_input_intrinsics(k0, nn::networks::choose_input_geometry(k0.width, k0.height, 94 * 60, 8));
+    const CameraIntrinsics k = network_input_intrinsics(k0, nn::networks::choose_input_geometry(k0.width, k0.height,
+                                                                                                94 * 60, 8));
     const TorchCamera tc(k);
     const auto rays = tc.pixel_rays();
     const auto back = tc.project(rays.values * 3.0f);

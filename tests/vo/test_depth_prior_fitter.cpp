@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "vo/depth_prior_fitter.hpp"
 #include "vo/vo_params.hpp"

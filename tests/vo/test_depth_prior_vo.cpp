@@ -2,9 +2,9 @@
 // worse, a good one (ground truth under an unknown affine map, plus noise)
 // must hold the monocular scale better, and "no prior" must be exactly the
 // triangulation-only odometry.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "blackout_source.hpp"
 #include "gt_depth_prior.hpp"
@@ -13,8 +13,8 @@
 #include "support/allocation_counter.hpp"
 #include "support/short_run.hpp"
 #include "support/test_data.hpp"
-#include "uno/tools/dataset.hpp"
 #include "uno/no_depth_prior.hpp"
+#include "uno/tools/dataset.hpp"
 #include "vo_harness.hpp"
 
 namespace uno::test {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "vo/keyframe_policy.hpp"
 #include "vo/vo_params.hpp"

@@ -2,13 +2,13 @@
 // the tests' oracle (ground truth, tests/support/oracle_expert.hpp) stands
 // in for the geometric expert, and what it answers is what the odometry
 // initialises from, waits for, or poses rotation-only frames with.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/prng.hpp"
 #include "support/oracle_expert.hpp"

@@ -1,12 +1,12 @@
 // End-to-end accuracy of the monocular front-end: the project's synthetic
 // sequences (exact ground truth) and, when present, the shared real clips.
-#include <gtest/gtest.h>
-
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "blackout_source.hpp"
 #include "hold_source.hpp"

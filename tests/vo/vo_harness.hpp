@@ -4,9 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "uno/tools/eval.hpp"
 #include "uno/frame_source.hpp"
 #include "uno/odometry.hpp"
+#include "uno/tools/eval.hpp"
 
 namespace uno::test {
 

@@ -42,7 +42,7 @@ int frame_rate_hz(MotionProfile profile);
 
 struct SyntheticConfig {
   MotionProfile profile = MotionProfile::kCar;
-  int frames = 0;             // 0 = the profile's default length
+  int frames = 0;  // 0 = the profile's default length
   int width = 640, height = 480;
   double fx = 0;              // 0 = 500 * width / 640; fy = fx, cx = (w-1)/2, cy = (h-1)/2
   std::uint64_t seed = 1;     // scene layout and textures

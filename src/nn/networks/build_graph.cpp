@@ -13,28 +13,18 @@ std::int32_t add_spec_layer(const SpecLayer& l, const LayerValues& v, Graph& g) 
   const ConvGeometry conv{l.kernel, l.stride, l.pad};
   const PoolGeometry pool{l.kernel, l.stride, l.pad};
   switch (l.kind) {
-    case LayerKind::kConv2d:
-      return g.add_conv2d(x, l.output.c, conv, l.activation, v.weights, v.output);
-    case LayerKind::kDepthwiseConv2d:
-      return g.add_depthwise_conv2d(x, conv, l.activation, v.weights, v.output);
-    case LayerKind::kLinear:
-      return g.add_linear(x, l.output.c, l.activation, v.weights, v.output);
-    case LayerKind::kMaxPool:
-      return g.add_max_pool(x, pool);
-    case LayerKind::kAveragePool:
-      return g.add_average_pool(x, pool);
-    case LayerKind::kGlobalAveragePool:
-      return g.add_global_average_pool(x, v.output);
+    case LayerKind::kConv2d: return g.add_conv2d(x, l.output.c, conv, l.activation, v.weights, v.output);
+    case LayerKind::kDepthwiseConv2d: return g.add_depthwise_conv2d(x, conv, l.activation, v.weights, v.output);
+    case LayerKind::kLinear: return g.add_linear(x, l.output.c, l.activation, v.weights, v.output);
+    case LayerKind::kMaxPool: return g.add_max_pool(x, pool);
+    case LayerKind::kAveragePool: return g.add_average_pool(x, pool);
+    case LayerKind::kGlobalAveragePool: return g.add_global_average_pool(x, v.output);
     case LayerKind::kConcatenation:
       return g.add_concatenation(std::span(l.inputs.data(), static_cast<std::size_t>(l.input_count)), v.output);
-    case LayerKind::kGru:
-      return g.add_gru(x, l.inputs[1], l.output.c, GruWeights{v.weights, v.recurrent});
-    case LayerKind::kCorrelation:
-      return g.add_correlation(x, l.inputs[1], l.max_displacement, v.output);
-    case LayerKind::kUpsample2x:
-      return g.add_upsample2x(x);
-    case LayerKind::kGridPool:
-      return g.add_grid_pool(x, l.output.h, l.output.w);
+    case LayerKind::kGru: return g.add_gru(x, l.inputs[1], l.output.c, GruWeights{v.weights, v.recurrent});
+    case LayerKind::kCorrelation: return g.add_correlation(x, l.inputs[1], l.max_displacement, v.output);
+    case LayerKind::kUpsample2x: return g.add_upsample2x(x);
+    case LayerKind::kGridPool: return g.add_grid_pool(x, l.output.h, l.output.w);
   }
   return -1;
 }
@@ -45,12 +35,9 @@ bool same_geometry(const SpecLayer& s, const Layer& l) {
     case LayerKind::kDepthwiseConv2d:
       return l.conv.kernel == s.kernel && l.conv.stride == s.stride && l.conv.pad == s.pad;
     case LayerKind::kMaxPool:
-    case LayerKind::kAveragePool:
-      return l.pool.kernel == s.kernel && l.pool.stride == s.stride && l.pool.pad == s.pad;
-    case LayerKind::kCorrelation:
-      return l.max_displacement == s.max_displacement;
-    default:
-      return true;
+    case LayerKind::kAveragePool: return l.pool.kernel == s.kernel && l.pool.stride == s.stride && l.pool.pad == s.pad;
+    case LayerKind::kCorrelation: return l.max_displacement == s.max_displacement;
+    default: return true;
   }
 }
 

@@ -32,8 +32,8 @@ Status build_graph(const NetworkSpec& spec, const NetworkValues& values, Graph& 
 
 // The first difference between a graph and its spec.
 struct SpecMismatch {
-  Status status;            // ok when the graph is the spec
-  const char* layer = "";   // the spec layer (or input) concerned, "" for the network as a whole
+  Status status;           // ok when the graph is the spec
+  const char* layer = "";  // the spec layer (or input) concerned, "" for the network as a whole
 };
 
 SpecMismatch check_graph(const NetworkSpec& spec, const Graph& graph);

@@ -43,7 +43,8 @@ Status LearnedExpertRunner::configure(const NetworkValues& pair, std::span<const
   return ok_status();
 }
 
-Status LearnedExpertRunner::correlate(std::span<const std::int8_t> features_i, std::span<const std::int8_t> features_j) {
+Status LearnedExpertRunner::correlate(std::span<const std::int8_t> features_i,
+                                      std::span<const std::int8_t> features_j) {
   if (!pair_.configured()) return fail(ErrorKind::kNotConfigured, "LearnedExpertRunner before configure");
   if (features_i.size() != pair_.input(0).size() || features_j.size() != pair_.input(1).size()) {
     return fail(ErrorKind::kBadShape, "feature maps differ from the configured shape");

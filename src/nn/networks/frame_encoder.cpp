@@ -51,9 +51,7 @@ Status FrameEncoder::encode(const ImageView& frame) {
 
 void FrameEncoder::reset() { std::ranges::fill(state_, std::int8_t{0}); }
 
-std::span<const std::int8_t> FrameEncoder::features() const {
-  return runner_.output(networks::kEncoderFeatureOutput);
-}
+std::span<const std::int8_t> FrameEncoder::features() const { return runner_.output(networks::kEncoderFeatureOutput); }
 
 std::span<const std::int8_t> FrameEncoder::descriptor() const {
   return runner_.output(networks::kEncoderDescriptorOutput);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "nn/networks/graph_scorer.hpp"
 #include "core/det_math.hpp"
+#include "nn/networks/graph_scorer.hpp"
 
 namespace uno::nn {
 

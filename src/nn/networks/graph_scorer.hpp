@@ -11,7 +11,8 @@ namespace uno::nn::networks {
 
 inline constexpr std::int32_t kDescriptorDisplacement = 1;  // +-1 grid cell
 
-// Inputs: descriptor_i, descriptor_j (kDescriptorRows x kDescriptorCols x kFeatureChannels), the state; output: 1 logit.
+// Inputs: descriptor_i, descriptor_j (kDescriptorRows x kDescriptorCols x kFeatureChannels), the state; output: 1
+// logit.
 NetworkSpec graph_scorer_spec();
 
 }  // namespace uno::nn::networks

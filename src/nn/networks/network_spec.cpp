@@ -52,8 +52,7 @@ std::int32_t NetworkSpecBuilder::add(SpecLayer layer, Shape out) {
 }
 
 std::int32_t NetworkSpecBuilder::windowed(const char* name, LayerKind kind, std::int32_t x, std::int32_t out_c,
-                                          std::int32_t kernel, std::int32_t stride, std::int32_t pad,
-                                          Activation act) {
+                                          std::int32_t kernel, std::int32_t stride, std::int32_t pad, Activation act) {
   if (!check_tensor(x) || !check(kernel >= 1 && stride >= 1 && pad >= 0 && pad < kernel, ErrorKind::kBadParams,
                                  "kernel, stride or padding")) {
     return -1;

@@ -60,9 +60,7 @@ struct NetworkSpec {
   Shape tensor_shape(std::int32_t t) const;
   std::span<const SpecLayer> layer_list() const { return {layers.data(), static_cast<std::size_t>(layer_count)}; }
   std::span<const SpecInput> input_list() const { return {inputs.data(), static_cast<std::size_t>(input_count)}; }
-  std::span<const std::int32_t> output_list() const {
-    return {outputs.data(), static_cast<std::size_t>(output_count)};
-  }
+  std::span<const std::int32_t> output_list() const { return {outputs.data(), static_cast<std::size_t>(output_count)}; }
 };
 
 // Whether a layer kind carries weights, and how many blocks (GRU: input

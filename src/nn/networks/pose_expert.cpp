@@ -7,8 +7,8 @@
 namespace uno::nn::networks {
 
 const char* expert_name(std::int32_t k) {
-  static constexpr std::array<const char*, kMaxLearnedExperts> kNames = {
-      "expert1", "expert2", "expert3", "expert4", "expert5", "expert6", "expert7", "expert8"};
+  static constexpr std::array<const char*, kMaxLearnedExperts> kNames = {"expert1", "expert2", "expert3", "expert4",
+                                                                         "expert5", "expert6", "expert7", "expert8"};
   return k >= 1 && k <= kMaxLearnedExperts ? kNames[static_cast<std::size_t>(k - 1)] : "";
 }
 

@@ -1,8 +1,8 @@
 #include "nn/kernels/avx2/conv.hpp"
 
-#include <immintrin.h>
-
 #include <array>
+
+#include <immintrin.h>
 
 #include "nn/kernels/avx2/dot.hpp"
 #include "nn/kernels/reference/conv.hpp"

@@ -1,8 +1,8 @@
 #include "nn/kernels/avx2/correlation.hpp"
 
-#include <immintrin.h>
-
 #include <array>
+
+#include <immintrin.h>
 
 #include "nn/capacities.hpp"
 #include "nn/kernels/avx2/dot.hpp"

@@ -3,10 +3,10 @@
 // these give the reference loops' bits.
 #pragma once
 
-#include <immintrin.h>
-
 #include <cstddef>
 #include <cstdint>
+
+#include <immintrin.h>
 
 namespace uno::nn::avx2 {
 

@@ -28,9 +28,9 @@ void concatenation(std::span<const ConcatInput> inputs, std::int32_t out_zero_po
           continue;
         }
         const std::int32_t centred = static_cast<std::int32_t>(x[ch]) - input.tensor.zero_point;
-        const std::int64_t v =
-            static_cast<std::int64_t>(multiply_by_quantized_multiplier(centred * (1 << kConcatPreShift), pre_shifted)) +
-            out_zero_point;
+        const std::int64_t v = static_cast<std::int64_t>(
+                                   multiply_by_quantized_multiplier(centred * (1 << kConcatPreShift), pre_shifted)) +
+                               out_zero_point;
         y[ch] = static_cast<std::int8_t>(clamp_i32(v, -128, 127));
       }
     }

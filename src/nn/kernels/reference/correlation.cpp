@@ -24,8 +24,8 @@ void correlation(const Int8In& a, const Int8In& b, std::int32_t max_displacement
                      (static_cast<std::int32_t>(pb[ch]) - b.zero_point);
             }
           }
-          const std::int64_t v =
-              static_cast<std::int64_t>(multiply_by_quantized_multiplier(acc, multiplier)) + out_zero_point;
+          const std::int64_t v = static_cast<std::int64_t>(multiply_by_quantized_multiplier(acc, multiplier)) +
+                                 out_zero_point;
           *po++ = static_cast<std::int8_t>(clamp_i32(v, -128, 127));
         }
       }

@@ -77,9 +77,9 @@ void global_average_pool(const Int8In& in, QuantizedMultiplier multiplier, std::
   for (std::size_t ch = 0; ch < c; ++ch) {
     std::int32_t sum = 0;
     for (std::size_t p = 0; p < pixels; ++p) sum += static_cast<std::int32_t>(in.data[p * c + ch]) - in.zero_point;
-    const std::int64_t v =
-        static_cast<std::int64_t>(multiply_by_quantized_multiplier(sum * (1 << kPreShift), pre_shifted)) +
-        out_zero_point;
+    const std::int64_t v = static_cast<std::int64_t>(
+                               multiply_by_quantized_multiplier(sum * (1 << kPreShift), pre_shifted)) +
+                           out_zero_point;
     out.data[ch] = static_cast<std::int8_t>(clamp_i32(v, -128, 127));
   }
 }
