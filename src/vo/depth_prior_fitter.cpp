@@ -60,7 +60,8 @@ void DepthPriorFitter::fit_keyframe(const TrackSet& tracks, const SE3& T_world_c
     // One map for the run, fitted once at a keyframe whose points have had
     // some baseline: the first keyframes after initialisation triangulate
     // from the shortest baselines (a homography start, worst), and a map
-    // held from them biased the synthetic drone's scale by 2-3 % (measured).
+    // held from them biased the synthetic drone's scale
+    // (bench/experiments/2026-12-18-depth-prior.md).
     // Until then the keyframes carry no prior. Later keyframes take the held
     // map instead of their own fit, which would absorb the scale drift
     // built up since.

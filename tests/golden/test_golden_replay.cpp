@@ -1,6 +1,6 @@
 // What CI replays must be what the board computes: `uno record` then `uno
 // run LOG --out T.txt`, and T.txt's SHA-256 against a pinned value that is
-// the same on every architecture (README: "Same bits on every
+// the same on every architecture (toolchains/README.md, "Same bits on every
 // architecture"). A mismatch on one architecture only is
 // a determinism bug, not a value to re-pin; a mismatch everywhere after a
 // deliberate change to the estimator is re-pinned in that commit, saying why.

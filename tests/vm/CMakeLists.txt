@@ -7,7 +7,7 @@ endif()
 
 # Tests against real kernel drivers: run_vm_tests.sh boots a Debian kernel
 # under qemu-system-x86_64 (TCG) with a busybox initramfs, loads vivid, and
-# runs test_v4l2_vm inside (README, "Cameras (V4L2)"). The binary is not
+# runs test_v4l2_vm inside (platform/v4l2/README.md). The binary is not
 # registered with ctest on its own (the host has no vivid); the script is,
 # under the label vm, and skips when qemu or the kernel is missing.
 if(TARGET uno_platform_v4l2)

@@ -55,10 +55,8 @@ TEST(VoSynthetic, Car) { expect_synthetic_accuracy(MotionProfile::kCar); }
 TEST(VoSynthetic, Drone) { expect_synthetic_accuracy(MotionProfile::kDrone); }
 TEST(VoSynthetic, Handheld) { expect_synthetic_accuracy(MotionProfile::kHandheld); }
 
-// The window BA with its leaving keyframes marginalised (off by default,
-// README "Marginalisation"): measured (2026-12-18) ATE car 0.0332 ->
-// 0.0299 m, drone 0.00137 -> 0.00181 m, handheld 0.00052 -> 0.00042 m
-// against dropping them.
+// The window BA with its leaving keyframes marginalised (off by default;
+// the figures against dropping them: bench/experiments/2026-12-18-marginalisation.md).
 TEST(VoSynthetic, MarginalisedWindowKeepsTheAccuracy) {
   OdometryConfig config;
   config.marginalise_keyframes = true;
@@ -341,7 +339,7 @@ TEST(VoReal, DevDrone) {
 }
 
 // Measured 0.00057 m: the sub-pixel robust losses moved it within
-// 0.00057-0.00066 m over their grid (README, "Accuracy"), so this target
+// 0.00057-0.00066 m over their grid (bench/experiments/2026-12-18-accuracy.md), so this target
 // has little margin.
 TEST(VoReal, DevHandheld) {
   UNO_REQUIRE_SEQUENCE(seq, "dev_handheld");
