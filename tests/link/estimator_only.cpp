@@ -29,7 +29,8 @@ void render(int shift_px, std::vector<std::uint8_t>* pixels) {
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
       const int u = x - shift_px;
-      const unsigned hash = static_cast<unsigned>((u / 8) * 73856093) ^ static_cast<unsigned>((y / 8) * 19349663);
+      // Unsigned products: they wrap, where int ones would overflow (UBSan).
+      const unsigned hash = static_cast<unsigned>(u / 8) * 73856093u ^ static_cast<unsigned>(y / 8) * 19349663u;
       (*pixels)[static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)] = static_cast<std::uint8_t>(hash %
                                                                                                                 251);
     }

@@ -143,7 +143,9 @@ TEST(LayersExact, CorrelationOverDisplacements) {
 // 24956 / 32768, z = 11 / 32768, h = 0: h' = 24956 - 8 = 24948 in Q0.15 ->
 // 97.45 -> 97 in Q0.7.
 TEST(LayersExact, GruCellBlendsStateAndCandidate) {
-  const std::vector<std::int8_t> zeros(6, 0);
+  // 3 gates x 2 units rows; the input weights have 1 column (x), the
+  // recurrent ones 2 (h).
+  const std::vector<std::int8_t> zeros(12, 0);
   const std::vector<float> ones(6, 1.0f);
   const std::int32_t no_bias[6] = {};
   const std::int32_t bias[6] = {0, 0, -8, -8, 1, 1};  // rows r0 r1 z0 z1 n0 n1; x scale 1 -> bias in reals
