@@ -72,6 +72,11 @@ set_target_properties(uno_opencv_core PROPERTIES IMPORTED_LOCATION ${OPENCV_CORE
 # ---- the library, the platform adapters and the CLI -----------------------------
 # platform first: the CLI (src/cli) links the adapters that exist here.
 add_subdirectory(platform)
+# The training tool's libtorch (Debian's libtorch-dev), found here so that
+# its imported targets reach src/train and tests/train alike.
+if(UNO_BUILD_TRAINING)
+  find_package(Torch REQUIRED)
+endif()
 add_subdirectory(src)
 
 

@@ -94,6 +94,5 @@ add_subdirectory(cli)
 # It links the estimator, the tools and the CLI's source factory; nothing
 # links it.
 if(UNO_BUILD_TRAINING)
-  find_package(Torch REQUIRED)
   add_subdirectory(train)
 endif()
