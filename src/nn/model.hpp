@@ -39,4 +39,18 @@ Status load_model(std::span<const std::uint8_t> bytes, Model& model);
 // it borrows, for the training tool and tests.
 std::vector<std::uint8_t> write_model(const Graph& graph);
 
+// One network's body (version 1's payload: inputs, layers, outputs), which
+// a version-2 bundle (networks/model_bundle.hpp) holds once per network.
+// file_offset: where `body` starts in its file, for the errors' offsets.
+Status load_graph_body(std::span<const std::uint8_t> body, std::size_t file_offset, Model& model);
+void append_graph_body(const Graph& graph, std::vector<std::uint8_t>& out);
+
+// Checks a file's magic, version (must be expected_version), flags,
+// announced length and CRC-32; on success `payload` is what lies between
+// the header and the checksum.
+Status check_model_envelope(std::span<const std::uint8_t> bytes, std::uint16_t expected_version,
+                            std::span<const std::uint8_t>& payload);
+// Header (magic, version, flags 0, length) + payload + CRC-32.
+std::vector<std::uint8_t> wrap_model_payload(std::uint16_t version, std::span<const std::uint8_t> payload);
+
 }  // namespace uno::nn

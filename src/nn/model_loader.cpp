@@ -22,7 +22,8 @@ struct LayerRecord {
 
 class ModelLoader {
  public:
-  ModelLoader(Model& model, std::span<const std::uint8_t> payload) : m_(model), r_(payload, kModelHeaderBytes) {
+  ModelLoader(Model& model, std::span<const std::uint8_t> payload, std::size_t file_offset)
+      : m_(model), r_(payload, file_offset) {
     m_.weights_.reserve(payload.size());
     m_.scales_.reserve(payload.size() / 4 + 1);
     m_.biases_.reserve(payload.size() / 4 + 1);
@@ -190,10 +191,8 @@ class ModelLoader {
   ByteReader r_;
 };
 
-namespace {
-
-// Magic, version, length and checksum; on success `payload` is the body.
-Status check_envelope(std::span<const std::uint8_t> bytes, std::span<const std::uint8_t>& payload) {
+Status check_model_envelope(std::span<const std::uint8_t> bytes, std::uint16_t expected_version,
+                            std::span<const std::uint8_t>& payload) {
   if (bytes.size() < kModelHeaderBytes + kModelChecksumBytes)
     return fail(ErrorKind::kTruncated, "shorter than header and checksum", static_cast<std::int32_t>(bytes.size()));
   for (std::size_t i = 0; i < 4; ++i) {
@@ -204,7 +203,12 @@ Status check_envelope(std::span<const std::uint8_t> bytes, std::span<const std::
   std::uint16_t flags = 0;
   std::uint32_t length = 0;
   (void)(r.u16(version) && r.u16(flags) && r.u32(length));
-  if (version != kModelVersion) return fail(ErrorKind::kBadVersion, "model format version is not 1", 4);
+  if (version != expected_version) {
+    return fail(ErrorKind::kBadVersion,
+                expected_version == kModelVersion ? "model format version is not 1"
+                                                  : "model format version is not 2 (a UNO model of named networks)",
+                4);
+  }
   if (flags != 0) return fail(ErrorKind::kBadVersion, "model flags set that this engine does not know", 6);
   const std::uint64_t total = kModelHeaderBytes + std::uint64_t{length} + kModelChecksumBytes;
   if (bytes.size() < total)
@@ -222,13 +226,16 @@ Status check_envelope(std::span<const std::uint8_t> bytes, std::span<const std::
   return ok_status();
 }
 
-}  // namespace
-
 Status load_model(std::span<const std::uint8_t> bytes, Model& model) {
   model = Model{};
   std::span<const std::uint8_t> payload;
-  UNO_NN_TRY(check_envelope(bytes, payload));
-  Status s = ModelLoader(model, payload).load();
+  UNO_NN_TRY(check_model_envelope(bytes, kModelVersion, payload));
+  return load_graph_body(payload, kModelHeaderBytes, model);
+}
+
+Status load_graph_body(std::span<const std::uint8_t> body, std::size_t file_offset, Model& model) {
+  model = Model{};
+  Status s = ModelLoader(model, body, file_offset).load();
   if (!s.ok()) model = Model{};
   return s;
 }

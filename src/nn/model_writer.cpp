@@ -44,19 +44,26 @@ void write_layer(ByteWriter& w, const Layer& layer, const Graph& graph) {
 
 }  // namespace
 
-std::vector<std::uint8_t> write_model(const Graph& graph) {
-  std::vector<std::uint8_t> payload;
-  ByteWriter w(payload);
+void append_graph_body(const Graph& graph, std::vector<std::uint8_t>& out) {
+  ByteWriter w(out);
   w.u16(static_cast<std::uint16_t>(graph.inputs().size()));
   for (const std::int32_t t : graph.inputs()) write_shape_quant(w, graph.tensor(t));
   w.u16(static_cast<std::uint16_t>(graph.layers().size()));
   for (const Layer& layer : graph.layers()) write_layer(w, layer, graph);
   w.u16(static_cast<std::uint16_t>(graph.outputs().size()));
   for (const std::int32_t t : graph.outputs()) w.i32(t);
+}
 
+std::vector<std::uint8_t> write_model(const Graph& graph) {
+  std::vector<std::uint8_t> payload;
+  append_graph_body(graph, payload);
+  return wrap_model_payload(kModelVersion, payload);
+}
+
+std::vector<std::uint8_t> wrap_model_payload(std::uint16_t version, std::span<const std::uint8_t> payload) {
   std::vector<std::uint8_t> file(kModelMagic, kModelMagic + 4);
   ByteWriter h(file);
-  h.u16(kModelVersion);
+  h.u16(version);
   h.u16(0);  // flags, reserved
   h.u32(static_cast<std::uint32_t>(payload.size()));
   file.insert(file.end(), payload.begin(), payload.end());

@@ -8,5 +8,5 @@ uno_add_test(test_nn
   test_simd_kernels.cpp
   LABELS unit cross)
 target_link_libraries(test_nn PRIVATE uno_allocation_counter)
-uno_add_test(test_nn_networks test_network_specs.cpp test_network_runners.cpp LABELS unit)
+uno_add_test(test_nn_networks test_network_specs.cpp test_network_runners.cpp test_model_bundle.cpp LABELS unit)
 target_link_libraries(test_nn_networks PRIVATE uno_allocation_counter)

@@ -13,6 +13,7 @@ add_library(uno_nn_networks OBJECT
   gate.cpp
   graph_scorer.cpp
   input_geometry.cpp
+  model_bundle.cpp
   network_spec.cpp
   pair_correlation.cpp
   pose_expert.cpp)
