@@ -50,9 +50,10 @@ target_include_directories(uno_tools_api INTERFACE $<BUILD_INTERFACE:${UNO_INCLU
 #   pipeline  -> core (threads)
 #   loss      -> (header-only)        the losses shared with training (src/loss/README.md)
 #   nn        -> (standard library)   the int8 engine; its networks/ (uno_nn_networks) -> nn core
-#   vo        -> core camera frontend experts geometry pose backend pipeline
+#   moe       -> core experts geometry nn_networks   the model, the frame encodings, the MoE expert
+#   vo        -> core camera frontend experts geometry pose backend pipeline moe
 #                                     (pipeline: the stage worker, clocks, capacities)
-set(uno_estimator_areas core camera frontend experts geometry pose loss backend pipeline nn vo)
+set(uno_estimator_areas core camera frontend experts geometry pose loss backend pipeline nn moe vo)
 foreach(area ${uno_estimator_areas})
   add_subdirectory(${area})
 endforeach()

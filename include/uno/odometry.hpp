@@ -15,7 +15,9 @@
 
 #include "uno/camera/camera.hpp"
 #include "uno/depth_prior.hpp"
+#include "uno/expert_usage.hpp"
 #include "uno/frame.hpp"
+#include "uno/model.hpp"
 #include "uno/odometry_config.hpp"
 #include "uno/pose_sink.hpp"
 #include "uno/result.hpp"
@@ -41,9 +43,13 @@ class Odometry {
   // the back-end thread as it starts here (config.threads >= 4), with
   // Stage::kBackend, e.g. to give it real-time priority; never called below
   // 4 threads, where the window solve runs on the caller's thread.
+  // model (optional, not owned, must outlive the Odometry: the networks
+  // borrow its weights; see uno/model.hpp): runs the mixture of pose
+  // experts as config.experts says. nullptr: the geometric pipeline.
   static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config,
                                                   DepthPrior* depth_prior = nullptr,
-                                                  StageThreadHook* thread_hook = nullptr);
+                                                  StageThreadHook* thread_hook = nullptr,
+                                                  const Model* model = nullptr);
   ~Odometry();
   Odometry(const Odometry&) = delete;
   Odometry& operator=(const Odometry&) = delete;
@@ -59,6 +65,9 @@ class Odometry {
   const OdometryStats& stats() const;
   // One line on how tracking went (re-initialisations, degeneracies seen).
   std::string summary() const;
+  // How often the gate chose each expert, binned by the pairs' motion
+  // (empty, pairs() == 0, without a model).
+  const ExpertUsage& expert_usage() const;
 
   class Impl;
 

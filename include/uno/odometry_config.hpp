@@ -11,6 +11,16 @@
 
 namespace uno {
 
+// Which pose experts a run with a model uses (without a model only the
+// geometric one exists). kMoe: the gate picks one per pair; kGeometric: the
+// model's encoder and experts do not run (today's pipeline bit for bit);
+// kLearned: the gate picks among the learned ones only; kAll: a diagnostic
+// that runs every expert on every pair and reports how they differed from
+// the gate's choice.
+enum class ExpertMode : std::uint8_t { kGeometric, kLearned, kMoe, kAll };
+
+const char* to_string(ExpertMode mode);
+
 struct OdometryConfig {
   int max_features = 400;         // tracked corners per frame (capacity-bounded)
   int pyramid_levels = 4;         // KLT pyramid depth
@@ -44,6 +54,14 @@ struct OdometryConfig {
   // until the next re-initialisation, so the prior carries the initial scale
   // forward and holds back scale drift.
   bool depth_prior_one_map = false;
+  // The mixture of pose experts (UNO.md section 4), with a model only.
+  // Default kMoe: a model is given to be used; `geometric` is the ablation
+  // baseline. Without a model kMoe means the geometric expert (nothing
+  // else exists); kLearned and kAll are then an error.
+  ExpertMode experts = ExpertMode::kMoe;
+  // Use only the model's first N learned experts (0: all it has): the
+  // paper's ablation over the number of decoders (Table 7).
+  int learned_experts = 0;
 };
 
 // One "key: value" of a configuration file as the file's reader typed it:
@@ -61,5 +79,8 @@ struct OdometryConfigValue {
 // [1, 64]", "unknown key 'x'") when the key, the type or the value is wrong;
 // the reader puts the file's name in front.
 Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config);
+
+// "geometric", "learned", "moe", "all" -> *mode; kUsage otherwise.
+Status parse_expert_mode(const std::string& text, ExpertMode* mode);
 
 }  // namespace uno

@@ -1,7 +1,7 @@
 # The subcommands as a library, so that tests can call `uno run` / `uno
 # record` in-process (the golden replay test runs under qemu-user, where a
 # child process of another architecture could not be started).
-add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp
+add_library(uno_cli_commands STATIC args.cpp expert_plot.cpp run_command.cpp record_command.cpp source_factory.cpp
             camera_source.cpp cameras_command.cpp)
 target_include_directories(uno_cli_commands PUBLIC ${UNO_INCLUDE_ROOTS}/cli)
 target_link_libraries(uno_cli_commands PUBLIC uno_tools)

@@ -11,12 +11,14 @@
 
 #include "cli/args.hpp"
 #include "cli/camera_source.hpp"
+#include "cli/expert_plot.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
 #include "realtime/linux_realtime.hpp"
 #endif
 #include "io/depth_folder_prior.hpp"
+#include "uno/model.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
 #include "uno/tools/eval.hpp"
@@ -29,6 +31,7 @@ namespace {
 const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--calib", true}, {"--out", true}, {"--format", true}, {"--max-frames", true}, {"--threads", true},
     {"--config", true}, {"--quiet", false}, {"--stats", false}, {"--realtime", false}, {"--depth-prior", true},
+    {"--model", true}, {"--experts", true}, {"--learned-experts", true}, {"--expert-plot", true},
 });
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -68,6 +71,8 @@ struct RunOptions {
   std::optional<std::uint64_t> max_frames;
   OdometryConfig config;
   std::string depth_prior_dir;  // empty: no prior
+  std::string model_path;       // empty: the embedded default model, if the build has one
+  std::string expert_plot_path;  // empty: no plot
   bool quiet = false;
   bool stats = false;  // the full per-stage latency table
   bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
@@ -86,6 +91,8 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.stats = parsed->has("--stats");
   options.realtime = parsed->has("--realtime");
   options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
+  options.model_path = parsed->get("--model").value_or("");
+  options.expert_plot_path = parsed->get("--expert-plot").value_or("");
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();
@@ -106,6 +113,13 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
     if (!count) return count.error();
     if (*count < 1) return usage_error("option '--threads' must be at least 1");
     options.config.threads = static_cast<int>(*count);
+  }
+  if (auto mode = parsed->get("--experts")) UNO_TRY(parse_expert_mode(*mode, &options.config.experts));
+  if (auto n = parsed->get("--learned-experts")) {
+    auto count = parse_count("--learned-experts", *n);
+    if (!count) return count.error();
+    if (*count < 1 || *count > kMaxExperts - 1) return usage_error("option '--learned-experts' must be in 1 .. 8");
+    options.config.learned_experts = static_cast<int>(*count);
   }
   return options;
 }
@@ -166,6 +180,7 @@ struct RunSession {
   // --realtime: serves the pipeline's stage threads and the Odometry's
   // back-end thread; declared before the Odometry, so it outlives it.
   std::unique_ptr<StageThreadHook> realtime;
+  std::unique_ptr<Model> model;  // --model or the embedded default; outlives the Odometry
   std::unique_ptr<Odometry> odometry;
   std::unique_ptr<RunSink> sink;
 };
@@ -196,10 +211,13 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
     if (!sink) return sink.error();
     file = std::move(*sink);
   }
+  auto model = options.model_path.empty() ? Model::embedded() : Model::load(options.model_path);
+  if (!model) return model.error();
+  session.model = std::move(*model);
   // No folder: a null prior, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
                                    options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get(),
-                                   session.realtime.get());
+                                   session.realtime.get(), session.model.get());
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);
   session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
@@ -240,6 +258,11 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   if (!options.quiet || report.frames_dropped > 0) print_pipeline(out, report);
   if (options.stats) std::fputs(pipeline::latency_table(report.latency).c_str(), out);
   if (!options.quiet) std::fprintf(out, "depth prior: %s\n", session.depth_prior->describe().c_str());
+  if (session.model && !options.quiet) {
+    std::fprintf(out, "model: %s, experts: %s\n", session.model->describe().c_str(), to_string(options.config.experts));
+  }
+  const ExpertUsage& usage = session.odometry->expert_usage();
+  if (usage.pairs() > 0 && !options.quiet) std::fputs(usage.summary().c_str(), out);
   const Trajectory& estimate = session.sink->trajectory();
   if (session.opened.groundtruth && !estimate.empty()) print_evaluation(out, estimate, *session.opened.groundtruth);
 }
@@ -257,6 +280,11 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   auto timed = run_session(*session, *options, err);
   if (!timed) return fail(err, timed.error());
   print_summary(out, *session, *options, *timed);
+  if (!options->expert_plot_path.empty()) {
+    if (Status s = write_expert_plot(session->odometry->expert_usage(), options->expert_plot_path); !s) {
+      return fail(err, s.error());
+    }
+  }
   // The run ends cleanly on an input failure (the trajectory so far is
   // written); the exit code still says what went wrong.
   if (timed->report.input_failure) return fail(err, *timed->report.input_failure);

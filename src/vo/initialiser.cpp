@@ -32,7 +32,8 @@ bool Initialiser::reference_fading(int tracks) const {
   return tracks < vo_params::kInitMinTracks || tracks < vo_params::kInitMinSurvival * ref_tracks_;
 }
 
-bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed) {
+bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed,
+                          const void* features) {
   const int n = tracks.size();
   for (int i = 0; i < n; ++i) ref_xy_[i] = tracks.origin(i).xy_norm;
   ExpertInput edge;
@@ -41,6 +42,7 @@ bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std
   edge.xy_ref = reference_xy(n);
   edge.xy_cur = tracks.xy_norm();
   edge.seed = seed;
+  edge.features = features;
   hypothesis_ = expert_->propose(edge, std::span<std::uint8_t>(inlier_mask_.data(), n));
   if (hypothesis_.answered()) last_R_ref_cam_ = hypothesis_.R_cur_ref.transpose();
   const double min_parallax_deg = n < vo_params::kInitFadingSurvival * ref_tracks_

@@ -6,13 +6,15 @@ namespace uno {
 
 class Odometry::Impl {
  public:
-  Impl(const Camera& camera, DepthPrior* depth_prior) : vo(camera, depth_prior) {}
+  Impl(const Camera& camera, DepthPrior* depth_prior, const Model* model)
+      : vo(camera, depth_prior, nullptr, model) {}
   VisualOdometry vo;
 };
 
 Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config,
-                                                   DepthPrior* depth_prior, StageThreadHook* thread_hook) {
-  auto impl = std::make_unique<Impl>(camera, depth_prior);
+                                                   DepthPrior* depth_prior, StageThreadHook* thread_hook,
+                                                   const Model* model) {
+  auto impl = std::make_unique<Impl>(camera, depth_prior, model);
   if (Status s = impl->vo.configure(config, thread_hook); !s) return s.error();
   return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));
 }
@@ -24,5 +26,6 @@ Status Odometry::process(const Frame& frame, PoseSink& sink) { return impl_->vo.
 Status Odometry::finish(PoseSink& sink) { return impl_->vo.finish(sink); }
 const OdometryStats& Odometry::stats() const { return impl_->vo.stats(); }
 std::string Odometry::summary() const { return impl_->vo.summary(); }
+const ExpertUsage& Odometry::expert_usage() const { return impl_->vo.expert_usage(); }
 
 }  // namespace uno

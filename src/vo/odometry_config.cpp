@@ -2,6 +2,8 @@
 // the tools' (src/io/odometry_config_yaml.cpp reads YAML).
 #include "uno/odometry_config.hpp"
 
+#include <utility>
+
 namespace uno {
 namespace {
 
@@ -21,7 +23,12 @@ constexpr IntKey kIntKeys[] = {
     {"pyramid_levels", &OdometryConfig::pyramid_levels, 1, 6},
     {"grid_cell_px", &OdometryConfig::grid_cell_px, 8, 256},
     {"threads", &OdometryConfig::threads, 1, 64},
+    {"learned_experts", &OdometryConfig::learned_experts, 0, 8},  // nn::networks::kMaxLearnedExperts
 };
+
+constexpr std::pair<const char*, ExpertMode> kExpertModes[] = {
+    {"geometric", ExpertMode::kGeometric}, {"learned", ExpertMode::kLearned},
+    {"moe", ExpertMode::kMoe},             {"all", ExpertMode::kAll}};
 
 // Beyond this the prior would drown the reprojection terms entirely.
 constexpr double kMaxDepthPriorWeight = 1000.0;
@@ -57,6 +64,23 @@ Status read_int_key(const IntKey& k, const OdometryConfigValue& value, OdometryC
 
 }  // namespace
 
+const char* to_string(ExpertMode mode) {
+  for (const auto& [name, m] : kExpertModes) {
+    if (m == mode) return name;
+  }
+  return "?";
+}
+
+Status parse_expert_mode(const std::string& text, ExpertMode* mode) {
+  for (const auto& [name, m] : kExpertModes) {
+    if (text == name) {
+      *mode = m;
+      return ok_status();
+    }
+  }
+  return usage_error("'experts' must be geometric, learned, moe or all, not '" + text + "'");
+}
+
 Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config) {
   if (key == "ransac_seed") {
     if (!is_number(value)) return usage_error("'ransac_seed' must be an integer");
@@ -67,6 +91,10 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
   if (key == "marginalise_keyframes") return read_bool(key, value, &config->marginalise_keyframes);
   if (key == "affine_refinement") return read_bool(key, value, &config->affine_refinement);
   if (key == "depth_prior_one_map") return read_bool(key, value, &config->depth_prior_one_map);
+  if (key == "experts") {
+    if (value.type != Type::kText) return usage_error("'experts' must be geometric, learned, moe or all");
+    return parse_expert_mode(value.text, &config->experts);
+  }
   if (key == "depth_prior_weight") {
     if (!is_number(value)) return usage_error("'depth_prior_weight' must be a number");
     const double weight = number(value);

@@ -16,6 +16,8 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   pnp.min_inliers = vo_params::kPnpMinInliers;
   pnp.huber_delta_norm = px_to_norm(vo_params::kPnpHuberPx);
   UNO_TRY(tracker_.configure(config, pnp));
+  UNO_TRY(moe_.configure(model_, config, camera_.width(), camera_.height(), camera_.intrinsics().fx, n));
+  if (moe_.active() && expert_ == &geometric_expert_) expert_ = moe_.expert();
 
   ExpertConfig expert;
   expert.max_points = n;
@@ -47,17 +49,20 @@ Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
                        std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
   }
   ++stats_.frames;
+  UNO_TRY(moe_.encode(frame));
   PoseOutput out(sink, stats_);
   const SE3 T_cam_world_pred = motion_.predict().inverse();
   tracker_.next_frame(frame.image, tracks_, phase_ == Phase::kTracking ? &T_cam_world_pred : nullptr);
   UNO_TRY(collect_bundle(out));
 
+  Status s = ok_status();
   switch (phase_) {
-    case Phase::kWaitingForReference: return start_reference(frame, SE3::identity(), out);
-    case Phase::kInitialising: return initialise(frame, out);
-    case Phase::kTracking: return track(frame, out);
+    case Phase::kWaitingForReference: s = start_reference(frame, SE3::identity(), out); break;
+    case Phase::kInitialising: s = initialise(frame, out); break;
+    case Phase::kTracking: s = track(frame, out); break;
   }
-  return ok_status();
+  moe_.end_frame(tracks_, frame.index);
+  return s;
 }
 
 void VisualOdometry::detect(std::uint64_t frame_index, const SE3& T_world_cam) {
@@ -74,6 +79,7 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   pending_.clear();
   detect(frame.index, T_world_cam);
   initialiser_.start_reference(frame.index, T_world_cam, tracks_.size());
+  moe_.hold_reference();
   phase_ = Phase::kInitialising;
   return out.emit(frame.index, frame.t_ns, recovered ? TrackingState::kRecovered : TrackingState::kInitialising,
                   T_world_cam, false);
@@ -86,7 +92,7 @@ Status VisualOdometry::initialise(const Frame& frame, PoseOutput& out) {
     UNO_TRY(pending_.flush(0, initialiser_, out));
     return start_reference(frame, initialiser_.pose_by_rotation(initialiser_.R_ref_cam(), frame.index), out);
   }
-  const bool has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index));
+  const bool has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index), moe_.reference_pair());
   // A recovery with a depth prior reads it at the tracks now, for the scale.
   if (has_baseline && fitter_.has_recovery_map()) UNO_TRY(fitter_.sample(frame, tracks_));
   if (has_baseline && initialiser_.initialise_map(tracks_, frame.index, fitter_, motion_)) {
@@ -113,11 +119,10 @@ Status VisualOdometry::start_tracking(const Frame& frame, PoseOutput& out) {
 Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   const SE3 T_world_pred = motion_.predict();
   const std::optional<SE3> located = tracker_.locate(tracks_, T_world_pred, seed(frame.index));
-  if (!located) {
-    lose_tracking();
-    return start_reference(frame, T_world_pred, out);
-  }
+  const moe::MoeDecision* decision = moe_.gate_frame_pair(tracks_, frame.index, seed(frame.index));
+  if (!located) return track_lost(frame, T_world_pred, decision, out);
   const SE3 T_world_cam = *located;
+  moe_.record(decision, motion_.last().inverse() * T_world_cam);
   motion_.advance(T_world_cam, frame.index);
   triangulate_new_points(tracks_, T_world_cam, px_to_norm(vo_params::kTriangulationMaxReprojPx));
 
@@ -134,9 +139,23 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   return emit_frame(frame, TrackingState::kTracking, T_world_cam, keyframe, out);
 }
 
-void VisualOdometry::lose_tracking() {
+// The frame starts the new reference at the constant-velocity prediction,
+// or, with a model, where the gate's learned expert puts it.
+Status VisualOdometry::track_lost(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision,
+                                  PoseOutput& out) {
+  const std::optional<SE3> seeded = moe_.learned_seed(decision, motion_.last(), motion_.last_step_m().norm());
+  if (!seeded) {
+    lose_tracking(motion_.last_step_m());
+    return start_reference(frame, T_world_pred, out);
+  }
+  moe_.record(decision, motion_.last().inverse() * *seeded);
+  lose_tracking(seeded->translation() - motion_.last().translation());
+  return start_reference(frame, *seeded, out);
+}
+
+void VisualOdometry::lose_tracking(const Vec3& step_m) {
   ++stats_.reinitialisations;
-  initialiser_.lose(motion_.last_step_m());
+  initialiser_.lose(step_m);
   fitter_.remember_for_recovery(backend_.window());
 }
 
@@ -152,6 +171,7 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
     samples = fitter_.samples(tracks_.size());
   }
   backend_.add_keyframe(keyframe, tracks_, samples);
+  moe_.keep_keyframe();
   return ok_status();
 }
 
@@ -186,6 +206,11 @@ std::string VisualOdometry::summary() const {
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
   std::string text = line + backend_.timing_summary();
+  if (moe_.active()) {
+    std::snprintf(line, sizeof line, ", %llu lost frame(s) seeded by a learned expert",
+                  static_cast<unsigned long long>(moe_.usage().learned_seeds()));
+    text += line;
+  }
   if (depth_prior_ == nullptr) return text;
   std::snprintf(line, sizeof line, ", depth prior fitted on %d keyframe(s)", fitter_.fitted_keyframes());
   return text + line;

@@ -20,6 +20,7 @@
 //   KeyframePolicy     which frames become keyframes
 //   BackendScheduler   the keyframe window and its bundle adjustment on the back-end stage
 //   DepthPriorFitter   the depth prior's samples and affine maps
+//   MoeFrontend        with a model: the encoder per frame, the MoE expert, the gate per frame pair
 // This class owns the tracks they share and decides, frame by frame, which
 // part runs.
 #pragma once
@@ -31,13 +32,16 @@
 #include "geometry/geometric_expert.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/depth_prior.hpp"
+#include "uno/expert_usage.hpp"
 #include "uno/frame.hpp"
+#include "uno/model.hpp"
 #include "uno/odometry.hpp"
 #include "uno/pose_sink.hpp"
 #include "vo/backend_scheduler.hpp"
 #include "vo/depth_prior_fitter.hpp"
 #include "vo/initialiser.hpp"
 #include "vo/keyframe_policy.hpp"
+#include "vo/moe_frontend.hpp"
 #include "vo/motion_model.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
@@ -50,9 +54,15 @@ class VisualOdometry {
  public:
   // depth_prior: not owned, may be nullptr (no prior); see uno/depth_prior.hpp.
   // expert: not owned, must outlive this object; nullptr = the geometric
-  // expert (what the Odometry facade uses; tests hand in others).
-  VisualOdometry(const Camera& camera, DepthPrior* depth_prior, PoseExpert* expert = nullptr)
-      : camera_(camera), depth_prior_(depth_prior), expert_(expert ? expert : &geometric_expert_), tracker_(camera) {}
+  // expert, or the MoE expert with a model (tests hand in others).
+  // model: not owned, may be nullptr, must outlive this object (uno/model.hpp).
+  VisualOdometry(const Camera& camera, DepthPrior* depth_prior, PoseExpert* expert = nullptr,
+                 const Model* model = nullptr)
+      : camera_(camera),
+        depth_prior_(depth_prior),
+        model_(model),
+        expert_(expert ? expert : &geometric_expert_),
+        tracker_(camera) {}
   // thread_hook: see Odometry::create.
   Status configure(const OdometryConfig& config, StageThreadHook* thread_hook = nullptr);
   Status process(const Frame& frame, PoseSink& sink);
@@ -60,6 +70,11 @@ class VisualOdometry {
 
   const OdometryStats& stats() const { return stats_; }
   std::string summary() const;
+  const ExpertUsage& expert_usage() const { return moe_.usage(); }
+  // The encoder's outputs: the current frame's, the previous one's and a
+  // copy per keyframe (FrameEncodings::keyframe(index)); nullptr without a
+  // model or with `experts: geometric`. For the graph's window pairs.
+  const moe::FrameEncodings* frame_encodings() const { return moe_.encodings(); }
 
  private:
   enum class Phase { kWaitingForReference, kInitialising, kTracking };
@@ -68,7 +83,8 @@ class VisualOdometry {
   Status initialise(const Frame& frame, PoseOutput& out);
   Status start_tracking(const Frame& frame, PoseOutput& out);
   Status track(const Frame& frame, PoseOutput& out);
-  void lose_tracking();
+  void lose_tracking(const Vec3& step_m);
+  Status track_lost(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision, PoseOutput& out);
   void detect(std::uint64_t frame_index, const SE3& T_world_cam);
   Status add_keyframe(const Frame& frame, const SE3& T_world_cam);
   Status emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe, PoseOutput& out);
@@ -78,6 +94,7 @@ class VisualOdometry {
 
   Camera camera_;
   DepthPrior* depth_prior_ = nullptr;
+  const Model* model_ = nullptr;
   GeometricExpert geometric_expert_;
   PoseExpert* expert_ = nullptr;
   OdometryConfig config_;
@@ -92,6 +109,7 @@ class VisualOdometry {
   KeyframePolicy keyframes_;
   DepthPriorFitter fitter_;
   BackendScheduler backend_;
+  MoeFrontend moe_;
 };
 
 }  // namespace uno

@@ -1,0 +1,86 @@
+#include "vo/moe_frontend.hpp"
+
+#include "moe/model_impl.hpp"
+
+namespace uno {
+namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+}  // namespace
+
+Status MoeFrontend::configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height,
+                              double focal_px, int max_points) {
+  active_ = false;
+  mode_ = config.experts;
+  if (model == nullptr) {
+    if (config.experts == ExpertMode::kLearned || config.experts == ExpertMode::kAll) {
+      return usage_error(std::string("experts: ") + to_string(config.experts) + " needs a model (--model FILE)");
+    }
+    return ok_status();
+  }
+  if (config.experts == ExpertMode::kGeometric) return ok_status();
+  const nn::ModelBundle& bundle = model->impl().bundle;
+  const std::string where = "model " + model->impl().name + ": ";
+  if (Status s = encodings_.configure(bundle, frame_width, frame_height); !s) {
+    return usage_error(where + s.error().message);
+  }
+  if (Status s = expert_.configure_model(bundle, encodings_.features_desc(), config.experts, config.learned_experts,
+                                         focal_px);
+      !s) {
+    return usage_error(where + s.error().message);
+  }
+  pairs_.configure(max_points);
+  usage_.configure(expert_.learned_experts());
+  active_ = true;
+  return ok_status();
+}
+
+const void* MoeFrontend::reference_pair() {
+  if (!active_) return nullptr;
+  pair_ = {&encodings_.reference(), &encodings_.current()};
+  return &pair_;
+}
+
+const moe::MoeDecision* MoeFrontend::gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index,
+                                                     std::uint64_t seed) {
+  if (!active_ || !pairs_.has_previous() || pairs_.previous_index() != encodings_.previous().frame_index) {
+    return nullptr;
+  }
+  const int n = pairs_.match(tracks);
+  pair_ = {&encodings_.previous(), &encodings_.current()};
+  ExpertInput edge;
+  edge.ref_frame_index = pairs_.previous_index();
+  edge.cur_frame_index = frame_index;
+  edge.xy_ref = pairs_.xy_previous(n);
+  edge.xy_cur = pairs_.xy_current(n);
+  edge.seed = seed;
+  edge.features = &pair_;
+  (void)expert_.propose(edge, pairs_.mask(n));
+  return expert_.last().gated ? &expert_.last() : nullptr;
+}
+
+std::optional<SE3> MoeFrontend::learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev,
+                                             double step_m) {
+  if (decision == nullptr || decision->chosen == 0) return std::nullopt;
+  usage_.add_learned_seed();
+  const SE3 T_cur_prev(decision->R_cur_ref, step_m * decision->t_cur_ref_unit);
+  return T_world_prev * T_cur_prev.inverse();
+}
+
+void MoeFrontend::record(const moe::MoeDecision* decision, const SE3& T_prev_cur) {
+  if (decision == nullptr) return;
+  usage_.add(decision->chosen, decision->fallback, T_prev_cur.translation().norm(),
+             rotation_angle_rad(T_prev_cur.rotation()) * kRadToDeg);
+  if (mode_ != ExpertMode::kAll) return;
+  for (int k = 1; k < usage_.experts(); ++k) {
+    usage_.add_difference(k, decision->rotation_diff_deg[static_cast<std::size_t>(k)],
+                          decision->direction_diff_deg[static_cast<std::size_t>(k)]);
+  }
+}
+
+void MoeFrontend::end_frame(const TrackSet& tracks, std::uint64_t frame_index) {
+  if (active_) pairs_.remember(tracks, frame_index);
+}
+
+}  // namespace uno

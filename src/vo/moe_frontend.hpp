@@ -1,0 +1,66 @@
+// MoeFrontend: what the odometry does with a model. Once per frame the
+// encoder (moe::FrameEncodings, GRU state carried); the MoE pose expert
+// (moe::MoeExpert) in the initialiser's seat, fed the reference's and the
+// current frame's encodings; and while tracking, the gate on every
+// frame-to-frame pair, counted in the expert usage, whose learned answer
+// seeds the pose of a frame where tracking is lost. Inactive (no model, or
+// `experts: geometric`) it does nothing at all, so the run is today's bit
+// for bit. Buffers sized in configure(); nothing allocates per frame.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "moe/frame_encodings.hpp"
+#include "moe/moe_expert.hpp"
+#include "uno/expert_usage.hpp"
+#include "uno/frame.hpp"
+#include "uno/model.hpp"
+#include "uno/odometry_config.hpp"
+#include "vo/frame_pair_tracks.hpp"
+#include "vo/track_set.hpp"
+
+namespace uno {
+
+class MoeFrontend {
+ public:
+  // model: not owned, may be nullptr.
+  Status configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height,
+                   double focal_px, int max_points);
+  bool active() const { return active_; }
+  // The expert the initialiser asks (nullptr when inactive), and what its edges' `features` point to.
+  PoseExpert* expert() { return active_ ? &expert_ : nullptr; }
+  const void* reference_pair();
+
+  Status encode(const Frame& frame) { return active_ ? encodings_.encode(frame.index, frame.image) : ok_status(); }
+  void hold_reference() {
+    if (active_) encodings_.hold_reference();
+  }
+  void keep_keyframe() {
+    if (active_) encodings_.keep_keyframe();
+  }
+  // The gate on the previous frame -> this one (tracking); nullptr when inactive or without a previous frame.
+  const moe::MoeDecision* gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed);
+  // The pose of a lost frame from the chosen learned expert: the previous
+  // pose moved by its rotation and direction, at the length of the last
+  // step (the map's scale comes from the tracks, not from log s).
+  std::optional<SE3> learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m);
+  // Counts the decision with the pair's motion T_prev_cur.
+  void record(const moe::MoeDecision* decision, const SE3& T_prev_cur);
+  void end_frame(const TrackSet& tracks, std::uint64_t frame_index);
+  void forget_previous() { pairs_.forget(); }
+
+  const moe::FrameEncodings* encodings() const { return active_ ? &encodings_ : nullptr; }
+  const ExpertUsage& usage() const { return usage_; }
+
+ private:
+  bool active_ = false;
+  ExpertMode mode_ = ExpertMode::kMoe;
+  moe::FrameEncodings encodings_;
+  moe::MoeExpert expert_;
+  moe::PairEncodings pair_;
+  FramePairTracks pairs_;
+  ExpertUsage usage_;
+};
+
+}  // namespace uno

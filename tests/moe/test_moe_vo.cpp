@@ -1,0 +1,176 @@
+// The odometry with a constructed model (support/constructed_model.hpp):
+// `experts: geometric` is the run without a model bit for bit; with the
+// gate forced to learned expert 1 every tracked frame pair is counted for
+// expert 1 in the usage histogram (and its plot), the run is the same bits
+// at 1 and 4 threads, and `learned` / `all` without a model are errors.
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "cli/expert_plot.hpp"
+#include "support/constructed_model.hpp"
+#include "uno/model.hpp"
+#include "uno/odometry.hpp"
+#include "uno/tools/synthetic.hpp"
+
+namespace uno {
+namespace {
+
+constexpr int kFrames = 24;
+
+struct Run {
+  std::vector<PoseEstimate> estimates;
+  ExpertUsage usage;
+  std::string summary;
+};
+
+class Sink final : public PoseSink {
+ public:
+  explicit Sink(std::vector<PoseEstimate>& out) : out_(out) {}
+  Status write(const PoseEstimate& e) override {
+    out_.push_back(e);
+    return ok_status();
+  }
+  Status flush() override { return ok_status(); }
+
+ private:
+  std::vector<PoseEstimate>& out_;
+};
+
+// The drone's frames, rendered once for every test of the program (the
+// scene's set-up costs more than the runs).
+struct Frames {
+  Frames() {
+    SyntheticConfig sc;
+    sc.profile = MotionProfile::kDrone;
+    sc.frames = kFrames;
+    auto source = SyntheticSequence::create(sc);
+    EXPECT_TRUE(source.ok());
+    camera = std::make_unique<Camera>((*source)->camera());
+    for (;;) {
+      auto frame = (*source)->next();
+      if (!frame || !frame->has_value()) break;
+      const ImageView& v = (**frame).image;
+      std::vector<std::uint8_t> px(static_cast<std::size_t>(v.width * v.height));
+      for (int y = 0; y < v.height; ++y) std::copy(v.row(y), v.row(y) + v.width, px.begin() + y * v.width);
+      frames.push_back({(**frame).index, (**frame).t_ns, std::move(px), v.width, v.height});
+    }
+  }
+  struct Stored {
+    std::uint64_t index;
+    TimeNs t_ns;
+    std::vector<std::uint8_t> px;
+    int width, height;
+  };
+  std::unique_ptr<Camera> camera;
+  std::vector<Stored> frames;
+};
+
+const Frames& drone() {
+  static const Frames frames;
+  return frames;
+}
+
+Result<Run> run(const Model* model, OdometryConfig config) {
+  const Frames& d = drone();
+  auto odometry = Odometry::create(*d.camera, config, nullptr, nullptr, model);
+  if (!odometry) return odometry.error();
+  Run r;
+  Sink sink(r.estimates);
+  for (const auto& f : d.frames) {
+    const Frame frame{f.index, f.t_ns, ImageView{f.px.data(), f.width, f.height, f.width}};
+    UNO_TRY((*odometry)->process(frame, sink));
+  }
+  UNO_TRY((*odometry)->finish(sink));
+  r.usage = (*odometry)->expert_usage();
+  r.summary = (*odometry)->summary();
+  return r;
+}
+
+bool same_bits(const Run& a, const Run& b) {
+  if (a.estimates.size() != b.estimates.size()) return false;
+  for (std::size_t i = 0; i < a.estimates.size(); ++i) {
+    const PoseEstimate& x = a.estimates[i];
+    const PoseEstimate& y = b.estimates[i];
+    if (x.index != y.index || x.state != y.state || x.T_world_cam.rotation() != y.T_world_cam.rotation() ||
+        x.T_world_cam.translation() != y.T_world_cam.translation()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::unique_ptr<Model> constructed(std::int32_t forced) {
+  auto model = Model::from_bytes(nn::test::ConstructedModel({.learned_experts = 3, .forced_expert = forced}).bytes(),
+                                 "constructed");
+  EXPECT_TRUE(model.ok()) << model.error().message;
+  return model.ok() ? std::move(*model) : nullptr;
+}
+
+TEST(MoeOdometry, GeometricExpertsWithAModelIsTheRunWithoutOne) {
+  const auto model = constructed(1);
+  OdometryConfig geometric;
+  geometric.experts = ExpertMode::kGeometric;
+  auto with = run(model.get(), geometric);
+  auto without = run(nullptr, OdometryConfig{});
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_TRUE(same_bits(*with, *without));
+  EXPECT_EQ(with->usage.pairs(), 0u);
+}
+
+TEST(MoeOdometry, ForcedGateCountsEveryTrackedPairForItsExpertAtAnyThreadCount) {
+  const auto model = constructed(1);
+  OdometryConfig config;
+  auto one = run(model.get(), config);
+  config.threads = 4;
+  auto four = run(model.get(), config);
+  ASSERT_TRUE(one.ok()) << one.error().message;
+  ASSERT_TRUE(four.ok()) << four.error().message;
+  EXPECT_TRUE(same_bits(*one, *four));
+  const ExpertUsage& u = one->usage;
+  EXPECT_EQ(u.experts(), 4);
+  EXPECT_GT(u.pairs(), static_cast<std::uint64_t>(kFrames / 3));
+  EXPECT_EQ(u.chosen(1), u.pairs());
+  EXPECT_EQ(u.chosen(0), 0u);
+  // The constant pose (a 0.01 rad turn, straight ahead) is not the drone's
+  // motion: the tracks veto it and the geometric answer stands.
+  EXPECT_EQ(u.fallbacks(), u.pairs());
+  EXPECT_EQ(u.learned_seeds(), 0u);  // tracking was never lost
+  const std::string svg = cli::expert_plot_svg(u);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("learned 3"), std::string::npos);
+  // Expert 1's colour fills the bars of both panels, expert 2's only its legend entry.
+  const auto count = [&](const std::string& s) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(s); at != std::string::npos; at = svg.find(s, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GE(count("fill=\"#1f77b4\""), 3u);
+  EXPECT_EQ(count("fill=\"#ff7f0e\""), 1u);
+}
+
+TEST(MoeOdometry, GateOnGeometricCountsExpertZero) {
+  const auto model = constructed(0);
+  auto r = run(model.get(), OdometryConfig{});
+  ASSERT_TRUE(r.ok());
+  EXPECT_GT(r->usage.pairs(), 0u);
+  EXPECT_EQ(r->usage.chosen(0), r->usage.pairs());
+}
+
+TEST(MoeOdometry, LearnedOrAllWithoutAModelIsAUsageError) {
+  const Camera& camera = *drone().camera;
+  for (const ExpertMode mode : {ExpertMode::kLearned, ExpertMode::kAll}) {
+    OdometryConfig config;
+    config.experts = mode;
+    auto odometry = Odometry::create(camera, config);
+    ASSERT_FALSE(odometry.ok());
+    EXPECT_EQ(odometry.error().code, ErrorCode::kUsage);
+  }
+  OdometryConfig config;
+  config.learned_experts = 5;
+  const auto model = constructed(1);
+  EXPECT_FALSE(Odometry::create(camera, config, nullptr, nullptr, model.get()).ok());
+}
+
+}  // namespace
+}  // namespace uno
