@@ -24,7 +24,7 @@ void FramePairTracks::remember(const TrackSet& tracks, std::uint64_t frame_index
 }
 
 // Both id lists ascend (TrackSet::ids): one merge.
-int FramePairTracks::match(const TrackSet& tracks) {
+int FramePairTracks::match(const TrackSet& tracks, int max_pairs) {
   int n = 0;
   int p = 0;
   for (int i = 0; i < tracks.size() && p < count_; ++i) {
@@ -35,7 +35,14 @@ int FramePairTracks::match(const TrackSet& tracks) {
       ++n;
     }
   }
-  return n;
+  if (n <= max_pairs) return n;
+  // Every (n / max_pairs)-th pair, in fixed-point steps: deterministic and spread over the image.
+  for (int k = 0; k < max_pairs; ++k) {
+    const auto from = static_cast<std::size_t>(static_cast<std::int64_t>(k) * n / max_pairs);
+    xy_previous_[static_cast<std::size_t>(k)] = xy_previous_[from];
+    xy_current_[static_cast<std::size_t>(k)] = xy_current_[from];
+  }
+  return max_pairs;
 }
 
 }  // namespace uno

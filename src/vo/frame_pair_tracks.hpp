@@ -17,8 +17,9 @@ class FramePairTracks {
   void configure(int capacity);
   // The tracks as they are at frame `frame_index`, for the next frame's pair.
   void remember(const TrackSet& tracks, std::uint64_t frame_index);
-  // Matches the current tracks with the remembered ones; returns the count.
-  int match(const TrackSet& tracks);
+  // Matches the current tracks with the remembered ones, keeping at most
+  // max_pairs spread evenly over them; returns the count.
+  int match(const TrackSet& tracks, int max_pairs);
 
   std::uint64_t previous_index() const { return previous_index_; }
   bool has_previous() const { return has_previous_; }

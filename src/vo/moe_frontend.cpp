@@ -6,6 +6,10 @@ namespace uno {
 namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
+// Correspondences the geometric expert gets on a frame-to-frame pair: its
+// confidence is a gate input there, not the pose (PnP gives that), and its
+// RANSAC's cost grows with the points.
+constexpr int kGatePairPoints = 100;
 
 }  // namespace
 
@@ -47,7 +51,7 @@ const moe::MoeDecision* MoeFrontend::gate_frame_pair(const TrackSet& tracks, std
   if (!active_ || !pairs_.has_previous() || pairs_.previous_index() != encodings_.previous().frame_index) {
     return nullptr;
   }
-  const int n = pairs_.match(tracks);
+  const int n = pairs_.match(tracks, kGatePairPoints);
   pair_ = {&encodings_.previous(), &encodings_.current()};
   ExpertInput edge;
   edge.ref_frame_index = pairs_.previous_index();

@@ -6,8 +6,11 @@
 // (support/malloc_counter interposes malloc itself, so libstdc++, libc and
 // stdio are seen too). The two runs use paths of equal length: a path is a
 // std::string, and one character more can cost an allocation. A warm-up run
-// comes first, so that once-per-process costs are not counted.
+// comes first, so that once-per-process costs are not counted. The same
+// holds with a model on (a constructed one: encoder, gate and experts run
+// every frame).
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,7 @@
 
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
+#include "support/constructed_model.hpp"
 #include "support/in_process_cli.hpp"
 #include "support/malloc_counter.hpp"
 #include "support/test_data.hpp"
@@ -23,10 +27,13 @@ namespace uno::test {
 namespace {
 
 // malloc-family calls of one whole `uno run` of log into trajectory.
-std::uint64_t mallocs_of_run(const std::string& log, const std::string& trajectory, int threads) {
+std::uint64_t mallocs_of_run(const std::string& log, const std::string& trajectory, int threads,
+                             const std::string& model = "") {
+  std::vector<std::string> args = {"run", log, "--out", trajectory, "--threads", std::to_string(threads), "--quiet"};
+  if (!model.empty()) args.insert(args.end(), {"--model", model});
   const std::uint64_t before = support::malloc_count();
   support::set_malloc_counting(true);
-  const int rc = run_cli(cli::run_command, {"run", log, "--out", trajectory, "--threads", std::to_string(threads), "--quiet"});
+  const int rc = run_cli(cli::run_command, args);
   support::set_malloc_counting(false);
   EXPECT_EQ(rc, 0);
   return support::malloc_count() - before;
@@ -48,6 +55,25 @@ TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
   const std::uint64_t long_run = mallocs_of_run(long_log, (dir / "t120.txt").string(), threads);
   EXPECT_GT(short_run, 0u) << "the counter saw no start-up allocation: it is not counting";
   EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..119";
+}
+
+TEST(WholeProcessAllocationWithModel, LongerReplayMakesNoMoreHeapCalls) {
+  if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
+  ScratchDir dir("alloc_model");
+  const std::string short_log = (dir / "f030.unolog").string(), long_log = (dir / "f090.unolog").string();
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", short_log, "--max-frames", "30", "--quiet"}), 0);
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", long_log, "--max-frames", "90", "--quiet"}), 0);
+  const std::string model = (dir / "constructed.unomodel").string();
+  {
+    const auto bytes = nn::test::ConstructedModel().bytes();
+    std::ofstream(model, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                 static_cast<std::streamsize>(bytes.size()));
+  }
+  mallocs_of_run(short_log, (dir / "t000.txt").string(), 4, model);
+  const std::uint64_t short_run = mallocs_of_run(short_log, (dir / "t030.txt").string(), 4, model);
+  const std::uint64_t long_run = mallocs_of_run(long_log, (dir / "t090.txt").string(), 4, model);
+  EXPECT_GT(short_run, 0u);
+  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..89";
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));

@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kFrames = 24;
 
-struct Run {
+struct RunResult {
   std::vector<PoseEstimate> estimates;
   ExpertUsage usage;
   std::string summary;
@@ -71,14 +71,17 @@ const Frames& drone() {
   return frames;
 }
 
-Result<Run> run(const Model* model, OdometryConfig config) {
+// blackout: frames from this one on are flat grey (-1: none), so tracking is lost there.
+Result<RunResult> run(const Model* model, OdometryConfig config, int blackout = -1) {
   const Frames& d = drone();
+  const std::vector<std::uint8_t> grey(d.frames[0].px.size(), 128);
   auto odometry = Odometry::create(*d.camera, config, nullptr, nullptr, model);
   if (!odometry) return odometry.error();
-  Run r;
+  RunResult r;
   Sink sink(r.estimates);
   for (const auto& f : d.frames) {
-    const Frame frame{f.index, f.t_ns, ImageView{f.px.data(), f.width, f.height, f.width}};
+    const bool dark = blackout >= 0 && f.index >= static_cast<std::uint64_t>(blackout);
+    const Frame frame{f.index, f.t_ns, ImageView{dark ? grey.data() : f.px.data(), f.width, f.height, f.width}};
     UNO_TRY((*odometry)->process(frame, sink));
   }
   UNO_TRY((*odometry)->finish(sink));
@@ -87,7 +90,7 @@ Result<Run> run(const Model* model, OdometryConfig config) {
   return r;
 }
 
-bool same_bits(const Run& a, const Run& b) {
+bool same_bits(const RunResult& a, const RunResult& b) {
   if (a.estimates.size() != b.estimates.size()) return false;
   for (std::size_t i = 0; i < a.estimates.size(); ++i) {
     const PoseEstimate& x = a.estimates[i];
@@ -138,6 +141,8 @@ TEST(MoeOdometry, ForcedGateCountsEveryTrackedPairForItsExpertAtAnyThreadCount) 
   EXPECT_EQ(u.learned_seeds(), 0u);  // tracking was never lost
   const std::string svg = cli::expert_plot_svg(u);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("&lt;0.01"), std::string::npos);  // labels are escaped: the file is well-formed XML
+  EXPECT_EQ(svg.find("><0"), std::string::npos);
   EXPECT_NE(svg.find("learned 3"), std::string::npos);
   // Expert 1's colour fills the bars of both panels, expert 2's only its legend entry.
   const auto count = [&](const std::string& s) {
@@ -147,6 +152,31 @@ TEST(MoeOdometry, ForcedGateCountsEveryTrackedPairForItsExpertAtAnyThreadCount) 
   };
   EXPECT_GE(count("fill=\"#1f77b4\""), 3u);
   EXPECT_EQ(count("fill=\"#ff7f0e\""), 1u);
+}
+
+// Tracking is lost at the blackout: without a model the frame goes on at
+// constant velocity, with the gate on learned expert 1 it is posed by that
+// expert's rotation (0.01 rad about y) from the previous frame.
+TEST(MoeOdometry, LearnedExpertSeedsTheFrameWhereTrackingIsLost) {
+  constexpr int kBlackout = 16;
+  const auto model = constructed(1);
+  auto learned = run(model.get(), OdometryConfig{}, kBlackout);
+  auto geometric = run(nullptr, OdometryConfig{}, kBlackout);
+  ASSERT_TRUE(learned.ok() && geometric.ok());
+  EXPECT_EQ(learned->usage.learned_seeds(), 1u);
+  const auto pose_of = [](const RunResult& r, std::uint64_t index) {
+    for (const PoseEstimate& e : r.estimates) {
+      if (e.index == index) return e.T_world_cam;
+    }
+    return SE3();
+  };
+  const SE3 prev = pose_of(*learned, kBlackout - 1);
+  const SE3 lost = pose_of(*learned, kBlackout);
+  const Mat3 R_prev_lost = prev.rotation().transpose() * lost.rotation();
+  EXPECT_NEAR(rotation_angle_rad(R_prev_lost), static_cast<double>(10 * 0.001f), 1e-9);
+  EXPECT_GT((lost.translation() - pose_of(*geometric, kBlackout).translation()).norm(), 0.0);
+  EXPECT_NE(learned->summary.find("1 lost frame(s) seeded by a learned expert"), std::string::npos)
+      << learned->summary;
 }
 
 TEST(MoeOdometry, GateOnGeometricCountsExpertZero) {
