@@ -192,6 +192,9 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
 #else
   (void)err;
 #endif
+  auto model = options.model_path.empty() ? Model::embedded() : Model::load(options.model_path);
+  if (!model) return model.error();
+  session.model = std::move(*model);
   auto opened = open_source(options.source, options.source_options);
   if (!opened) return opened.error();
   session.opened = std::move(*opened);
@@ -211,9 +214,6 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
     if (!sink) return sink.error();
     file = std::move(*sink);
   }
-  auto model = options.model_path.empty() ? Model::embedded() : Model::load(options.model_path);
-  if (!model) return model.error();
-  session.model = std::move(*model);
   // No folder: a null prior, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
                                    options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get(),

@@ -1,9 +1,9 @@
 // PoseExpert: the seam between the odometry and whatever proposes the
-// relative pose of a frame pair. Today the geometric expert (five-point /
-// homography RANSAC, geometry/geometric_expert.hpp) is the only one; the
-// learned decoders and the gate that chooses among them per edge (UNO.md,
-// sections 3-4) will sit behind the same interface, and so does the tests'
-// oracle (tests/support/oracle_expert.hpp).
+// relative pose of a frame pair: the geometric expert (five-point /
+// homography RANSAC, geometry/geometric_expert.hpp), the mixture of experts
+// that wraps it with the learned decoders and the gate (UNO.md, sections
+// 3-4; moe/moe_expert.hpp), and the tests' oracle
+// (tests/support/oracle_expert.hpp).
 //
 // Lifecycle: configure() once, before the first frame (it may allocate);
 // propose() on the real-time path, which must not allocate or throw and
@@ -36,9 +36,9 @@ struct ExpertInput {
   std::span<const Vec2> xy_ref;
   std::span<const Vec2> xy_cur;
   std::uint64_t seed = 0;  // for an expert that draws random samples (RANSAC)
-  // Reserved for the learned experts (issue 24): their per-frame features
-  // (encoder map, GRU state) of the two frames, owned by the caller. Not
-  // read by any expert yet; nullptr today.
+  // The learned experts' per-frame features (encoder map, GRU state) of the
+  // two frames, owned by the caller: the MoE expert reads a
+  // moe::PairEncodings (src/moe/moe_expert.hpp); nullptr without a model.
   const void* features = nullptr;
 };
 
