@@ -1,10 +1,11 @@
 #include "moe/moe_expert.hpp"
 
 #include <algorithm>
-#include <cmath>
 
+#include "core/det_math.hpp"
 #include "core/median.hpp"
 #include "geometry/essential.hpp"
+#include "geometry/triangulation.hpp"
 #include "nn/networks/pose_expert.hpp"
 
 namespace uno::moe {
@@ -18,10 +19,10 @@ constexpr double kMinInlierShare = 0.5;
 
 Vec3 to_vec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
+// det_math throughout: the gate's inputs and the answers are the same bits on every architecture.
 double direction_angle_deg(const Vec3& a, const Vec3& b) {
-  const double n = a.norm() * b.norm();
-  if (n == 0.0) return 0.0;
-  return std::acos(std::clamp(a.dot(b) / n, -1.0, 1.0)) * kRadToDeg;
+  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return 0.0;
+  return det_atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
 }
 
 }  // namespace
@@ -74,7 +75,7 @@ int MoeExpert::choose(const PairEncodings& pair, const PoseHypothesis& geometric
   nn::GeometricConfidence c;
   c.inlier_count = geometric.inliers;
   c.inlier_ratio = geometric.inlier_ratio();
-  c.parallax_px = std::tan(geometric.median_parallax_deg / kRadToDeg) * focal_px_;
+  c.parallax_px = det_tan(geometric.median_parallax_deg / kRadToDeg) * focal_px_;
   c.essential = geometric.model == RelativePoseModel::kEssential;
   if (gate_.choose(experts_.volume(), pair.cur->state, c) < 0) return -1;
   // The hard argmax over the experts this run may use: 0 .. N (`learned`: 1 .. N).
@@ -92,7 +93,7 @@ PoseHypothesis MoeExpert::learned_hypothesis(const ExpertInput& edge, std::span<
   h.model = RelativePoseModel::kEssential;
   h.R_cur_ref = decision_.R_cur_ref;
   h.t_cur_ref = decision_.t_cur_ref_unit;
-  h.scale = std::exp(decision_.learned.log_scale);
+  h.scale = det_exp(decision_.learned.log_scale);
   h.points = static_cast<int>(edge.xy_ref.size());
   h.reason = "learned expert";
   const bool translation = h.t_cur_ref.squaredNorm() > 0.0;
@@ -108,8 +109,7 @@ PoseHypothesis MoeExpert::learned_hypothesis(const ExpertInput& edge, std::span<
                                       : (rotated.hnormalized() - edge.xy_cur[i]).squaredNorm();
     if (!(err_sq <= threshold_sq)) continue;
     inlier_mask[i] = 1;
-    const double cos_angle = std::clamp(rotated.normalized().dot(x_cur.normalized()), -1.0, 1.0);
-    scratch_[static_cast<std::size_t>(count++)] = std::acos(cos_angle);
+    scratch_[static_cast<std::size_t>(count++)] = ray_angle_rad(h.R_cur_ref, x_ref, x_cur);
   }
   h.inliers = count;
   if (count > 0) {
