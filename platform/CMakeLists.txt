@@ -2,6 +2,7 @@
 # kept out of src/ so that the library stays portable.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(realtime)
+  add_subdirectory(mavlink_link)
   if(UNO_WITH_V4L2 OR UNO_WITH_LIBCAMERA)
     add_subdirectory(capture)
   endif()

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "uno/se3.hpp"
 #include "uno/time.hpp"
@@ -17,12 +18,21 @@ enum class TrackingState {
 
 const char* to_string(TrackingState state);
 
+// PoseEstimate::ground_height when the frame has none.
+inline constexpr double kNoGroundHeight = std::numeric_limits<double>::quiet_NaN();
+
 struct PoseEstimate {
   std::uint64_t index = 0;
   TimeNs t_ns = 0;
   TrackingState state = TrackingState::kNoEstimate;
   SE3 T_world_cam;  // meaningful only when state != kNoEstimate
   bool keyframe = false;
+  // Keyframes: the camera's height above the ground plane fitted to the
+  // landmarks below it, in the map's units (a car camera's known mounting
+  // height in metres turns it into the map's scale: `uno run
+  // --camera-height`). kNoGroundHeight (NaN) on other frames and where no
+  // plane was found.
+  double ground_height = kNoGroundHeight;
 
   bool has_pose() const { return state != TrackingState::kNoEstimate; }
 };

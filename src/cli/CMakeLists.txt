@@ -2,13 +2,19 @@
 # record` in-process (the golden replay test runs under qemu-user, where a
 # child process of another architecture could not be started).
 add_library(uno_cli_commands STATIC args.cpp run_command.cpp record_command.cpp source_factory.cpp
-            camera_source.cpp cameras_command.cpp)
+            camera_source.cpp cameras_command.cpp camera_height_scale.cpp mavlink_output.cpp)
 target_include_directories(uno_cli_commands PUBLIC ${UNO_INCLUDE_ROOTS}/cli)
 target_link_libraries(uno_cli_commands PUBLIC uno_tools)
 # --realtime (platform/realtime) where the platform has it.
 if(TARGET uno_platform_realtime)
   target_link_libraries(uno_cli_commands PRIVATE uno_platform_realtime)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_REALTIME=1)
+endif()
+
+# --mavlink (platform/mavlink_link: sockets, serial ports) where built.
+if(TARGET uno_platform_mavlink)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_mavlink)
+  target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_MAVLINK=1)
 endif()
 
 # Cameras (platform/v4l2) where built: its headers the CLI includes are

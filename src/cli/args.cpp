@@ -1,6 +1,7 @@
 #include "cli/args.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace uno::cli {
@@ -34,6 +35,16 @@ Result<long long> parse_count(const std::string& option, const std::string& text
   const long long value = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || value < 0) {
     return usage_error("option '" + option + "' expects a non-negative integer, got '" + text + "'");
+  }
+  return value;
+}
+
+Result<double> parse_positive(const std::string& option, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || !std::isfinite(value) || !(value > 0.0)) {
+    return usage_error("option '" + option + "' expects a positive number, got '" + text + "'");
   }
   return value;
 }

@@ -34,4 +34,7 @@ Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, cons
 // Parses a non-negative integer option value; the error names the option.
 Result<long long> parse_count(const std::string& option, const std::string& text);
 
+// Parses a finite, positive decimal option value; the error names the option.
+Result<double> parse_positive(const std::string& option, const std::string& text);
+
 }  // namespace uno::cli

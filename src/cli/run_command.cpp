@@ -10,7 +10,9 @@
 #include <string>
 
 #include "cli/args.hpp"
+#include "cli/camera_height_scale.hpp"
 #include "cli/camera_source.hpp"
+#include "cli/mavlink_output.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
@@ -29,29 +31,41 @@ namespace {
 const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--calib", true}, {"--out", true}, {"--format", true}, {"--max-frames", true}, {"--threads", true},
     {"--config", true}, {"--quiet", false}, {"--stats", false}, {"--realtime", false}, {"--depth-prior", true},
+    {"--mavlink", true}, {"--mavlink-system", true}, {"--mavlink-component", true}, {"--camera-height", true},
 });
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
 // `uno eval`'s default association window.
 constexpr TimeNs kEvalMaxDtNs = 20'000'000;
 
-// Forwards estimates to the optional trajectory file and keeps them in
-// memory for the end-of-run evaluation.
+// Makes estimates metric when a scale source is given (--camera-height),
+// forwards them to the optional trajectory file and MAVLink link, and keeps
+// them in memory for the end-of-run evaluation.
 class RunSink final : public PoseSink {
  public:
   RunSink(std::unique_ptr<TrajectoryFileSink> file, std::size_t expected_frames) : file_(std::move(file)) {
     trajectory_.reserve(expected_frames);
   }
-  Status write(const PoseEstimate& estimate) override {
+  void set_scale(double camera_height_m) { scale_.emplace(camera_height_m); }
+  void set_mavlink(PoseSink* mavlink) { mavlink_ = mavlink; }
+  Status write(const PoseEstimate& raw) override {
+    const PoseEstimate estimate = scale_ ? scale_->apply(raw) : raw;
+    if (mavlink_ != nullptr) UNO_TRY(mavlink_->write(estimate));
     if (!estimate.has_pose()) return ok_status();
     trajectory_.push_back({estimate.t_ns, estimate.T_world_cam});
     return file_ ? file_->write(estimate) : ok_status();
   }
-  Status flush() override { return file_ ? file_->flush() : ok_status(); }
+  Status flush() override {
+    if (mavlink_ != nullptr) UNO_TRY(mavlink_->flush());
+    return file_ ? file_->flush() : ok_status();
+  }
   const Trajectory& trajectory() const { return trajectory_; }
+  const std::optional<CameraHeightScale>& scale() const { return scale_; }
 
  private:
   std::unique_ptr<TrajectoryFileSink> file_;
+  std::optional<CameraHeightScale> scale_;
+  PoseSink* mavlink_ = nullptr;  // not owned (RunSession::mavlink)
   Trajectory trajectory_;
 };
 
@@ -71,7 +85,37 @@ struct RunOptions {
   bool quiet = false;
   bool stats = false;  // the full per-stage latency table
   bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
+  MavlinkOptions mavlink;  // link empty: no --mavlink
+  std::optional<double> camera_height_m;  // --camera-height: the scale source
 };
+
+// --mavlink and its ids, and the refusal to send poses without a scale.
+Status parse_mavlink_options(const ParsedArgs& parsed, RunOptions& options) {
+  options.mavlink.link = parsed.get("--mavlink").value_or("");
+  for (auto [name, id] : {std::pair{"--mavlink-system", &options.mavlink.system_id},
+                          std::pair{"--mavlink-component", &options.mavlink.component_id}}) {
+    auto text = parsed.get(name);
+    if (!text) continue;
+    if (options.mavlink.link.empty()) return usage_error(std::string("option '") + name + "' needs --mavlink");
+    auto value = parse_count(name, *text);
+    if (!value) return value.error();
+    if (*value < 1 || *value > 255) return usage_error(std::string("option '") + name + "' must be in 1..255");
+    *id = static_cast<int>(*value);
+  }
+  if (auto text = parsed.get("--camera-height")) {
+    auto metres = parse_positive("--camera-height", *text);
+    if (!metres) return metres.error();
+    options.camera_height_m = *metres;
+  }
+  if (!options.mavlink.link.empty() && !options.camera_height_m) {
+    return usage_error(
+        "--mavlink refuses to start without a metric scale: monocular odometry measures the path only up to an "
+        "unknown scale, and a flight controller fusing such poses as metres would fly on wrong distances and "
+        "speeds. Give the scale source: --camera-height M (the camera's height above the ground in metres, for a "
+        "camera on a ground vehicle)");
+  }
+  return ok_status();
+}
 
 Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   auto parsed = parse_args(argc, argv, 1, kRunOptions);
@@ -86,6 +130,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.stats = parsed->has("--stats");
   options.realtime = parsed->has("--realtime");
   options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
+  UNO_TRY(parse_mavlink_options(*parsed, options));
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();
@@ -147,14 +192,19 @@ void print_pipeline(std::FILE* out, const pipeline::PipelineReport& report) {
                pipeline::latency_summary_line(report.latency).c_str());
 }
 
-void print_evaluation(std::FILE* out, const Trajectory& estimate, const Trajectory& groundtruth) {
+// Sim(3) alignment: a monocular trajectory's scale is free. With a scale
+// source (metric poses) the SE(3) line says what the scale is worth.
+void print_evaluation(std::FILE* out, const Trajectory& estimate, const Trajectory& groundtruth, bool metric) {
   const PosePairs pairs = associate_by_time(estimate, groundtruth, kEvalMaxDtNs);
-  auto ate = compute_ate(pairs, /*with_scale=*/true);
-  if (!ate) {
-    std::fprintf(out, "ATE n/a: %s\n", ate.error().message.c_str());
-    return;
+  for (const bool with_scale : {true, false}) {
+    if (!with_scale && !metric) break;
+    auto ate = compute_ate(pairs, with_scale);
+    if (!ate) {
+      std::fprintf(out, "ATE n/a: %s\n", ate.error().message.c_str());
+      return;
+    }
+    std::fprintf(out, "%s\n", ate_summary_line(*ate, with_scale).c_str());
   }
-  std::fprintf(out, "%s\n", ate_summary_line(*ate, /*with_scale=*/true).c_str());
 }
 
 // Everything one run needs, opened before the first frame so that a bad
@@ -167,6 +217,7 @@ struct RunSession {
   // back-end thread; declared before the Odometry, so it outlives it.
   std::unique_ptr<StageThreadHook> realtime;
   std::unique_ptr<Odometry> odometry;
+  std::unique_ptr<MavlinkOutput> mavlink;  // --mavlink; declared before the sink that writes to it
   std::unique_ptr<RunSink> sink;
 };
 
@@ -203,6 +254,13 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);
   session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
+  if (options.camera_height_m) session.sink->set_scale(*options.camera_height_m);
+  if (!options.mavlink.link.empty()) {
+    auto mavlink = open_mavlink_output(options.mavlink);
+    if (!mavlink) return mavlink.error();
+    session.mavlink = std::move(*mavlink);
+    session.sink->set_mavlink(&session.mavlink->sink());
+  }
   return session;
 }
 
@@ -227,6 +285,16 @@ Result<TimedReport> run_session(RunSession& session, const RunOptions& options, 
   return TimedReport{std::move(*report), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
 }
 
+void print_scale(std::FILE* out, const CameraHeightScale& scale) {
+  if (!scale.has_scale()) {
+    std::fprintf(out, "scale: no ground plane found under the camera; no metric pose was output\n");
+    return;
+  }
+  std::fprintf(out, "scale: %.4g m per map unit (camera height, median of the last %d of %llu keyframe ground fits)\n",
+               scale.metres_per_unit(), CameraHeightScale::kScaleWindow,
+               static_cast<unsigned long long>(scale.measurements()));
+}
+
 void print_summary(std::FILE* out, const RunSession& session, const RunOptions& options, const TimedReport& timed) {
   const pipeline::PipelineReport& report = timed.report;
   const std::uint64_t frames = report.frames_processed;
@@ -240,8 +308,12 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   if (!options.quiet || report.frames_dropped > 0) print_pipeline(out, report);
   if (options.stats) std::fputs(pipeline::latency_table(report.latency).c_str(), out);
   if (!options.quiet) std::fprintf(out, "depth prior: %s\n", session.depth_prior->describe().c_str());
+  if (const auto& scale = session.sink->scale()) print_scale(out, *scale);
+  if (session.mavlink) std::fprintf(out, "mavlink: %s\n", session.mavlink->summary().c_str());
   const Trajectory& estimate = session.sink->trajectory();
-  if (session.opened.groundtruth && !estimate.empty()) print_evaluation(out, estimate, *session.opened.groundtruth);
+  if (session.opened.groundtruth && !estimate.empty()) {
+    print_evaluation(out, estimate, *session.opened.groundtruth, session.sink->scale().has_value());
+  }
 }
 
 }  // namespace

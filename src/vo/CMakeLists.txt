@@ -2,6 +2,7 @@ uno_area(vo)
 target_sources(uno_vo PRIVATE
   backend_scheduler.cpp
   depth_prior_fitter.cpp
+  ground_plane.cpp
   initialiser.cpp
   keyframe_policy.cpp
   landmark_triangulation.cpp

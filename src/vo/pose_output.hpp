@@ -15,13 +15,15 @@ class PoseOutput {
  public:
   PoseOutput(PoseSink& sink, OdometryStats& stats) : sink_(sink), stats_(stats) {}
 
-  Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe) {
+  Status emit(std::uint64_t index, TimeNs t_ns, TrackingState state, const SE3& T_world_cam, bool keyframe,
+              double ground_height = kNoGroundHeight) {
     PoseEstimate estimate;
     estimate.index = index;
     estimate.t_ns = t_ns;
     estimate.state = state;
     estimate.T_world_cam = T_world_cam;
     estimate.keyframe = keyframe;
+    estimate.ground_height = ground_height;
     if (estimate.has_pose()) {
       ++stats_.with_pose;
     } else {

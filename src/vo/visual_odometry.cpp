@@ -26,6 +26,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   UNO_TRY(pending_.configure(n, pnp, config.ransac_seed));
 
   tracks_.configure(n);
+  ground_.configure(n);
   keyframes_.configure(n);
   fitter_.configure(depth_prior_, n, config.depth_prior_one_map);
   WindowBundleOptions bundle;
@@ -159,7 +160,8 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
 Status VisualOdometry::emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe,
                                   PoseOutput& out) {
   if (backend_.hold(HeldKeyframe{frame.index, frame.t_ns, state, T_world_cam})) return ok_status();
-  return out.emit(frame.index, frame.t_ns, state, T_world_cam, keyframe);
+  return out.emit(frame.index, frame.t_ns, state, T_world_cam, keyframe,
+                  keyframe ? ground_height(frame.index, T_world_cam) : kNoGroundHeight);
 }
 
 // The held keyframe goes out with its refined pose; the motion model
@@ -169,7 +171,13 @@ Status VisualOdometry::collect_bundle(PoseOutput& out) {
   const std::optional<HeldKeyframe> held = backend_.collect(tracks_, &refined);
   if (!held) return ok_status();
   if (refined) motion_.correct_last(held->T_world_cam);
-  return out.emit(held->index, held->t_ns, held->state, held->T_world_cam, true);
+  return out.emit(held->index, held->t_ns, held->state, held->T_world_cam, true,
+                  ground_height(held->index, held->T_world_cam));
+}
+
+// Its own draws (seed + 1): RANSAC's stream for the frame is untouched.
+double VisualOdometry::ground_height(std::uint64_t frame_index, const SE3& T_world_cam) {
+  return ground_.camera_height(tracks_, T_world_cam, seed(frame_index) + 1);
 }
 
 Status VisualOdometry::finish(PoseSink& sink) {

@@ -20,6 +20,7 @@
 //   KeyframePolicy     which frames become keyframes
 //   BackendScheduler   the keyframe window and its bundle adjustment on the back-end stage
 //   DepthPriorFitter   the depth prior's samples and affine maps
+//   GroundPlane        the camera's height above the ground at keyframes (a metric scale source)
 // This class owns the tracks they share and decides, frame by frame, which
 // part runs.
 #pragma once
@@ -36,6 +37,7 @@
 #include "uno/pose_sink.hpp"
 #include "vo/backend_scheduler.hpp"
 #include "vo/depth_prior_fitter.hpp"
+#include "vo/ground_plane.hpp"
 #include "vo/initialiser.hpp"
 #include "vo/keyframe_policy.hpp"
 #include "vo/motion_model.hpp"
@@ -73,6 +75,7 @@ class VisualOdometry {
   Status add_keyframe(const Frame& frame, const SE3& T_world_cam);
   Status emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe, PoseOutput& out);
   Status collect_bundle(PoseOutput& out);
+  double ground_height(std::uint64_t frame_index, const SE3& T_world_cam);
   std::uint64_t seed(std::uint64_t frame_index) const;
   double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
 
@@ -92,6 +95,7 @@ class VisualOdometry {
   KeyframePolicy keyframes_;
   DepthPriorFitter fitter_;
   BackendScheduler backend_;
+  GroundPlane ground_;
 };
 
 }  // namespace uno

@@ -1,0 +1,109 @@
+#include "mavlink_link/mavlink_sink.hpp"
+
+#include <cstring>
+
+#include "mavlink/mavlink_messages.hpp"
+
+namespace uno::platform {
+
+Result<std::unique_ptr<MavlinkSink>> MavlinkSink::open(const LinkSpec& spec, const mavlink::Endpoint& from) {
+  auto link = ByteLink::open(spec);
+  if (!link) return link.error();
+  return std::unique_ptr<MavlinkSink>(new MavlinkSink(std::move(*link), spec, from));
+}
+
+MavlinkSink::MavlinkSink(std::unique_ptr<ByteLink> link, const LinkSpec& spec, const mavlink::Endpoint& from)
+    : link_(std::move(link)), spec_(spec), from_(from) {
+  for (std::size_t i = 0; i < kMavlinkQueueSlots; ++i) free_.try_push(static_cast<pipeline::SlotIndex>(i));
+  thread_ = std::thread([this] { run(); });
+}
+
+MavlinkSink::~MavlinkSink() {
+  stop_.store(true, std::memory_order_release);
+  pending_.release();
+  thread_.join();
+}
+
+Status MavlinkSink::write(const PoseEstimate& estimate) {
+  const auto slot = free_.try_pop();
+  if (!slot) {
+    queue_dropped_.fetch_add(1, std::memory_order_relaxed);
+    return ok_status();
+  }
+  slots_[*slot] = estimate;
+  accepted_.fetch_add(1, std::memory_order_relaxed);
+  queued_.try_push(*slot);  // cannot fail: there are as many entries as slots
+  pending_.release();
+  return ok_status();
+}
+
+Status MavlinkSink::flush() {
+  const auto deadline = std::chrono::steady_clock::now() + kFlushTimeout;
+  while (handled_.load(std::memory_order_acquire) < accepted_.load(std::memory_order_relaxed) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return ok_status();
+}
+
+void MavlinkSink::run() {
+  auto next_heartbeat = std::chrono::steady_clock::now();
+  while (!stop_.load(std::memory_order_acquire)) {
+    if (std::chrono::steady_clock::now() >= next_heartbeat) {
+      send_heartbeat();
+      next_heartbeat += kHeartbeatPeriod;
+    }
+    if (!pending_.try_acquire_until(next_heartbeat)) continue;
+    if (const auto slot = queued_.try_pop()) {
+      const PoseEstimate estimate = slots_[*slot];
+      free_.try_push(*slot);
+      send_estimate(estimate);
+      handled_.fetch_add(1, std::memory_order_release);
+    }
+  }
+}
+
+void MavlinkSink::send_estimate(const PoseEstimate& estimate) {
+  const mavlink::OdometryMessage message = stream_.next(estimate);
+  if (send_frame(mavlink::encode(message, from_, sequence_, frame_))) {
+    odometry_sent_.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+void MavlinkSink::send_heartbeat() {
+  if (send_frame(mavlink::encode(mavlink::HeartbeatMessage{}, from_, sequence_, frame_))) {
+    heartbeats_sent_.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+// The sequence number counts frames sent to the link, dropped or not, so
+// that the receiver's gaps show the drops.
+bool MavlinkSink::send_frame(std::size_t bytes) {
+  ++sequence_;
+  if (link_->send({frame_.data(), bytes}) == ByteLink::Sent::kAll) return true;
+  link_dropped_.fetch_add(1, std::memory_order_relaxed);
+  last_link_error_.store(link_->last_error(), std::memory_order_relaxed);
+  return false;
+}
+
+MavlinkCounters MavlinkSink::counters() const {
+  MavlinkCounters c;
+  c.odometry_sent = odometry_sent_.load(std::memory_order_relaxed);
+  c.heartbeats_sent = heartbeats_sent_.load(std::memory_order_relaxed);
+  c.queue_dropped = queue_dropped_.load(std::memory_order_relaxed);
+  c.link_dropped = link_dropped_.load(std::memory_order_relaxed);
+  c.last_link_error = last_link_error_.load(std::memory_order_relaxed);
+  return c;
+}
+
+std::string MavlinkSink::summary() const {
+  const MavlinkCounters c = counters();
+  std::string text = spec_.describe() + " (system " + std::to_string(from_.system_id) + ", component " +
+                     std::to_string(from_.component_id) + "): " + std::to_string(c.odometry_sent) + " ODOMETRY, " +
+                     std::to_string(c.heartbeats_sent) + " HEARTBEAT sent; dropped " + std::to_string(c.queue_dropped) +
+                     " (queue full), " + std::to_string(c.link_dropped) + " (link)";
+  if (c.link_dropped > 0) text += ", last: " + std::string(std::strerror(c.last_link_error));
+  return text;
+}
+
+}  // namespace uno::platform
