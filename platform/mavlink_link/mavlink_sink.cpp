@@ -1,5 +1,6 @@
 #include "mavlink_link/mavlink_sink.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include "mavlink/mavlink_messages.hpp"
@@ -96,14 +97,20 @@ MavlinkCounters MavlinkSink::counters() const {
   return c;
 }
 
+// One formatted line, then one string: the text's length varies with the
+// counts, and a string grown piece by piece would allocate a varying
+// number of times (the whole-process allocation test compares runs).
 std::string MavlinkSink::summary() const {
   const MavlinkCounters c = counters();
-  std::string text = spec_.describe() + " (system " + std::to_string(from_.system_id) + ", component " +
-                     std::to_string(from_.component_id) + "): " + std::to_string(c.odometry_sent) + " ODOMETRY, " +
-                     std::to_string(c.heartbeats_sent) + " HEARTBEAT sent; dropped " + std::to_string(c.queue_dropped) +
-                     " (queue full), " + std::to_string(c.link_dropped) + " (link)";
-  if (c.link_dropped > 0) text += ", last: " + std::string(std::strerror(c.last_link_error));
-  return text;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%s (system %d, component %d): %llu ODOMETRY, %llu HEARTBEAT sent; dropped %llu (queue full), %llu "
+                "(link)%s%s",
+                spec_.describe().c_str(), from_.system_id, from_.component_id,
+                static_cast<unsigned long long>(c.odometry_sent), static_cast<unsigned long long>(c.heartbeats_sent),
+                static_cast<unsigned long long>(c.queue_dropped), static_cast<unsigned long long>(c.link_dropped),
+                c.link_dropped > 0 ? ", last: " : "", c.link_dropped > 0 ? std::strerror(c.last_link_error) : "");
+  return line;
 }
 
 }  // namespace uno::platform

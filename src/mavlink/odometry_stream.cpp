@@ -29,7 +29,7 @@ SE3 frd_pose(const SE3& T_world_cam) {
 
 OdometryMessage OdometryStream::next(const PoseEstimate& estimate) {
   OdometryMessage m;
-  m.time_usec = static_cast<std::uint64_t>(estimate.t_ns / 1000);
+  m.time_usec = static_cast<std::uint64_t>((estimate.t_ns + 500) / 1000);  // to the nearest microsecond
   m.pose_covariance[0] = kNaN;
   m.velocity_covariance[0] = kNaN;
   set_unknown(m.velocity_m_s);

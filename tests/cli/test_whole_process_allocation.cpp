@@ -6,7 +6,12 @@
 // (support/malloc_counter interposes malloc itself, so libstdc++, libc and
 // stdio are seen too). The two runs use paths of equal length: a path is a
 // std::string, and one character more can cost an allocation. A warm-up run
-// comes first, so that once-per-process costs are not counted.
+// comes first, so that once-per-process costs are not counted. A second
+// test does the same with `--mavlink` on.
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -51,6 +56,45 @@ TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));
+
+// The same with `--mavlink` on (issue #29): the scale stage, the queue to
+// the sender thread, the ODOMETRY encoding and the UDP sends add no heap
+// call per frame. A socket of the test's own receives (and is never read:
+// its buffer holds the whole run), so that no frame is dropped and both
+// runs print summaries of the same shape.
+TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkMakesNoMoreHeapCalls) {
+  if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  int buffer_bytes = 1 << 20;
+  ::setsockopt(rx, SOL_SOCKET, SO_RCVBUF, &buffer_bytes, sizeof buffer_bytes);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  const std::string link = "udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
+  ScratchDir dir("alloc_mavlink");
+  const std::string short_log = (dir / "f020.unolog").string(), long_log = (dir / "f060.unolog").string();
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:car", short_log, "--max-frames", "20", "--quiet"}), 0);
+  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:car", long_log, "--max-frames", "60", "--quiet"}), 0);
+  const auto run = [&](const std::string& log, const std::string& trajectory) {
+    const std::uint64_t before = support::malloc_count();
+    support::set_malloc_counting(true);
+    const int rc = run_cli(cli::run_command, {"run", log, "--out", trajectory, "--threads", "3", "--quiet",
+                                              "--camera-height", "1.6", "--mavlink", link});
+    support::set_malloc_counting(false);
+    EXPECT_EQ(rc, 0);
+    return support::malloc_count() - before;
+  };
+  run(short_log, (dir / "t000.txt").string());
+  const std::uint64_t short_run = run(short_log, (dir / "t020.txt").string());
+  const std::uint64_t long_run = run(long_log, (dir / "t060.txt").string());
+  ::close(rx);
+  EXPECT_GT(short_run, 0u);
+  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 20..59";
+}
 
 }  // namespace
 }  // namespace uno::test
