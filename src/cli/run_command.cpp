@@ -290,9 +290,10 @@ void print_scale(std::FILE* out, const CameraHeightScale& scale) {
     std::fprintf(out, "scale: no ground plane found under the camera; no metric pose was output\n");
     return;
   }
-  std::fprintf(out, "scale: %.4g m per map unit (camera height, median of the last %d of %llu keyframe ground fits)\n",
-               scale.metres_per_unit(), CameraHeightScale::kScaleWindow,
-               static_cast<unsigned long long>(scale.measurements()));
+  const std::uint64_t fits = scale.measurements();
+  const auto window = std::min<std::uint64_t>(fits, CameraHeightScale::kScaleWindow);
+  std::fprintf(out, "scale: %.4g m per map unit (camera height: median of the last %llu of %llu keyframe ground fits)\n",
+               scale.metres_per_unit(), static_cast<unsigned long long>(window), static_cast<unsigned long long>(fits));
 }
 
 void print_summary(std::FILE* out, const RunSession& session, const RunOptions& options, const TimedReport& timed) {
