@@ -23,7 +23,8 @@ Error bad_spec(const std::string& text) {
 }  // namespace
 
 std::string LinkSpec::describe() const {
-  return kind == Kind::kUdp ? "udp:" + host + ":" + std::to_string(port) : "serial:" + path + ":" + std::to_string(baud);
+  return kind == Kind::kUdp ? "udp:" + host + ":" + std::to_string(port)
+                            : "serial:" + path + ":" + std::to_string(baud);
 }
 
 // The last ':' splits off the port or baud rate, so that a device path or

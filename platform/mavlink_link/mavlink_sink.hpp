@@ -17,10 +17,10 @@
 #include <string>
 #include <thread>
 
-#include "mavlink_link/byte_link.hpp"
-#include "mavlink_link/link_spec.hpp"
 #include "mavlink/mavlink_frame.hpp"
 #include "mavlink/odometry_stream.hpp"
+#include "mavlink_link/byte_link.hpp"
+#include "mavlink_link/link_spec.hpp"
 #include "pipeline/spsc_ring.hpp"
 #include "uno/pose_sink.hpp"
 

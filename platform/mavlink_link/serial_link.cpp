@@ -4,12 +4,13 @@
 // frame's start byte, and the sender goes on with fresh poses.
 #include <fcntl.h>
 #include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <string>
+
+#include <termios.h>
 
 #include "mavlink_link/byte_link.hpp"
 
@@ -24,9 +25,9 @@ struct BaudConstant {
 };
 
 // The rates flight controllers' TELEM ports use (PX4: MAV_x_RATE, SER_TELx_BAUD).
-constexpr BaudConstant kBauds[] = {{9600, B9600},     {19200, B19200},     {38400, B38400},     {57600, B57600},
-                                   {115200, B115200}, {230400, B230400},   {460800, B460800},   {500000, B500000},
-                                   {921600, B921600}, {1000000, B1000000}, {1500000, B1500000}, {2000000, B2000000},
+constexpr BaudConstant kBauds[] = {{9600, B9600},      {19200, B19200},     {38400, B38400},     {57600, B57600},
+                                   {115200, B115200},  {230400, B230400},   {460800, B460800},   {500000, B500000},
+                                   {921600, B921600},  {1000000, B1000000}, {1500000, B1500000}, {2000000, B2000000},
                                    {3000000, B3000000}};
 
 class SerialLink final : public ByteLink {
@@ -68,7 +69,8 @@ Result<std::unique_ptr<ByteLink>> open_serial_link(const std::string& path, int 
   for (const BaudConstant& b : kBauds) {
     if (b.baud == baud) rate = &b;
   }
-  if (rate == nullptr) return usage_error("--mavlink serial:" + path + ": unsupported baud rate " + std::to_string(baud));
+  if (rate == nullptr)
+    return usage_error("--mavlink serial:" + path + ": unsupported baud rate " + std::to_string(baud));
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return serial_error(path, "open", errno);
   termios tio{};

@@ -1,13 +1,14 @@
 // A connected, non-blocking UDP socket: one datagram per frame, as
 // mavlink-router, QGroundControl and PX4 SITL expect.
 #include <fcntl.h>
-#include <netdb.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <string>
+
+#include <netdb.h>
 
 #include "mavlink_link/byte_link.hpp"
 
@@ -63,7 +64,8 @@ Result<std::unique_ptr<ByteLink>> open_udp_link(const std::string& host, int por
 }
 
 Result<std::unique_ptr<ByteLink>> ByteLink::open(const LinkSpec& spec) {
-  return spec.kind == LinkSpec::Kind::kUdp ? open_udp_link(spec.host, spec.port) : open_serial_link(spec.path, spec.baud);
+  return spec.kind == LinkSpec::Kind::kUdp ? open_udp_link(spec.host, spec.port)
+                                           : open_serial_link(spec.path, spec.baud);
 }
 
 }  // namespace uno::platform

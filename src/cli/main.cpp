@@ -21,6 +21,8 @@ constexpr const char* kUsage =
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
     "      [--threads N] [--config FILE] [--depth-prior FOLDER] [--quiet] [--stats] [--realtime]\n"
     "      [--pixel-format GREY|YUYV|NV12|MJPG] [--size WxH] [--fps N]\n"
+    "      [--camera-height M] [--mavlink udp:HOST:PORT|serial:DEVICE:BAUD [--mavlink-system ID] [--mavlink-component "
+    "ID]]\n"
     "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog),\n"
     "      synthetic:car|drone|handheld or a camera: /dev/videoN (V4L2), libcamera:INDEX or libcamera:ID;\n"
     "      none: the built-in synthetic sequence.\n"
@@ -29,13 +31,16 @@ constexpr const char* kUsage =
     "      --threads 1: every stage inline; 2: capture | VO + output; 3: capture | VO | output;\n"
     "      4: capture | front-end | back-end | output (N > 4 behaves as 4). --stats: per-stage latency table.\n"
     "      --realtime: SCHED_FIFO, CPU affinity and mlockall for the stage threads (warns if not permitted).\n"
+    "      --camera-height M: poses in metres from the ground plane under a camera M metres above it.\n"
+    "      --mavlink: ODOMETRY to a flight controller (needs a scale source: --camera-height; ids default 1, 197).\n"
     "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet] [--pixel-format F] [--size WxH] [--fps N]\n"
     "      writes the frames of SOURCE (as for run) into a replay log that `uno run OUT.unolog` replays.\n"
     "  cameras\n"
     "      lists the attached cameras (V4L2, then libcamera) with their pixel formats and sizes.\n"
     "  eval EST GT [--format tum|kitti] [--no-scale] [--rpe-delta N] [--max-dt S] [--plot FILE.svg]\n"
     "\n"
-    "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure (camera busy, lost mid-stream, ...)\n";
+    "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure (camera busy, lost "
+    "mid-stream, ...)\n";
 
 }  // namespace
 

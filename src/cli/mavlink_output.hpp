@@ -13,8 +13,8 @@
 namespace uno::cli {
 
 struct MavlinkOptions {
-  std::string link;       // udp:HOST:PORT or serial:DEVICE:BAUD
-  int system_id = 1;      // the vehicle's MAVLink system (a companion computer shares it)
+  std::string link;        // udp:HOST:PORT or serial:DEVICE:BAUD
+  int system_id = 1;       // the vehicle's MAVLink system (a companion computer shares it)
   int component_id = 197;  // MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY
 };
 

@@ -29,9 +29,20 @@ namespace uno::cli {
 namespace {
 
 const std::vector<OptionSpec> kRunOptions = with_camera_options({
-    {"--calib", true}, {"--out", true}, {"--format", true}, {"--max-frames", true}, {"--threads", true},
-    {"--config", true}, {"--quiet", false}, {"--stats", false}, {"--realtime", false}, {"--depth-prior", true},
-    {"--mavlink", true}, {"--mavlink-system", true}, {"--mavlink-component", true}, {"--camera-height", true},
+    {"--calib", true},
+    {"--out", true},
+    {"--format", true},
+    {"--max-frames", true},
+    {"--threads", true},
+    {"--config", true},
+    {"--quiet", false},
+    {"--stats", false},
+    {"--realtime", false},
+    {"--depth-prior", true},
+    {"--mavlink", true},
+    {"--mavlink-system", true},
+    {"--mavlink-component", true},
+    {"--camera-height", true},
 });
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -85,7 +96,7 @@ struct RunOptions {
   bool quiet = false;
   bool stats = false;  // the full per-stage latency table
   bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
-  MavlinkOptions mavlink;  // link empty: no --mavlink
+  MavlinkOptions mavlink;                 // link empty: no --mavlink
   std::optional<double> camera_height_m;  // --camera-height: the scale source
 };
 
@@ -292,7 +303,8 @@ void print_scale(std::FILE* out, const CameraHeightScale& scale) {
   }
   const std::uint64_t fits = scale.measurements();
   const auto window = std::min<std::uint64_t>(fits, CameraHeightScale::kScaleWindow);
-  std::fprintf(out, "scale: %.4g m per map unit (camera height: median of the last %llu of %llu keyframe ground fits)\n",
+  std::fprintf(out,
+               "scale: %.4g m per map unit (camera height: median of the last %llu of %llu keyframe ground fits)\n",
                scale.metres_per_unit(), static_cast<unsigned long long>(window), static_cast<unsigned long long>(fits));
 }
 

@@ -24,7 +24,7 @@ using FrameBuffer = std::array<std::uint8_t, kMaxFrameBytes>;
 
 // Who sends: the ids a receiver routes by.
 struct Endpoint {
-  std::uint8_t system_id = 1;      // the vehicle's system (a companion computer shares it)
+  std::uint8_t system_id = 1;       // the vehicle's system (a companion computer shares it)
   std::uint8_t component_id = 197;  // MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY
 };
 

@@ -29,11 +29,11 @@ inline constexpr std::uint8_t kEstimatorVision = 2;
 // message's definition allows (covariance: NaN in its first element).
 struct OdometryMessage {
   std::uint64_t time_usec = 0;
-  std::array<float, 3> position_m{};             // x, y, z
+  std::array<float, 3> position_m{};                    // x, y, z
   std::array<float, 4> q_wxyz{1.0f, 0.0f, 0.0f, 0.0f};  // body to frame_id
-  std::array<float, 3> velocity_m_s{};           // vx, vy, vz
-  std::array<float, 3> angular_rate_rad_s{};     // rollspeed, pitchspeed, yawspeed
-  std::array<float, 21> pose_covariance{};       // upper-right triangle, row-major
+  std::array<float, 3> velocity_m_s{};                  // vx, vy, vz
+  std::array<float, 3> angular_rate_rad_s{};            // rollspeed, pitchspeed, yawspeed
+  std::array<float, 21> pose_covariance{};              // upper-right triangle, row-major
   std::array<float, 21> velocity_covariance{};
   std::uint8_t frame_id = kFrameLocalFrd;
   std::uint8_t child_frame_id = kFrameBodyFrd;
@@ -48,8 +48,8 @@ inline constexpr std::size_t kOdometryPayloadBytes = 233;
 // HEARTBEAT (#0): who uno is on the link (an onboard computer, no autopilot).
 struct HeartbeatMessage {
   std::uint32_t custom_mode = 0;
-  std::uint8_t type = 18;            // MAV_TYPE_ONBOARD_CONTROLLER
-  std::uint8_t autopilot = 8;        // MAV_AUTOPILOT_INVALID: not a flight controller
+  std::uint8_t type = 18;      // MAV_TYPE_ONBOARD_CONTROLLER
+  std::uint8_t autopilot = 8;  // MAV_AUTOPILOT_INVALID: not a flight controller
   std::uint8_t base_mode = 0;
   std::uint8_t system_status = 4;    // MAV_STATE_ACTIVE
   std::uint8_t mavlink_version = 3;  // the protocol's fixed value

@@ -49,7 +49,8 @@ OdometryMessage OdometryStream::next(const PoseEstimate& estimate) {
   const SE3 T_frd_body = frd_pose(estimate.T_world_cam);
   m.position_m = to_floats(T_frd_body.translation());
   const Quat q = T_frd_body.quaternion();
-  m.q_wxyz = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())};
+  m.q_wxyz = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
+              static_cast<float>(q.z())};
   const TimeNs dt_ns = estimate.t_ns - previous_t_ns_;
   if (has_previous_ && dt_ns > 0) {
     const double dt_s = static_cast<double>(dt_ns) * 1e-9;

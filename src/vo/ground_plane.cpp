@@ -1,8 +1,9 @@
 #include "vo/ground_plane.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/prng.hpp"
 

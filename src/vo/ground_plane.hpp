@@ -24,10 +24,10 @@ namespace uno {
 
 class GroundPlane {
  public:
-  static constexpr int kMinPoints = 8;           // candidates and inliers a height needs
-  static constexpr int kIterations = 64;         // RANSAC planes tried
-  static constexpr double kInlierRelative = 0.06;  // |n.p - h| / h for an inlier
-  static constexpr double kMinBelowHorizon = 0.05;  // y / z of a candidate (about 3 degrees down)
+  static constexpr int kMinPoints = 8;                 // candidates and inliers a height needs
+  static constexpr int kIterations = 64;               // RANSAC planes tried
+  static constexpr double kInlierRelative = 0.06;      // |n.p - h| / h for an inlier
+  static constexpr double kMinBelowHorizon = 0.05;     // y / z of a candidate (about 3 degrees down)
   static constexpr double kMaxLateralPerHeight = 3.0;  // |x| / y: the road, not the kerb-side walls
 
   void configure(int max_points) { points_.reserve(static_cast<std::size_t>(max_points)); }

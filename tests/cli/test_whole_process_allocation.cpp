@@ -8,7 +8,6 @@
 // std::string, and one character more can cost an allocation. A warm-up run
 // comes first, so that once-per-process costs are not counted. A second
 // test does the same with `--mavlink` on.
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"

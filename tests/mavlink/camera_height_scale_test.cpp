@@ -1,14 +1,15 @@
 // --camera-height: metres from ground heights, without position jumps.
-#include <gtest/gtest.h>
+#include "cli/camera_height_scale.hpp"
 
 #include <cmath>
 
-#include "cli/camera_height_scale.hpp"
+#include <gtest/gtest.h>
 
 namespace uno::cli {
 namespace {
 
-PoseEstimate at_z(double z_map, double ground_height = kNoGroundHeight, TrackingState state = TrackingState::kTracking) {
+PoseEstimate at_z(double z_map, double ground_height = kNoGroundHeight,
+                  TrackingState state = TrackingState::kTracking) {
   PoseEstimate e;
   e.state = state;
   e.T_world_cam = SE3(Mat3::Identity(), Vec3(0.0, 0.0, z_map));
@@ -28,7 +29,7 @@ TEST(CameraHeightScale, NoMetricPoseBeforeTheFirstGroundFit) {
 
 TEST(CameraHeightScale, ANewScaleDoesNotMoveThePosition) {
   CameraHeightScale scale(1.0);
-  scale.apply(at_z(0.0, 1.0));                                  // scale 1
+  scale.apply(at_z(0.0, 1.0));  // scale 1
   EXPECT_DOUBLE_EQ(scale.apply(at_z(3.0)).T_world_cam.translation().z(), 3.0);
   // A second fit (0.25 units: scale 4); the median of two is their mean.
   const PoseEstimate refit = scale.apply(at_z(4.0, 0.25));

@@ -2,15 +2,15 @@
 // and a link that stops taking bytes (a pty nobody reads): the sink's
 // write() must neither block nor grow, it drops and counts.
 #include <fcntl.h>
-#include <netinet/in.h>
-#include <pty.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <thread>
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <pty.h>
 
 #include "mavlink_link/link_spec.hpp"
 #include "mavlink_link/mavlink_sink.hpp"

@@ -3,13 +3,9 @@
 // node-mavlink (tests/node/check_mavlink.mjs), which checks every field of
 // every ODOMETRY against the trajectory file of the same run. Skips, saying
 // so, where node or the package is not installed (.ci/setup installs both).
-#include <netinet/in.h>
 #include <poll.h>
-#include <pty.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdio>
@@ -19,6 +15,10 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <pty.h>
 
 #include "cli/cli_runner.hpp"
 #include "support/test_data.hpp"
@@ -50,7 +50,8 @@ class Capture {
     if (thread_.joinable()) thread_.join();
   }
   void save(const std::filesystem::path& path) const {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes_.data()), static_cast<std::streamsize>(bytes_.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes_.data()), static_cast<std::streamsize>(bytes_.size()));
   }
   std::size_t size() const { return bytes_.size(); }
 
@@ -89,10 +90,10 @@ void run_and_decode(const std::string& name, int fd, const std::string& link) {
   EXPECT_NE(run.output.find("dropped 0 (queue full), 0 (link)"), std::string::npos) << run.output;
   ASSERT_GT(capture.size(), 0u);
   capture.save(capture_file);
-  const CommandResult check =
-      run_shell("node " + (std::filesystem::path(UNO_NODE_CLIENTS_DIR) / "check_mavlink.mjs").string() + " " +
-                capture_file.string() + " " + trajectory.string() + " " + std::to_string(kFrames) + " 5 191 " +
-                std::to_string(reinitialisations(run.output)));
+  const CommandResult check = run_shell(
+      "node " + (std::filesystem::path(UNO_NODE_CLIENTS_DIR) / "check_mavlink.mjs").string() + " " +
+      capture_file.string() + " " + trajectory.string() + " " + std::to_string(kFrames) + " 5 191 " +
+      std::to_string(reinitialisations(run.output)));
   EXPECT_EQ(check.exit_code, 0) << check.output;
   std::printf("%s", check.output.c_str());
 }

@@ -2,7 +2,7 @@
 // value, each message's CRC_EXTRA derived from its field list the way the
 // MAVLink generator does (so the constants in mavlink_messages.hpp are not
 // taken on trust), and the frame layout byte by byte.
-#include <gtest/gtest.h>
+#include "mavlink/mavlink_frame.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -10,8 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "mavlink/crc_mcrf4xx.hpp"
-#include "mavlink/mavlink_frame.hpp"
 #include "mavlink/mavlink_messages.hpp"
 
 namespace uno::mavlink {
@@ -28,7 +29,9 @@ struct Field {
 // folded to 8 bits.
 std::uint8_t crc_extra(const std::string& message, const std::vector<Field>& fields) {
   CrcMcrf4xx crc;
-  const auto text = [&crc](const std::string& s) { crc.update(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); };
+  const auto text = [&crc](const std::string& s) {
+    crc.update(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+  };
   text(message + " ");
   for (const Field& f : fields) {
     text(f.type + " " + f.name + " ");

@@ -1,10 +1,10 @@
 // Estimates as ODOMETRY values: the axes (optical -> FRD), velocities from
 // consecutive poses, the reset counter and the quality per tracking state.
-#include <gtest/gtest.h>
+#include "mavlink/odometry_stream.hpp"
 
 #include <cmath>
 
-#include "mavlink/odometry_stream.hpp"
+#include <gtest/gtest.h>
 
 namespace uno::mavlink {
 namespace {
