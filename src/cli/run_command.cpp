@@ -19,6 +19,7 @@
 #include "realtime/linux_realtime.hpp"
 #endif
 #include "io/depth_folder_prior.hpp"
+#include "io/mcap_pose_sink.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
 #include "uno/tools/eval.hpp"
@@ -54,7 +55,8 @@ constexpr TimeNs kEvalMaxDtNs = 20'000'000;
 // them in memory for the end-of-run evaluation.
 class RunSink final : public PoseSink {
  public:
-  RunSink(std::unique_ptr<TrajectoryFileSink> file, std::size_t expected_frames) : file_(std::move(file)) {
+  // file: a trajectory file (TUM, KITTI: poses only) or an MCAP file (every frame).
+  RunSink(std::unique_ptr<PoseSink> file, std::size_t expected_frames) : file_(std::move(file)) {
     trajectory_.reserve(expected_frames);
   }
   void set_scale(double camera_height_m) { scale_.emplace(camera_height_m); }
@@ -62,9 +64,9 @@ class RunSink final : public PoseSink {
   Status write(const PoseEstimate& raw) override {
     const PoseEstimate estimate = scale_ ? scale_->apply(raw) : raw;
     if (mavlink_ != nullptr) UNO_TRY(mavlink_->write(estimate));
-    if (!estimate.has_pose()) return ok_status();
-    trajectory_.push_back({estimate.t_ns, estimate.T_world_cam});
-    return file_ ? file_->write(estimate) : ok_status();
+    if (file_) UNO_TRY(file_->write(estimate));
+    if (estimate.has_pose()) trajectory_.push_back({estimate.t_ns, estimate.T_world_cam});
+    return ok_status();
   }
   Status flush() override {
     if (mavlink_ != nullptr) UNO_TRY(mavlink_->flush());
@@ -74,7 +76,7 @@ class RunSink final : public PoseSink {
   const std::optional<CameraHeightScale>& scale() const { return scale_; }
 
  private:
-  std::unique_ptr<TrajectoryFileSink> file_;
+  std::unique_ptr<PoseSink> file_;
   std::optional<CameraHeightScale> scale_;
   PoseSink* mavlink_ = nullptr;  // not owned (RunSession::mavlink)
   Trajectory trajectory_;
@@ -252,8 +254,12 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
     if (!folder) return folder.error();
     session.depth_prior = std::move(*folder);
   }
-  std::unique_ptr<TrajectoryFileSink> file;
-  if (!options.out_path.empty()) {
+  std::unique_ptr<PoseSink> file;
+  if (io::is_mcap_path(options.out_path)) {
+    auto sink = io::McapPoseSink::open(options.out_path);
+    if (!sink) return sink.error();
+    file = std::move(*sink);
+  } else if (!options.out_path.empty()) {
     auto sink = TrajectoryFileSink::open(options.out_path, options.format);
     if (!sink) return sink.error();
     file = std::move(*sink);

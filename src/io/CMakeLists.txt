@@ -24,5 +24,7 @@ target_sources(uno_io PRIVATE
   unolog_writer.cpp
   unolog_reader.cpp
   depth_folder_prior.cpp
-  odometry_config_yaml.cpp)
+  odometry_config_yaml.cpp
+  mcap_writer.cpp
+  mcap_pose_sink.cpp)
 target_link_libraries(uno_io PUBLIC uno_core PRIVATE uno_camera PNG::PNG JPEG::JPEG uno_opencv_core)

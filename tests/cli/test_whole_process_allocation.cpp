@@ -57,12 +57,12 @@ TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
 
 INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));
 
-// The same with `--mavlink` on (issue #29): the scale stage, the queue to
-// the sender thread, the ODOMETRY encoding and the UDP sends add no heap
-// call per frame. A socket of the test's own receives (and is never read:
+// The same with `--mavlink` on and an MCAP output (issue #29): the scale
+// stage, the queue to the sender thread, the ODOMETRY encoding, the UDP
+// sends and the MCAP chunks add no heap call per frame. A socket of the test's own receives (and is never read:
 // its buffer holds the whole run), so that no frame is dropped and both
 // runs print summaries of the same shape.
-TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkMakesNoMoreHeapCalls) {
+TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHeapCalls) {
   if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
   const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(rx, 0);
@@ -88,9 +88,9 @@ TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkMakesNoMoreHeapCalls)
     EXPECT_EQ(rc, 0);
     return support::malloc_count() - before;
   };
-  run(short_log, (dir / "t000.txt").string());
-  const std::uint64_t short_run = run(short_log, (dir / "t020.txt").string());
-  const std::uint64_t long_run = run(long_log, (dir / "t060.txt").string());
+  run(short_log, (dir / "t000.mcap").string());
+  const std::uint64_t short_run = run(short_log, (dir / "t020.mcap").string());
+  const std::uint64_t long_run = run(long_log, (dir / "t060.mcap").string());
   ::close(rx);
   EXPECT_GT(short_run, 0u);
   EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 20..59";
