@@ -28,6 +28,7 @@ constexpr const char* kUsage =
     "      none: the built-in synthetic sequence.\n"
     "      --pixel-format, --size, --fps: camera capture format (default: the cheapest to convert, 640x480;\n"
     "      libcamera: its format names, e.g. R8, NV12, YUYV, BGR888; no --fps).\n"
+    "      --out: a trajectory file (TUM or KITTI text), or RUN.mcap: an MCAP file (poses, tracking states).\n"
     "      --threads 1: every stage inline; 2: capture | VO + output; 3: capture | VO | output;\n"
     "      4: capture | front-end | back-end | output (N > 4 behaves as 4). --stats: per-stage latency table.\n"
     "      --realtime: SCHED_FIFO, CPU affinity and mlockall for the stage threads (warns if not permitted).\n"

@@ -204,6 +204,45 @@ Status McapWriter::close() {
   return std::fflush(file_.get()) == 0 ? ok_status() : Status(runtime_error(path_ + ": write failed"));
 }
 
+void McapWriter::append_statistics(std::vector<std::uint8_t>& out) const {
+  const std::size_t at = begin_record(out, kStatistics);
+  put_u64(out, messages_);
+  put_u16(out, static_cast<std::uint16_t>(schemas_.size()));
+  put_u32(out, static_cast<std::uint32_t>(channels_.size()));
+  put_u32(out, 0);  // attachments
+  put_u32(out, 0);  // metadata
+  put_u32(out, chunks_);
+  put_u64(out, first_ns_);
+  put_u64(out, last_ns_);
+  put_u32(out, static_cast<std::uint32_t>(channels_.size() * 10));  // map<u16, u64> byte length
+  for (const Named& c : channels_) {
+    put_u16(out, c.id);
+    put_u64(out, channel_counts_[c.id]);
+  }
+  end_record(out, at);
+}
+
+void McapWriter::append_chunk_index(std::vector<std::uint8_t>& out, const ChunkIndex& index) const {
+  const std::size_t at = begin_record(out, kChunkIndex);
+  put_u64(out, index.start_ns);
+  put_u64(out, index.end_ns);
+  put_u64(out, index.chunk_offset);
+  put_u64(out, index.chunk_length);
+  std::uint32_t pairs = 0;
+  for (std::size_t id = 1; id <= channels_.size(); ++id) pairs += index.index_offsets[id] != 0 ? 1 : 0;
+  put_u32(out, pairs * 10);  // map<u16, u64> byte length
+  for (std::size_t id = 1; id <= channels_.size(); ++id) {
+    if (index.index_offsets[id] == 0) continue;
+    put_u16(out, static_cast<std::uint16_t>(id));
+    put_u64(out, index.index_offsets[id]);
+  }
+  put_u64(out, index.index_length);
+  put_string(out, "");               // no compression
+  put_u64(out, index.records_size);  // compressed size: the same
+  put_u64(out, index.records_size);
+  end_record(out, at);
+}
+
 // The summary: one group per record kind, each group's place in a summary
 // offset, and the footer, whose CRC covers the summary and the footer's own
 // fields before it (the MCAP specification's summary_crc).
@@ -229,45 +268,10 @@ Status McapWriter::write_summary() {
   UNO_TRY(group(groups[1], [&] {
     for (const Named& c : channels_) append_channel(record_, c);
   }));
-  UNO_TRY(group(groups[2], [&] {
-    const std::size_t at = begin_record(record_, kStatistics);
-    put_u64(record_, messages_);
-    put_u16(record_, static_cast<std::uint16_t>(schemas_.size()));
-    put_u32(record_, static_cast<std::uint32_t>(channels_.size()));
-    put_u32(record_, 0);  // attachments
-    put_u32(record_, 0);  // metadata
-    put_u32(record_, chunks_);
-    put_u64(record_, first_ns_);
-    put_u64(record_, last_ns_);
-    put_u32(record_, static_cast<std::uint32_t>(channels_.size() * 10));
-    for (const Named& c : channels_) {
-      put_u16(record_, c.id);
-      put_u64(record_, channel_counts_[c.id]);
-    }
-    end_record(record_, at);
-  }));
+  UNO_TRY(group(groups[2], [&] { append_statistics(record_); }));
   for (const ChunkIndex& index : chunk_indexes_) {
     Group one{kChunkIndex};
-    UNO_TRY(group(one, [&] {
-      const std::size_t at = begin_record(record_, kChunkIndex);
-      put_u64(record_, index.start_ns);
-      put_u64(record_, index.end_ns);
-      put_u64(record_, index.chunk_offset);
-      put_u64(record_, index.chunk_length);
-      std::uint32_t pairs = 0;
-      for (std::size_t id = 1; id <= channels_.size(); ++id) pairs += index.index_offsets[id] != 0 ? 1 : 0;
-      put_u32(record_, pairs * 10);
-      for (std::size_t id = 1; id <= channels_.size(); ++id) {
-        if (index.index_offsets[id] == 0) continue;
-        put_u16(record_, static_cast<std::uint16_t>(id));
-        put_u64(record_, index.index_offsets[id]);
-      }
-      put_u64(record_, index.index_length);
-      put_string(record_, "");
-      put_u64(record_, index.records_size);  // compressed size: uncompressed
-      put_u64(record_, index.records_size);
-      end_record(record_, at);
-    }));
+    UNO_TRY(group(one, [&] { append_chunk_index(record_, index); }));
     if (groups[3].start == 0) groups[3].start = one.start;
     groups[3].length += one.length;
   }

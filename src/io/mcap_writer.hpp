@@ -72,6 +72,8 @@ class McapWriter {
   Status write_summary();
   void append_schema(std::vector<std::uint8_t>& out, const Named& schema) const;
   void append_channel(std::vector<std::uint8_t>& out, const Named& channel) const;
+  void append_statistics(std::vector<std::uint8_t>& out) const;
+  void append_chunk_index(std::vector<std::uint8_t>& out, const ChunkIndex& index) const;
 
   CFile file_;
   std::string path_;
