@@ -3,6 +3,7 @@ target_sources(uno_vo PRIVATE
   backend_scheduler.cpp
   depth_prior_fitter.cpp
   frame_pair_tracks.cpp
+  ground_plane.cpp
   initialiser.cpp
   keyframe_policy.cpp
   landmark_triangulation.cpp

@@ -21,6 +21,7 @@
 //   BackendScheduler   the keyframe window and its bundle adjustment on the back-end stage
 //   DepthPriorFitter   the depth prior's samples and affine maps
 //   MoeFrontend        with a model: the encoder per frame, the MoE expert, the gate per frame pair
+//   GroundPlane        the camera's height above the ground at keyframes (a metric scale source)
 // This class owns the tracks they share and decides, frame by frame, which
 // part runs.
 #pragma once
@@ -39,6 +40,7 @@
 #include "uno/pose_sink.hpp"
 #include "vo/backend_scheduler.hpp"
 #include "vo/depth_prior_fitter.hpp"
+#include "vo/ground_plane.hpp"
 #include "vo/initialiser.hpp"
 #include "vo/keyframe_policy.hpp"
 #include "vo/moe_frontend.hpp"
@@ -89,6 +91,7 @@ class VisualOdometry {
   Status add_keyframe(const Frame& frame, const SE3& T_world_cam);
   Status emit_frame(const Frame& frame, TrackingState state, const SE3& T_world_cam, bool keyframe, PoseOutput& out);
   Status collect_bundle(PoseOutput& out);
+  double ground_height(std::uint64_t frame_index, const SE3& T_world_cam);
   std::uint64_t seed(std::uint64_t frame_index) const;
   double px_to_norm(double px) const { return px / camera_.intrinsics().fx; }
 
@@ -110,6 +113,7 @@ class VisualOdometry {
   DepthPriorFitter fitter_;
   BackendScheduler backend_;
   MoeFrontend moe_;
+  GroundPlane ground_;
 };
 
 }  // namespace uno
