@@ -50,8 +50,9 @@ target_include_directories(uno_tools_api INTERFACE $<BUILD_INTERFACE:${UNO_INCLU
 #   pipeline  -> core (threads)
 #   loss      -> (header-only)        the losses shared with training (src/loss/README.md)
 #   nn        -> (standard library)   the int8 engine; its networks/ (uno_nn_networks) -> nn core
-#   vo        -> core camera frontend experts geometry pose backend pipeline
-#                                     (pipeline: the stage worker, clocks, capacities)
+#   vo        -> core camera frontend experts geometry pose backend pipeline nn
+#                                     (pipeline: the stage worker, clocks, capacities;
+#                                     nn: the networks' runners, e.g. the graph scorer)
 set(uno_estimator_areas core camera frontend experts geometry pose loss backend pipeline nn vo)
 foreach(area ${uno_estimator_areas})
   add_subdirectory(${area})

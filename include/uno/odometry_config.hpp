@@ -11,6 +11,16 @@
 
 namespace uno {
 
+// Which pairs of the keyframe window get a relative-pose edge in the window
+// bundle adjustment (UNO's sparse inter-frame graph Phi; src/vo/README.md).
+//   kChain   none: keyframes are tied only through the landmarks they share
+//            (the BA as it always was; the default).
+//   kDense   every pair of the window.
+//   kGumbel  the pairs a graph scorer keeps (a learned model's keep logit).
+enum class GraphPolicy { kChain, kDense, kGumbel };
+
+const char* to_string(GraphPolicy policy);
+
 struct OdometryConfig {
   int max_features = 400;         // tracked corners per frame (capacity-bounded)
   int pyramid_levels = 4;         // KLT pyramid depth
@@ -44,6 +54,14 @@ struct OdometryConfig {
   // until the next re-initialisation, so the prior carries the initial scale
   // forward and holds back scale drift.
   bool depth_prior_one_map = false;
+  // The window's pair graph (GraphPolicy). chain is the default: dense
+  // edges from the geometric expert were measured not to help
+  // (bench/experiments/2026-12-24-dense-graph.md).
+  GraphPolicy graph = GraphPolicy::kChain;
+  // gumbel only: 1 = the noise-free hard limit (keep iff logit > 0); N > 1
+  // draws N seeded Gumbel samples per pair (seed: ransac_seed and the newest
+  // keyframe's index) and keeps the pairs most of them keep.
+  int graph_samples = 1;
 };
 
 // One "key: value" of a configuration file as the file's reader typed it:

@@ -29,6 +29,7 @@ namespace {
 const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--calib", true}, {"--out", true}, {"--format", true}, {"--max-frames", true}, {"--threads", true},
     {"--config", true}, {"--quiet", false}, {"--stats", false}, {"--realtime", false}, {"--depth-prior", true},
+    {"--graph", true}, {"--graph-samples", true},
 });
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
@@ -73,6 +74,30 @@ struct RunOptions {
   bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
 };
 
+// --graph and --graph-samples go through the configuration's own keys, so
+// the flags and the file accept the same values.
+Status read_graph_options(const ParsedArgs& parsed, OdometryConfig* config) {
+  if (auto policy = parsed.get("--graph")) {
+    OdometryConfigValue value;
+    value.type = OdometryConfigValue::Type::kText;
+    value.text = *policy;
+    if (Status s = set_odometry_config_key("graph", value, config); !s) {
+      return usage_error("option '--graph' must be chain, dense or gumbel, got '" + *policy + "'");
+    }
+  }
+  if (auto n = parsed.get("--graph-samples")) {
+    auto count = parse_count("--graph-samples", *n);
+    if (!count) return count.error();
+    OdometryConfigValue value;
+    value.type = OdometryConfigValue::Type::kInteger;
+    value.integer = static_cast<int>(std::min<long long>(*count, 1'000'000));
+    if (Status s = set_odometry_config_key("graph_samples", value, config); !s) {
+      return usage_error("option '--graph-samples': " + s.error().message);
+    }
+  }
+  return ok_status();
+}
+
 Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   auto parsed = parse_args(argc, argv, 1, kRunOptions);
   if (!parsed) return parsed.error();
@@ -107,6 +132,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
     if (*count < 1) return usage_error("option '--threads' must be at least 1");
     options.config.threads = static_cast<int>(*count);
   }
+  UNO_TRY(read_graph_options(*parsed, &options.config));
   return options;
 }
 

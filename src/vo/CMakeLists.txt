@@ -2,11 +2,14 @@ uno_area(vo)
 target_sources(uno_vo PRIVATE
   backend_scheduler.cpp
   depth_prior_fitter.cpp
+  graph_pair_scorer.cpp
   initialiser.cpp
   keyframe_policy.cpp
   landmark_triangulation.cpp
   odometry.cpp
   odometry_config.cpp
+  pair_edges.cpp
+  pair_selection.cpp
   pending_frame_poser.cpp
   track_pnp.cpp
   track_set.cpp
@@ -14,5 +17,7 @@ target_sources(uno_vo PRIVATE
   visual_odometry.cpp
   window_bundle.cpp)
 # pipeline: the back-end's stage worker, the stage clocks and the pipeline capacities.
+# nn_networks: the graph scorer (the gumbel pair graph's keep logits and vote).
 target_link_libraries(uno_vo PUBLIC uno_core uno_experts uno_frontend uno_geometry uno_pose uno_backend uno_pipeline
+                      uno_nn_networks
                       PRIVATE uno_camera)

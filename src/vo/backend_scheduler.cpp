@@ -11,8 +11,9 @@ namespace uno {
 Status BackendScheduler::configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks,
                                    bool with_samples, StageThreadHook* thread_hook) {
   bundle_adjustment_ = config.bundle_adjustment;
+  graph_ = options.graph;
   window_.configure(max_tracks, with_samples);
-  bundle_.configure(options);
+  bundle_.configure(options, max_tracks);
   return worker_.start(bundle_, config.threads >= pipeline::kBackendStageThreads, thread_hook);
 }
 
@@ -53,6 +54,13 @@ std::optional<HeldKeyframe> BackendScheduler::collect(TrackSet& tracks, bool* re
   wait_ns_.record(pipeline::stage_now_ns() - wait_start_ns);
   const WindowBundleReport report = bundle_.apply(window_, tracks);
   solve_ns_.record(report.solve_ns);
+  if (graph_ != GraphPolicy::kChain) {
+    graph_ns_.record(report.graph_ns);
+    graph_totals_.pairs += report.pairs;
+    graph_totals_.edges += report.edges;
+    graph_totals_.pairs_no_answer += report.pairs_no_answer;
+    graph_totals_.pairs_gated += report.pairs_gated;
+  }
   if (report.solved) {
     ++solves_;
     held_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;
@@ -67,6 +75,21 @@ std::string BackendScheduler::timing_summary() const {
   std::snprintf(line, sizeof line, " (back-end %s: solve ms p50/p99/max %s, front-end waited %s)",
                 worker_.threaded() ? "thread" : "inline", pipeline::latency_ms_triple(solve_ns_).c_str(),
                 pipeline::latency_ms_triple(wait_ns_).c_str());
+  return line;
+}
+
+}  // namespace uno
+
+namespace uno {
+
+std::string BackendScheduler::graph_summary() const {
+  if (graph_ == GraphPolicy::kChain) return "";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                ", graph %s: %d edge(s) of %d kept pair(s) (%d without an expert answer, %d gated), graph ms "
+                "p50/p99/max %s",
+                to_string(graph_), graph_totals_.edges, graph_totals_.pairs, graph_totals_.pairs_no_answer,
+                graph_totals_.pairs_gated, graph_ns_.count() ? pipeline::latency_ms_triple(graph_ns_).c_str() : "-");
   return line;
 }
 

@@ -37,6 +37,9 @@ class BackendScheduler {
   Status configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks, bool with_samples,
                    StageThreadHook* thread_hook);
 
+  // The window pair graph's expert and scorer (WindowBundle::set_graph).
+  void set_graph(PoseExpert* expert, PairScorer* scorer) { bundle_.set_graph(expert, scorer); }
+
   const KeyframeWindow& window() const { return window_; }
   // Empties the window (a new reference frame).
   void clear();
@@ -59,9 +62,12 @@ class BackendScheduler {
   int solves() const { return solves_; }
   // " (back-end thread|inline: solve ms p50/p99/max ..., front-end waited ...)", "" before any solve.
   std::string timing_summary() const;
+  // ", graph dense: E edges of P kept pairs (...), graph ms p50/p99/max ...", "" with the chain graph.
+  std::string graph_summary() const;
 
  private:
   bool bundle_adjustment_ = true;
+  GraphPolicy graph_ = GraphPolicy::kChain;
   KeyframeWindow window_;
   WindowBundle bundle_;
   // After bundle_: destroyed first, so its thread is joined before the job goes.
@@ -69,7 +75,9 @@ class BackendScheduler {
   HeldKeyframe held_;
   pipeline::LatencyHistogram solve_ns_;  // per window solve, on whichever thread ran it
   pipeline::LatencyHistogram wait_ns_;   // the front-end waiting to collect a solve
+  pipeline::LatencyHistogram graph_ns_;  // pair selection and experts, per prepared solve (front-end)
   int solves_ = 0;
+  WindowBundleReport graph_totals_;  // pairs, edges, no_answer, gated summed over the prepared solves
 };
 
 }  // namespace uno

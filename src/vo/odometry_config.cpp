@@ -14,6 +14,9 @@ struct IntKey {
   int max_value;
 };
 
+// Enough votes for any decision a seeded vote can make; more only costs time.
+constexpr int kMaxGraphSamples = 1001;
+
 // Bounds keep a configuration from asking for more than the compile-time
 // capacities; the front-end checks them again when it allocates.
 constexpr IntKey kIntKeys[] = {
@@ -21,6 +24,7 @@ constexpr IntKey kIntKeys[] = {
     {"pyramid_levels", &OdometryConfig::pyramid_levels, 1, 6},
     {"grid_cell_px", &OdometryConfig::grid_cell_px, 8, 256},
     {"threads", &OdometryConfig::threads, 1, 64},
+    {"graph_samples", &OdometryConfig::graph_samples, 1, kMaxGraphSamples},
 };
 
 // Beyond this the prior would drown the reprojection terms entirely.
@@ -55,7 +59,26 @@ Status read_int_key(const IntKey& k, const OdometryConfigValue& value, OdometryC
   return ok_status();
 }
 
+Status read_graph(const OdometryConfigValue& value, OdometryConfig* config) {
+  for (const GraphPolicy policy : {GraphPolicy::kChain, GraphPolicy::kDense, GraphPolicy::kGumbel}) {
+    if (value.type == Type::kText && value.text == to_string(policy)) {
+      config->graph = policy;
+      return ok_status();
+    }
+  }
+  return usage_error("'graph' must be chain, dense or gumbel");
+}
+
 }  // namespace
+
+const char* to_string(GraphPolicy policy) {
+  switch (policy) {
+    case GraphPolicy::kChain: return "chain";
+    case GraphPolicy::kDense: return "dense";
+    case GraphPolicy::kGumbel: return "gumbel";
+  }
+  return "?";
+}
 
 Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config) {
   if (key == "ransac_seed") {
@@ -67,6 +90,7 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
   if (key == "marginalise_keyframes") return read_bool(key, value, &config->marginalise_keyframes);
   if (key == "affine_refinement") return read_bool(key, value, &config->affine_refinement);
   if (key == "depth_prior_one_map") return read_bool(key, value, &config->depth_prior_one_map);
+  if (key == "graph") return read_graph(value, config);
   if (key == "depth_prior_weight") {
     if (!is_number(value)) return usage_error("'depth_prior_weight' must be a number");
     const double weight = number(value);

@@ -33,6 +33,15 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle.marginalise = config.marginalise_keyframes;
+  if (config.graph == GraphPolicy::kGumbel && pair_scorer_ == nullptr) {
+    return usage_error("'graph: gumbel' needs a graph scorer (a model with the graph network)");
+  }
+  bundle.graph = config.graph;
+  bundle.graph_samples = config.graph_samples;
+  bundle.graph_seed = config.ransac_seed;
+  bundle.edges.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
+  bundle.edges.weight = vo_params::kPairEdgeWeight;
+  backend_.set_graph(expert_, pair_scorer_);
   return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
 }
 
@@ -185,7 +194,7 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
-  std::string text = line + backend_.timing_summary();
+  std::string text = line + backend_.timing_summary() + backend_.graph_summary();
   if (depth_prior_ == nullptr) return text;
   std::snprintf(line, sizeof line, ", depth prior fitted on %d keyframe(s)", fitter_.fitted_keyframes());
   return text + line;

@@ -39,6 +39,7 @@
 #include "vo/initialiser.hpp"
 #include "vo/keyframe_policy.hpp"
 #include "vo/motion_model.hpp"
+#include "vo/pair_scorer.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
 #include "vo/track_set.hpp"
@@ -50,9 +51,17 @@ class VisualOdometry {
  public:
   // depth_prior: not owned, may be nullptr (no prior); see uno/depth_prior.hpp.
   // expert: not owned, must outlive this object; nullptr = the geometric
-  // expert (what the Odometry facade uses; tests hand in others).
-  VisualOdometry(const Camera& camera, DepthPrior* depth_prior, PoseExpert* expert = nullptr)
-      : camera_(camera), depth_prior_(depth_prior), expert_(expert ? expert : &geometric_expert_), tracker_(camera) {}
+  // expert (what the Odometry facade uses; tests hand in others). It also
+  // gives the window pair graph's relative-pose edges (config.graph).
+  // pair_scorer: not owned, may be nullptr; the gumbel graph's keep logits
+  // (vo/pair_scorer.hpp; graph: gumbel without one is a configuration error).
+  VisualOdometry(const Camera& camera, DepthPrior* depth_prior, PoseExpert* expert = nullptr,
+                 PairScorer* pair_scorer = nullptr)
+      : camera_(camera),
+        depth_prior_(depth_prior),
+        expert_(expert ? expert : &geometric_expert_),
+        pair_scorer_(pair_scorer),
+        tracker_(camera) {}
   // thread_hook: see Odometry::create.
   Status configure(const OdometryConfig& config, StageThreadHook* thread_hook = nullptr);
   Status process(const Frame& frame, PoseSink& sink);
@@ -80,6 +89,7 @@ class VisualOdometry {
   DepthPrior* depth_prior_ = nullptr;
   GeometricExpert geometric_expert_;
   PoseExpert* expert_ = nullptr;
+  PairScorer* pair_scorer_ = nullptr;
   OdometryConfig config_;
   Phase phase_ = Phase::kWaitingForReference;
   OdometryStats stats_;

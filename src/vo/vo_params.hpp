@@ -62,6 +62,11 @@ constexpr double kPriorPixelSigmaPx = 1.0;
 // leaves the start unanchored (bench/experiments/2026-12-18-depth-prior.md).
 constexpr int kHeldMapSkipKeyframes = 3;
 
+// The pair graph's relative-pose edges (vo/pair_edges.hpp): their balanced
+// information is multiplied by this, since it counts once more the tracks
+// the landmarks' reprojection terms already hold.
+constexpr double kPairEdgeWeight = 0.1;
+
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;
 

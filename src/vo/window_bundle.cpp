@@ -4,12 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "core/prng.hpp"
 #include "pipeline/stage_clock.hpp"
+#include "vo/pair_selection.hpp"
 
 namespace uno {
 
-void WindowBundle::configure(const WindowBundleOptions& options) {
+void WindowBundle::configure(const WindowBundleOptions& options, int max_tracks) {
   options_ = options;
+  pair_edges_.configure(options.edges, max_tracks);
   problem_ = std::make_unique<BundleProblem>();
   adjuster_ = std::make_unique<BundleAdjuster>(options.adjuster);
   landmark_track_id_ = std::make_unique<std::uint32_t[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
@@ -49,6 +52,7 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
   problem.set_scale_gauge(gauge);
   report.landmarks = add_landmarks(window, tracks);
   report.observations = problem.num_observations();
+  if (options_.graph != GraphPolicy::kChain) add_pair_edges(window);
   if (options_.marginalise) (void)attach_prior(window);
   // Only keyframes that host a prior get (A, B) unknowns: an affine map no
   // residual touches would make the system singular. A held map stays a
@@ -73,6 +77,28 @@ void WindowBundle::add_keyframes(const KeyframeWindow& window) {
     keyframe.affine_shift_m = record.affine_shift_m;
     (void)problem.add_keyframe(keyframe);  // the window fits the problem (static_assert above)
   }
+}
+
+void WindowBundle::add_pair_edges(const KeyframeWindow& window) {
+  if (expert_ == nullptr) return;
+  const std::int64_t start_ns = pipeline::stage_now_ns();
+  PairSelectionInput input;
+  input.policy = options_.graph;
+  input.samples = options_.graph_samples;
+  input.seed = Prng::mix(options_.graph_seed, window.record(window.size() - 1).frame_index);
+  input.scorer = scorer_;
+  const PairSelection selection = select_pairs(window, input);
+  for (int p = 0; p < selection.count; ++p) {
+    const WindowPair& pair = selection.pairs[static_cast<std::size_t>(p)];
+    RelativePoseEdge edge;
+    const std::uint64_t seed = Prng::mix(Prng::mix(options_.graph_seed, pair.frame_i), pair.frame_j);
+    const PairEdgeOutcome outcome = pair_edges_.build(window, *problem_, pair, *expert_, seed, &edge);
+    if (outcome == PairEdgeOutcome::kNoAnswer) ++report_.pairs_no_answer;
+    if (outcome == PairEdgeOutcome::kGated) ++report_.pairs_gated;
+    if (outcome == PairEdgeOutcome::kEdge && problem_->add_relative_pose_edge(edge).ok()) ++report_.edges;
+  }
+  report_.pairs = selection.count;
+  report_.graph_ns = pipeline::stage_now_ns() - start_ns;
 }
 
 bool WindowBundle::attach_prior(const KeyframeWindow& window) {

@@ -41,6 +41,13 @@
 // disagrees with (beyond kPriorGateSigmas) stay out, since the prior
 // residual is not robustified. Without samples the problem is exactly the
 // triangulation-only one.
+//
+// Pair graph (options.graph, OdometryConfig::graph): prepare() selects the
+// window's pairs (pair_selection.hpp) and adds each kept pair's relative-pose
+// edge from the pose expert (pair_edges.hpp); chain selects none, so the
+// problem is the one without a graph, bit for bit. The expert and the
+// scorer run in prepare(), on the front-end thread, as the initialiser's
+// expert does: they are never used from two threads.
 #pragma once
 
 #include <cstdint>
@@ -48,8 +55,12 @@
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_problem.hpp"
+#include "experts/pose_expert.hpp"
 #include "pipeline/stage_worker.hpp"
+#include "uno/odometry_config.hpp"
 #include "vo/keyframe_window.hpp"
+#include "vo/pair_edges.hpp"
+#include "vo/pair_scorer.hpp"
 #include "vo/track_set.hpp"
 
 namespace uno {
@@ -72,6 +83,11 @@ struct WindowBundleOptions {
   double prior_weight = 1.0;
   // A keyframe leaving the window is marginalised (marginalise_oldest).
   bool marginalise = false;
+  // Which pairs get a relative-pose edge, and how (see above).
+  GraphPolicy graph = GraphPolicy::kChain;
+  int graph_samples = 1;
+  std::uint64_t graph_seed = 0;  // with the pair's frame indices: the vote's and the expert's seeds
+  PairEdgeOptions edges;
 };
 
 struct WindowBundleReport {
@@ -79,6 +95,11 @@ struct WindowBundleReport {
   int landmarks = 0;
   int priors = 0;  // landmarks with a depth-prior residual
   int observations = 0;
+  int pairs = 0;             // pairs the graph kept
+  int edges = 0;             // of those, with a relative-pose edge
+  int pairs_no_answer = 0;   // the expert had no answer
+  int pairs_gated = 0;       // the answer disagreed with the window beyond the gate
+  std::int64_t graph_ns = 0;  // wall time of the selection and the experts in prepare() (statistics only)
   int iterations = 0;
   double initial_cost = 0.0;
   double final_cost = 0.0;
@@ -89,7 +110,16 @@ class WindowBundle final : public pipeline::StageJob {
  public:
   // Allocates the problem and the solver's scratch once (both are large
   // fixed-capacity objects).
-  void configure(const WindowBundleOptions& options);
+  // max_tracks: the most tracks a window keyframe holds (the pair edges'
+  // correspondence buffers).
+  void configure(const WindowBundleOptions& options, int max_tracks = 0);
+  // The pair graph's expert and scorer (not owned; must outlive this
+  // object). Without an expert no pair gets an edge; the gumbel policy
+  // keeps nothing without a scorer.
+  void set_graph(PoseExpert* expert, PairScorer* scorer) {
+    expert_ = expert;
+    scorer_ = scorer;
+  }
 
   WindowBundleReport optimise(KeyframeWindow& window, TrackSet& tracks);
 
@@ -111,6 +141,7 @@ class WindowBundle final : public pipeline::StageJob {
   // host_only >= 0: only the landmarks that keyframe hosts, without depth priors.
   int add_landmarks(const KeyframeWindow& window, const TrackSet& tracks, int host_only = -1);
   void add_keyframes(const KeyframeWindow& window);
+  void add_pair_edges(const KeyframeWindow& window);
   // Copies prior_ into the problem with the window's keyframe indices; false
   // (no prior attached) when a block's keyframe is not in the window.
   bool attach_prior(const KeyframeWindow& window);
@@ -124,6 +155,9 @@ class WindowBundle final : public pipeline::StageJob {
   WindowBundleOptions options_;
   WindowBundleReport report_;  // of the problem prepared last
   MarginalPrior prior_;        // blocks keyed by frame_index
+  PairEdges pair_edges_;
+  PoseExpert* expert_ = nullptr;
+  PairScorer* scorer_ = nullptr;
 };
 
 }  // namespace uno

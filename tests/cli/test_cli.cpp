@@ -40,6 +40,26 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_uno("eval only_one_file.txt").exit_code, 2);
 }
 
+// --graph and --graph-samples take the configuration's values; gumbel
+// needs a graph scorer, which a run without a model has not.
+TEST(Cli, GraphOptionsAreCheckedAtStart) {
+  const auto bogus = run_uno("run --graph star --max-frames 1");
+  EXPECT_EQ(bogus.exit_code, 2);
+  EXPECT_NE(bogus.output.find("'--graph' must be chain, dense or gumbel, got 'star'"), std::string::npos) << bogus.output;
+  const auto zero = run_uno("run --graph-samples 0 --max-frames 1");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_NE(zero.output.find("'graph_samples' = 0 is outside [1, 1001]"), std::string::npos) << zero.output;
+  const auto gumbel = run_uno("run --graph gumbel --max-frames 1");
+  EXPECT_EQ(gumbel.exit_code, 2);
+  EXPECT_NE(gumbel.output.find("needs a graph scorer"), std::string::npos) << gumbel.output;
+  uno::test::ScratchDir dir("cli");
+  write_file(dir / "graph.yaml", "graph: tree\n");
+  const auto file = run_uno("run --config " + (dir / "graph.yaml").string());
+  EXPECT_EQ(file.exit_code, 2);
+  EXPECT_NE(file.output.find("'graph' must be chain, dense or gumbel"), std::string::npos) << file.output;
+  EXPECT_EQ(run_uno("run --graph dense --max-frames 3 --quiet").exit_code, 0);
+}
+
 TEST(Cli, MissingSourceExitsThree) {
   const auto r = run_uno("run /no/such/folder");
   EXPECT_EQ(r.exit_code, 3);
