@@ -5,11 +5,12 @@
 # table of the ATE (m, after Sim(3)) per configuration and sequence, then the
 # median, min, max and the defaults' rank (mf400_gc32 = OdometryConfig{}).
 #
-#   defaults_sweep.sh [--uno PATH] [--configs DIR] [--frontend-only] [--max-frames N] SEQ...
+#   defaults_sweep.sh [--uno PATH] [--configs DIR] [--frontend-only] [--max-frames N] [--graph P] SEQ...
 #
 # SEQ is anything `uno run` takes that has ground truth (a dataset folder,
 # synthetic:car|drone|handheld). --frontend-only appends
-# `bundle_adjustment: false` to every configuration. Progress goes to stderr.
+# `bundle_adjustment: false` to every configuration; --graph P runs every one
+# with `--graph P` (2026-12-24-dense-graph.md). Progress goes to stderr.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -25,7 +26,8 @@ while [ $# -gt 0 ]; do
     --configs) configs="$2"; shift 2 ;;
     --frontend-only) frontend_only=1; shift ;;
     --max-frames) run_args+=(--max-frames "$2"); shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --graph) run_args+=(--graph "$2"); shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "defaults_sweep: unknown option $1" >&2; exit 2 ;;
     *) seqs+=("$1"); shift ;;
   esac
