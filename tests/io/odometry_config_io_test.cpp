@@ -1,4 +1,5 @@
-// OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and map mode, and their errors.
+// OdometryConfig YAML: the bundle-adjustment switch, the depth-prior weight and map mode, the pair graph, and
+// their errors.
 #include "uno/tools/odometry_config_io.hpp"
 
 #include <fstream>
@@ -73,6 +74,23 @@ TEST(OdometryConfig, DepthPriorOneMapSwitch) {
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().code, ErrorCode::kUsage);
   EXPECT_NE(bad.error().message.find("depth_prior_one_map"), std::string::npos) << bad.error().message;
+}
+
+TEST(OdometryConfig, GraphPolicyAndSamples) {
+  const ScratchDir dir("config");
+  EXPECT_EQ(OdometryConfig{}.graph, GraphPolicy::kChain);
+  EXPECT_EQ(OdometryConfig{}.graph_samples, 1);
+  for (const GraphPolicy policy : {GraphPolicy::kChain, GraphPolicy::kDense, GraphPolicy::kGumbel}) {
+    auto config = load(dir, std::string("graph: ") + to_string(policy) + "  # pairs\ngraph_samples: 7\n");
+    ASSERT_TRUE(config.ok()) << config.error().message;
+    EXPECT_EQ(config->graph, policy);
+    EXPECT_EQ(config->graph_samples, 7);
+  }
+  auto bad = load(dir, "graph: 3\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, ErrorCode::kUsage);
+  EXPECT_NE(bad.error().message.find("'graph' must be chain, dense or gumbel"), std::string::npos);
+  EXPECT_FALSE(load(dir, "graph_samples: 0\n").ok());
 }
 
 TEST(OdometryConfig, DepthPriorWeight) {
