@@ -34,9 +34,22 @@ Status MoeFrontend::configure(const Model* model, const OdometryConfig& config, 
       !s) {
     return usage_error(where + s.error().message);
   }
+  UNO_TRY(configure_graph(bundle, config, where));
   pairs_.configure(max_points);
   usage_.configure(expert_.learned_experts());
   active_ = true;
+  return ok_status();
+}
+
+Status MoeFrontend::configure_graph(const nn::ModelBundle& bundle, const OdometryConfig& config,
+                                    const std::string& where) {
+  graph_scorer_.reset();
+  const auto slot = static_cast<std::int32_t>(nn::BundleSlot::kGraph);
+  if (config.graph != GraphPolicy::kGumbel || !bundle.has(slot)) return ok_status();
+  if (Status s = graph_network_.configure(bundle.values(slot), encodings_.descriptor_desc()); !s) {
+    return usage_error(where + "graph: " + s.error().message);
+  }
+  graph_scorer_.emplace(graph_network_);
   return ok_status();
 }
 

@@ -17,7 +17,9 @@
 #include "uno/frame.hpp"
 #include "uno/model.hpp"
 #include "uno/odometry_config.hpp"
+#include "nn/networks/graph_runner.hpp"
 #include "vo/frame_pair_tracks.hpp"
+#include "vo/graph_pair_scorer.hpp"
 #include "vo/track_set.hpp"
 
 namespace uno {
@@ -28,16 +30,26 @@ class MoeFrontend {
   Status configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height,
                    double focal_px, int max_points);
   bool active() const { return active_; }
+  // With `graph: gumbel` and a model holding the graph network: its keep
+  // logits on the keyframes kept by keep_keyframe(); nullptr otherwise.
+  PairScorer* pair_scorer() { return graph_scorer_ ? &*graph_scorer_ : nullptr; }
   // The expert the initialiser asks (nullptr when inactive), and what its edges' `features` point to.
   PoseExpert* expert() { return active_ ? &expert_ : nullptr; }
   const void* reference_pair();
 
   Status encode(const Frame& frame) { return active_ ? encodings_.encode(frame.index, frame.image) : ok_status(); }
+  // A new map: the reference's encoding is kept, the graph's keyframes are forgotten.
   void hold_reference() {
-    if (active_) encodings_.hold_reference();
+    if (!active_) return;
+    encodings_.hold_reference();
+    if (graph_scorer_) graph_scorer_->clear();
   }
+  // Before the keyframe's window solve is prepared (the graph scores its pairs there).
   void keep_keyframe() {
-    if (active_) encodings_.keep_keyframe();
+    if (!active_) return;
+    encodings_.keep_keyframe();
+    if (graph_scorer_) graph_scorer_->remember(encodings_.current().frame_index, encodings_.current().descriptor,
+                                               encodings_.current().state);
   }
   // The gate on the previous frame -> this one (tracking); nullptr when inactive or without a previous frame.
   const moe::MoeDecision* gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed);
@@ -54,6 +66,8 @@ class MoeFrontend {
   const ExpertUsage& usage() const { return usage_; }
 
  private:
+  Status configure_graph(const nn::ModelBundle& bundle, const OdometryConfig& config, const std::string& where);
+
   bool active_ = false;
   ExpertMode mode_ = ExpertMode::kMoe;
   moe::FrameEncodings encodings_;
@@ -61,6 +75,8 @@ class MoeFrontend {
   moe::PairEncodings pair_;
   FramePairTracks pairs_;
   ExpertUsage usage_;
+  nn::GraphScorer graph_network_;
+  std::optional<GraphPairScorer> graph_scorer_;  // refers to graph_network_
 };
 
 }  // namespace uno

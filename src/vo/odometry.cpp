@@ -7,7 +7,7 @@ namespace uno {
 class Odometry::Impl {
  public:
   Impl(const Camera& camera, DepthPrior* depth_prior, const Model* model)
-      : vo(camera, depth_prior, nullptr, model) {}
+      : vo(camera, depth_prior, nullptr, nullptr, model) {}
   VisualOdometry vo;
 };
 

@@ -16,6 +16,9 @@ struct IntKey {
   int max_value;
 };
 
+// Enough votes for any decision a seeded vote can make; more only costs time.
+constexpr int kMaxGraphSamples = 1001;
+
 // Bounds keep a configuration from asking for more than the compile-time
 // capacities; the front-end checks them again when it allocates.
 constexpr IntKey kIntKeys[] = {
@@ -24,6 +27,7 @@ constexpr IntKey kIntKeys[] = {
     {"grid_cell_px", &OdometryConfig::grid_cell_px, 8, 256},
     {"threads", &OdometryConfig::threads, 1, 64},
     {"learned_experts", &OdometryConfig::learned_experts, 0, 8},  // nn::networks::kMaxLearnedExperts
+    {"graph_samples", &OdometryConfig::graph_samples, 1, kMaxGraphSamples},
 };
 
 constexpr std::pair<const char*, ExpertMode> kExpertModes[] = {
@@ -62,11 +66,30 @@ Status read_int_key(const IntKey& k, const OdometryConfigValue& value, OdometryC
   return ok_status();
 }
 
+Status read_graph(const OdometryConfigValue& value, OdometryConfig* config) {
+  for (const GraphPolicy policy : {GraphPolicy::kChain, GraphPolicy::kDense, GraphPolicy::kGumbel}) {
+    if (value.type == Type::kText && value.text == to_string(policy)) {
+      config->graph = policy;
+      return ok_status();
+    }
+  }
+  return usage_error("'graph' must be chain, dense or gumbel");
+}
+
 }  // namespace
 
 const char* to_string(ExpertMode mode) {
   for (const auto& [name, m] : kExpertModes) {
     if (m == mode) return name;
+  }
+  return "?";
+}
+
+const char* to_string(GraphPolicy policy) {
+  switch (policy) {
+    case GraphPolicy::kChain: return "chain";
+    case GraphPolicy::kDense: return "dense";
+    case GraphPolicy::kGumbel: return "gumbel";
   }
   return "?";
 }
@@ -95,6 +118,7 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
     if (value.type != Type::kText) return usage_error("'experts' must be geometric, learned, moe or all");
     return parse_expert_mode(value.text, &config->experts);
   }
+  if (key == "graph") return read_graph(value, config);
   if (key == "depth_prior_weight") {
     if (!is_number(value)) return usage_error("'depth_prior_weight' must be a number");
     const double weight = number(value);

@@ -18,6 +18,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   UNO_TRY(tracker_.configure(config, pnp));
   UNO_TRY(moe_.configure(model_, config, camera_.width(), camera_.height(), camera_.intrinsics().fx, n));
   if (moe_.active() && expert_ == &geometric_expert_) expert_ = moe_.expert();
+  if (pair_scorer_ == nullptr) pair_scorer_ = moe_.pair_scorer();
 
   ExpertConfig expert;
   expert.max_points = n;
@@ -36,6 +37,15 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle.marginalise = config.marginalise_keyframes;
+  if (config.graph == GraphPolicy::kGumbel && pair_scorer_ == nullptr) {
+    return usage_error("'graph: gumbel' needs a graph scorer (a model with the graph network)");
+  }
+  bundle.graph = config.graph;
+  bundle.graph_samples = config.graph_samples;
+  bundle.graph_seed = config.ransac_seed;
+  bundle.edges.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
+  bundle.edges.weight = vo_params::kPairEdgeWeight;
+  backend_.set_graph(expert_, pair_scorer_);
   return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
 }
 
@@ -171,8 +181,8 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
     fitter_.fit_keyframe(tracks_, T_world_cam, &keyframe);
     samples = fitter_.samples(tracks_.size());
   }
-  backend_.add_keyframe(keyframe, tracks_, samples);
   moe_.keep_keyframe();
+  backend_.add_keyframe(keyframe, tracks_, samples);
   return ok_status();
 }
 
@@ -213,7 +223,7 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
-  std::string text = line + backend_.timing_summary();
+  std::string text = line + backend_.timing_summary() + backend_.graph_summary();
   if (moe_.active()) {
     std::snprintf(line, sizeof line, ", %llu lost frame(s) seeded by a learned expert",
                   static_cast<unsigned long long>(moe_.usage().learned_seeds()));

@@ -45,6 +45,7 @@
 #include "vo/keyframe_policy.hpp"
 #include "vo/moe_frontend.hpp"
 #include "vo/motion_model.hpp"
+#include "vo/pair_scorer.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
 #include "vo/track_set.hpp"
@@ -56,14 +57,19 @@ class VisualOdometry {
  public:
   // depth_prior: not owned, may be nullptr (no prior); see uno/depth_prior.hpp.
   // expert: not owned, must outlive this object; nullptr = the geometric
-  // expert, or the MoE expert with a model (tests hand in others).
+  // expert, or the MoE expert with a model (tests hand in others). It also
+  // gives the window pair graph's relative-pose edges (config.graph).
+  // pair_scorer: not owned, may be nullptr; the gumbel graph's keep logits
+  // (vo/pair_scorer.hpp); nullptr: the model's graph network, if it has one
+  // (graph: gumbel without either is a configuration error).
   // model: not owned, may be nullptr, must outlive this object (uno/model.hpp).
   VisualOdometry(const Camera& camera, DepthPrior* depth_prior, PoseExpert* expert = nullptr,
-                 const Model* model = nullptr)
+                 PairScorer* pair_scorer = nullptr, const Model* model = nullptr)
       : camera_(camera),
         depth_prior_(depth_prior),
         model_(model),
         expert_(expert ? expert : &geometric_expert_),
+        pair_scorer_(pair_scorer),
         tracker_(camera) {}
   // thread_hook: see Odometry::create.
   Status configure(const OdometryConfig& config, StageThreadHook* thread_hook = nullptr);
@@ -100,6 +106,7 @@ class VisualOdometry {
   const Model* model_ = nullptr;
   GeometricExpert geometric_expert_;
   PoseExpert* expert_ = nullptr;
+  PairScorer* pair_scorer_ = nullptr;
   OdometryConfig config_;
   Phase phase_ = Phase::kWaitingForReference;
   OdometryStats stats_;

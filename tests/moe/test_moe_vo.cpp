@@ -110,6 +110,33 @@ std::unique_ptr<Model> constructed(std::int32_t forced) {
   return model.ok() ? std::move(*model) : nullptr;
 }
 
+// `graph: gumbel` on the model's graph network: a network that keeps every
+// pair is the dense graph bit for bit, one that keeps none is the chain.
+TEST(MoeOdometry, GumbelGraphRunsOnTheModelsGraphNetwork) {
+  const auto model_of = [](std::int32_t keep_bias) {
+    auto m = Model::from_bytes(nn::test::ConstructedModel({.forced_expert = 0, .graph_keep_bias = keep_bias}).bytes(),
+                               "constructed");
+    EXPECT_TRUE(m.ok()) << m.error().message;
+    return m.ok() ? std::move(*m) : nullptr;
+  };
+  const auto keep_all = model_of(20), keep_none = model_of(-20);
+  OdometryConfig config;
+  const auto with_graph = [&](const Model* model, GraphPolicy policy) {
+    config.graph = policy;
+    return run(model, config);
+  };
+  auto gumbel_all = with_graph(keep_all.get(), GraphPolicy::kGumbel);
+  auto dense = with_graph(keep_all.get(), GraphPolicy::kDense);
+  auto gumbel_none = with_graph(keep_none.get(), GraphPolicy::kGumbel);
+  auto chain = with_graph(keep_none.get(), GraphPolicy::kChain);
+  ASSERT_TRUE(gumbel_all.ok()) << gumbel_all.error().message;
+  ASSERT_TRUE(dense.ok() && gumbel_none.ok() && chain.ok());
+  EXPECT_TRUE(same_bits(*gumbel_all, *dense));
+  EXPECT_FALSE(same_bits(*dense, *chain)) << "the dense edges changed nothing: the test sees no graph";
+  EXPECT_TRUE(same_bits(*gumbel_none, *chain));
+  EXPECT_NE(gumbel_all->summary.find("graph gumbel"), std::string::npos) << gumbel_all->summary;
+}
+
 TEST(MoeOdometry, GeometricExpertsWithAModelIsTheRunWithoutOne) {
   const auto model = constructed(1);
   OdometryConfig geometric;

@@ -32,6 +32,7 @@ struct ConstructedModelOptions {
   std::int32_t learned_experts = 3;
   std::int32_t forced_expert = 1;  // the gate's choice; 0 = the geometric expert
   bool with_graph = true;
+  std::int32_t graph_keep_bias = 20;  // the graph's keep logit for every pair (> 0 keeps)
 };
 
 class ConstructedModel {
@@ -45,7 +46,7 @@ class ConstructedModel {
     gate_ = std::make_unique<ConstantNetwork>(networks::gate_spec(o.learned_experts, fh, fw), kConstructedQuant);
     gate_->set_bias("logits", o.forced_expert, 40);
     graph_ = std::make_unique<ConstantNetwork>(networks::graph_scorer_spec(), kConstructedQuant);
-    graph_->set_bias("keep", 0, 20);
+    graph_->set_bias("keep", 0, o.graph_keep_bias);
     for (std::int32_t k = 1; k <= o.learned_experts; ++k) {
       auto& e = experts_.emplace_back(
           std::make_unique<ConstantNetwork>(networks::pose_expert_spec(k, fh, fw), kConstructedQuant));
