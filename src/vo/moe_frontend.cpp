@@ -46,9 +46,8 @@ Status MoeFrontend::configure_graph(const nn::ModelBundle& bundle, const Odometr
   graph_scorer_.reset();
   const auto slot = static_cast<std::int32_t>(nn::BundleSlot::kGraph);
   if (config.graph != GraphPolicy::kGumbel || !bundle.has(slot)) return ok_status();
-  if (Status s = graph_network_.configure(bundle.values(slot), encodings_.descriptor_desc()); !s) {
-    return usage_error(where + "graph: " + s.error().message);
-  }
+  const nn::Status s = graph_network_.configure(bundle.values(slot), encodings_.descriptor_desc());
+  if (!s.ok()) return usage_error(where + "graph: " + s.what);
   graph_scorer_.emplace(graph_network_);
   return ok_status();
 }

@@ -38,18 +38,20 @@ class MoeFrontend {
   const void* reference_pair();
 
   Status encode(const Frame& frame) { return active_ ? encodings_.encode(frame.index, frame.image) : ok_status(); }
-  // A new map: the reference's encoding is kept, the graph's keyframes are forgotten.
+  // A new map: the reference's encoding is kept; the graph forgets the old
+  // keyframes and knows the reference, the new window's first keyframe.
   void hold_reference() {
     if (!active_) return;
     encodings_.hold_reference();
-    if (graph_scorer_) graph_scorer_->clear();
+    if (!graph_scorer_) return;
+    graph_scorer_->clear();
+    remember_current();
   }
   // Before the keyframe's window solve is prepared (the graph scores its pairs there).
   void keep_keyframe() {
     if (!active_) return;
     encodings_.keep_keyframe();
-    if (graph_scorer_) graph_scorer_->remember(encodings_.current().frame_index, encodings_.current().descriptor,
-                                               encodings_.current().state);
+    if (graph_scorer_) remember_current();
   }
   // The gate on the previous frame -> this one (tracking); nullptr when inactive or without a previous frame.
   const moe::MoeDecision* gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed);
@@ -66,6 +68,10 @@ class MoeFrontend {
   const ExpertUsage& usage() const { return usage_; }
 
  private:
+  void remember_current() {
+    const moe::FrameEncoding& e = encodings_.current();
+    (void)graph_scorer_->remember(e.frame_index, e.descriptor, e.state);
+  }
   Status configure_graph(const nn::ModelBundle& bundle, const OdometryConfig& config, const std::string& where);
 
   bool active_ = false;

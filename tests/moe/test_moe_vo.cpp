@@ -131,7 +131,7 @@ TEST(MoeOdometry, GumbelGraphRunsOnTheModelsGraphNetwork) {
   auto chain = with_graph(keep_none.get(), GraphPolicy::kChain);
   ASSERT_TRUE(gumbel_all.ok()) << gumbel_all.error().message;
   ASSERT_TRUE(dense.ok() && gumbel_none.ok() && chain.ok());
-  EXPECT_TRUE(same_bits(*gumbel_all, *dense));
+  EXPECT_TRUE(same_bits(*gumbel_all, *dense)) << gumbel_all->summary << "\n" << dense->summary;
   EXPECT_FALSE(same_bits(*dense, *chain)) << "the dense edges changed nothing: the test sees no graph";
   EXPECT_TRUE(same_bits(*gumbel_none, *chain));
   EXPECT_NE(gumbel_all->summary.find("graph gumbel"), std::string::npos) << gumbel_all->summary;
