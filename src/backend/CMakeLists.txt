@@ -3,7 +3,9 @@ target_sources(uno_backend PRIVATE
   affine_depth_fit.cpp
   bundle_adjuster.cpp
   bundle_cost.cpp
+  bundle_photometric.cpp
   bundle_system.cpp
-  bundle_problem.cpp)
+  bundle_problem.cpp
+  photometric_point_selector.cpp)
 # The robust loss and the reprojection Jacobian are the pose solver's.
-target_link_libraries(uno_backend PUBLIC uno_core uno_pose)
+target_link_libraries(uno_backend PUBLIC uno_core uno_pose PRIVATE uno_camera)

@@ -32,6 +32,11 @@ const char* BundleAdjuster::prepare(const BundleProblem& problem, bool free_firs
 
   // Keyframe-major layout [pose k, affine k]: blocks stay keyframe-aligned
   // and the order of unknowns (hence the arithmetic) is fixed by the input.
+  // [pose k, affine k, brightness k]: blocks stay keyframe-aligned.
+  photometric_on_ = !free_first_pose && options_.photometric_weight > 0.0 && problem.camera() != nullptr &&
+                    problem.num_photometric_points() > 0;
+  if (photometric_on_ && (options_.photometric_levels < 1 || options_.photometric_levels > kMaxPhotometricLevels))
+    return "bundle adjuster: photometric_levels outside [1, kMaxPhotometricLevels]";
   num_reduced_ = 0;
   for (int k = 0; k < K; ++k) {
     const BundleKeyframe& kf = problem.keyframe(k);
@@ -40,6 +45,8 @@ const char* BundleAdjuster::prepare(const BundleProblem& problem, bool free_firs
     if (!fixed) num_reduced_ += kPoseDof;
     affine_offset_[at(k)] = kf.has_affine ? num_reduced_ : -1;
     if (kf.has_affine) num_reduced_ += kAffineDof;
+    brightness_offset_[at(k)] = -1;
+    if (photometric_on_) layout_brightness(k);
   }
 
   const MarginalPrior& prior = problem.marginal_prior();
@@ -109,8 +116,12 @@ void BundleAdjuster::load_state(const BundleProblem& problem, WindowState* state
     state->T_cam_world[at(k)] = kf.T_cam_world;
     state->affine_scale[at(k)] = kf.affine_scale;
     state->affine_shift_m[at(k)] = kf.affine_shift_m;
+    state->brightness_a[at(k)] = kf.brightness_a;
+    state->brightness_b[at(k)] = kf.brightness_b;
   }
   for (int l = 0; l < problem.num_landmarks(); ++l) state->inv_depth_per_m[at(l)] = problem.landmark(l).inv_depth_per_m;
+  for (int p = 0; p < problem.num_photometric_points(); ++p)
+    state->point_inv_depth_per_m[at(p)] = problem.photometric_point(p).inv_depth_per_m;
 }
 
 double BundleAdjuster::cost(const BundleProblem& problem) {
@@ -153,14 +164,16 @@ bool BundleAdjuster::marginalize_first_keyframe(const BundleProblem& problem, Ma
 
 double BundleAdjuster::max_gradient() const {
   const int L = problem_->num_landmarks();
-  return std::max(num_reduced_ > 0 ? g_c_.head(num_reduced_).cwiseAbs().maxCoeff() : 0.0,
-                  L > 0 ? Eigen::Map<const Eigen::VectorXd>(g_l_.data(), L).cwiseAbs().maxCoeff() : 0.0);
+  const double m = std::max(num_reduced_ > 0 ? g_c_.head(num_reduced_).cwiseAbs().maxCoeff() : 0.0,
+                            L > 0 ? Eigen::Map<const Eigen::VectorXd>(g_l_.data(), L).cwiseAbs().maxCoeff() : 0.0);
+  return photometric_on_ ? std::max(m, photometric_max_abs(/*gradient=*/true)) : m;
 }
 
 double BundleAdjuster::max_step() const {
   const int L = problem_->num_landmarks();
-  return std::max(num_reduced_ > 0 ? dx_c_.cwiseAbs().maxCoeff() : 0.0,
-                  L > 0 ? Eigen::Map<const Eigen::VectorXd>(dx_l_.data(), L).cwiseAbs().maxCoeff() : 0.0);
+  const double m = std::max(num_reduced_ > 0 ? dx_c_.cwiseAbs().maxCoeff() : 0.0,
+                            L > 0 ? Eigen::Map<const Eigen::VectorXd>(dx_l_.data(), L).cwiseAbs().maxCoeff() : 0.0);
+  return photometric_on_ ? std::max(m, photometric_max_abs(/*gradient=*/false)) : m;
 }
 
 // Own loop, not minimize_lm: the inverse depths are eliminated by the Schur
@@ -223,8 +236,12 @@ void BundleAdjuster::write_back(BundleProblem& problem) const {
     kf.T_cam_world = state_.T_cam_world[at(k)];
     kf.affine_scale = state_.affine_scale[at(k)];
     kf.affine_shift_m = state_.affine_shift_m[at(k)];
+    kf.brightness_a = state_.brightness_a[at(k)];
+    kf.brightness_b = state_.brightness_b[at(k)];
   }
   for (int l = 0; l < problem.num_landmarks(); ++l) problem.landmark(l).inv_depth_per_m = state_.inv_depth_per_m[at(l)];
+  for (int p = 0; p < problem.num_photometric_points(); ++p)
+    problem.photometric_point(p).inv_depth_per_m = state_.point_inv_depth_per_m[at(p)];
 }
 
 BundleReport BundleAdjuster::solve(BundleProblem& problem) {
@@ -234,8 +251,14 @@ BundleReport BundleAdjuster::solve(BundleProblem& problem) {
   report.ok = true;
   for (int o = 0; o < problem.num_observations(); ++o) report.valid_observations += obs_used_[at(o)];
 
-  report.initial_cost = evaluate_cost(state_);
-  report.final_cost = iterate(report.initial_cost, &report);
+  if (photometric_on_) {
+    report.final_cost = solve_photometric_levels(&report);
+  } else {
+    report.initial_cost = evaluate_cost(state_);
+    report.final_cost = iterate(report.initial_cost, &report);
+  }
+  (void)evaluate_cost(state_);  // the terms of the final state
+  report.final_terms = terms_;
   report.inlier_observations = count_inliers(state_);
   write_back(problem);
   return report;

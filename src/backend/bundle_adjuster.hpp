@@ -8,12 +8,25 @@
 //   sum_edge  r^T Info r,  r = log(T_j T_i^-1 T_j_i^-1)  (rho, phi)
 //   gauge     scale_gauge_weight * (|c_b - c_a| - distance_m)^2
 //   prior     2 b^T delta + delta^T H delta   (marginal_prior.hpp)
+//   photo     photometric_weight * sum_point sum_target sum_pattern huber(r^2)
+//             + brightness_prior_weight * sum_k (a_k^2 + b_k^2)
+//             intensities in [0, 1] (photometric_residual.hpp)
+//
+// Photometric term (when the problem has a camera, images and points and
+// photometric_weight > 0): each point's inverse depth is eliminated like a
+// landmark's; each keyframe with an image gets brightness unknowns (a, b)
+// but the first such keyframe, which holds the brightness gauge. It runs
+// coarse to fine: an LM loop on each pyramid level from photometric_levels
+// - 1 down to 0, each from where the coarser one ended (a wide basin
+// first, then the precision of the full image); the other terms are in
+// every level's cost. The report's costs are level 0's, the initial one
+// at the start state, so that they compare.
 //
 // Unknowns: per keyframe the left perturbation xi = (rho, phi) of
 // T_cam_world (T' = exp(xi) T) unless the pose is fixed, plus (A, B) when it
 // has_affine; per landmark its inverse depth, which is eliminated by the
 // Schur complement (one 1x1 block per landmark). The reduced camera system
-// (<= 8 unknowns per keyframe, <= kMaxReducedDof) is solved densely by
+// (<= 10 unknowns per keyframe, <= kMaxReducedDof) is solved densely by
 // Cholesky.
 //
 // Gauge (a monocular window has 7 free dof: pose and scale):
@@ -47,6 +60,7 @@
 #include <Eigen/Core>
 
 #include "backend/bundle_problem.hpp"
+#include "backend/photometric_pattern.hpp"
 #include "backend/window_capacity.hpp"
 
 namespace uno {
@@ -64,6 +78,21 @@ struct BundleAdjusterOptions {
   double gradient_tolerance = 1e-14;
   // 1 / m^2; see "Gauge" above for why it is not large.
   double scale_gauge_weight = 1e2;
+  // Photometric term (see above); 0: off.
+  double photometric_weight = 0.0;
+  double photometric_huber_delta = 8.0 / 255.0;  // intensity units
+  int photometric_levels = kMaxPhotometricLevels;  // 1 .. kMaxPhotometricLevels
+  int photometric_coarse_iterations = 4;         // LM iterations on each level above 0
+  // Holds brightness unknowns that few pixels see; per unit of a or b.
+  double brightness_prior_weight = 1e-3;
+};
+
+// The report's costs by term (the sum is final_cost), at the final state.
+struct BundleTermCosts {
+  double reprojection = 0.0;
+  double depth_prior = 0.0;
+  double photometric = 0.0;  // with the brightness prior
+  double other = 0.0;        // edges, scale gauge, marginal prior
 };
 
 struct BundleReport {
@@ -76,6 +105,9 @@ struct BundleReport {
   bool converged = false;  // a tolerance fired (not just the iteration cap)
   int valid_observations = 0;    // in front of both cameras at the start (used)
   int inlier_observations = 0;   // of those, |r| <= huber_delta_norm at the end
+  int photometric_points = 0;     // points with a residual at level 0
+  int photometric_residuals = 0;  // their (point, target) pairs at level 0
+  BundleTermCosts final_terms;
 };
 
 class BundleAdjuster {
@@ -113,6 +145,9 @@ class BundleAdjuster {
     std::array<double, kMaxWindowKeyframes> affine_scale{};
     std::array<double, kMaxWindowKeyframes> affine_shift_m{};
     std::array<double, kMaxWindowLandmarks> inv_depth_per_m{};
+    std::array<double, kMaxWindowKeyframes> brightness_a{};
+    std::array<double, kMaxWindowKeyframes> brightness_b{};
+    std::array<double, kMaxPhotometricPoints> point_inv_depth_per_m{};
   };
 
   // The coupling of one landmark's inverse depth with the reduced unknowns.
@@ -122,6 +157,7 @@ class BundleAdjuster {
     std::array<double, kMaxReducedDof> W{};  // d^2 cost / d inv_depth d x_reduced (dense)
     std::array<bool, kMaxWindowKeyframes> touches_pose{};
     std::array<bool, kMaxWindowKeyframes> touches_affine{};
+    std::array<bool, kMaxWindowKeyframes> touches_brightness{};
   };
 
   const char* prepare(const BundleProblem& problem, bool free_first_pose = false);
@@ -161,6 +197,23 @@ class BundleAdjuster {
   double iterate(double cost, BundleReport* report);
   void write_back(BundleProblem& problem) const;
 
+  // Photometric term (bundle_photometric.cpp).
+  bool photometric_active() const { return photometric_on_; }
+  // Keyframe k's brightness offset (after its pose and affine ones), in prepare().
+  void layout_brightness(int k);
+  // The (point, target) pairs valid at the start of a level and the hosts'
+  // pattern intensities on it.
+  void select_photometric(int level);
+  double photometric_cost(const WindowState& state) const;
+  void add_photometric_point(int p, const WindowState& state, double lambda);
+  void add_brightness_prior(const WindowState& state);
+  // Coarse to fine; returns level 0's final cost.
+  double solve_photometric_levels(BundleReport* report);
+  // Back-substitution of the points' inverse depths (dx_p_) from dx_c_.
+  void photometric_back_substitute();
+  double photometric_predicted_gain(double* dx_D_dx) const;
+  double photometric_max_abs(bool gradient) const;
+
   BundleAdjusterOptions options_;
   const BundleProblem* problem_ = nullptr;
 
@@ -185,6 +238,7 @@ class BundleAdjuster {
 
   WindowState state_{};
   WindowState trial_{};
+  WindowState start_state_{};  // the photometric solve's start
   std::array<SE3, kMaxWindowKeyframes * kMaxWindowKeyframes> T_target_host_{};
   // Per-landmark couplings of the last build_system, reused by the
   // back-substitution (K * 8 doubles each: ~230 kB in all, traded for not
@@ -202,6 +256,21 @@ class BundleAdjuster {
   std::array<double, kMaxWindowLandmarks> H_ll_damped_{};
   std::array<double, kMaxWindowLandmarks> damp_l_{};
   std::array<double, kMaxWindowLandmarks> dx_l_{};
+
+  // Photometric term: layout, level, valid pairs, host intensities, and the
+  // points' Schur blocks as the landmarks'.
+  bool photometric_on_ = false;
+  int level_ = 0;
+  double level_scale_ = 1.0;
+  std::array<int, kMaxWindowKeyframes> brightness_offset_{};
+  std::array<std::uint8_t, kMaxPhotometricPoints * kMaxWindowKeyframes> pair_used_{};
+  std::array<std::array<double, kPatternPixels>, kMaxPhotometricPoints> host_values_{};
+  std::array<LandmarkBlock, kMaxPhotometricPoints> point_blocks_{};
+  std::array<double, kMaxPhotometricPoints> g_p_{};
+  std::array<double, kMaxPhotometricPoints> H_pp_damped_{};
+  std::array<double, kMaxPhotometricPoints> damp_p_{};
+  std::array<double, kMaxPhotometricPoints> dx_p_{};
+  BundleTermCosts terms_;  // of the last evaluate_cost
   Eigen::LLT<ReducedMatrix> llt_{kMaxReducedDof};
 };
 

@@ -41,7 +41,9 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
   const BundleProblem& p = *problem_;
   compute_relative_poses(state);
   const HuberLoss huber(options_.huber_delta_norm);
+  // cost sums in the order it always has; terms_ splits it for the report.
   double cost = 0.0;
+  terms_ = BundleTermCosts{};
   for (int l = 0; l < p.num_landmarks(); ++l) {
     const BundleLandmark& lm = p.landmark(l);
     const double inv_depth = state.inv_depth_per_m[at(l)];
@@ -53,7 +55,9 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
       const BundleObservation& ob = p.observation(o);
       Vec2 r;
       if (!inverse_depth_residual(relative_pose(ob.keyframe, h), lm.xy_host, inv_depth, ob.xy, &r)) return kInfinity;
-      cost += huber.cost(r.squaredNorm());
+      const double c = huber.cost(r.squaredNorm());
+      cost += c;
+      terms_.reprojection += c;
     }
     if (prior_used_[at(l)]) {
       DepthPriorLinearization prior;
@@ -61,8 +65,10 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
                                  lm.prior_weight, &prior))
         return kInfinity;
       cost += prior.residual * prior.residual;
+      terms_.depth_prior += prior.residual * prior.residual;
     }
   }
+  const double data_cost = cost;
   for (int e = 0; e < p.num_edges(); ++e) {
     const RelativePoseEdge& edge = p.edge(e);
     const Vec6 r = relative_pose_residual(state.T_cam_world[at(edge.keyframe_i)],
@@ -77,6 +83,11 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
   if (p.marginal_prior().num_blocks > 0) {
     prior_deltas(state);
     cost += prior_cost_;
+  }
+  terms_.other = cost - data_cost;
+  if (photometric_on_) {
+    terms_.photometric = photometric_cost(state);
+    cost += terms_.photometric;
   }
   return cost;
 }

@@ -53,8 +53,22 @@ Result<int> BundleProblem::add_relative_pose_edge(const RelativePoseEdge& edge) 
   return num_edges_++;
 }
 
+Result<int> BundleProblem::add_photometric_point(const PhotometricPoint& point) {
+  if (num_points_ >= kMaxPhotometricPoints)
+    return runtime_error("bundle problem: photometric point capacity (" + std::to_string(kMaxPhotometricPoints) +
+                         ") is full");
+  if (point.host_keyframe < 0 || point.host_keyframe >= num_keyframes_)
+    return usage_error("bundle problem: photometric point host keyframe " + std::to_string(point.host_keyframe) +
+                       " does not exist");
+  if (!(point.inv_depth_per_m >= 0.0) || !std::isfinite(point.inv_depth_per_m))
+    return usage_error("bundle problem: photometric point inverse depth must be finite and >= 0");
+  points_[static_cast<std::size_t>(num_points_)] = point;
+  return num_points_++;
+}
+
 void BundleProblem::clear() {
-  num_keyframes_ = num_landmarks_ = num_observations_ = num_edges_ = 0;
+  num_keyframes_ = num_landmarks_ = num_observations_ = num_edges_ = num_points_ = 0;
+  images_.fill(KeyframeImage{});
   scale_gauge_ = ScaleGauge{};
   prior_.num_blocks = 0;
 }
@@ -169,7 +183,19 @@ void BundleProblem::drop_oldest_keyframe(std::span<int> landmark_remap) {
   const int n_obs = compact_observations(remove_obs, remap);
   const int n_edges = compact_edges();
 
-  for (int k = 1; k < num_keyframes_; ++k) keyframes_[at(k - 1)] = keyframes_[at(k)];
+  int n_points = 0;
+  for (int p = 0; p < num_points_; ++p) {
+    PhotometricPoint point = points_[at(p)];
+    if (point.host_keyframe == 0) continue;
+    point.host_keyframe -= 1;
+    points_[at(n_points++)] = point;
+  }
+  num_points_ = n_points;
+  for (int k = 1; k < num_keyframes_; ++k) {
+    keyframes_[at(k - 1)] = keyframes_[at(k)];
+    images_[at(k - 1)] = images_[at(k)];
+  }
+  images_[at(num_keyframes_ - 1)] = KeyframeImage{};
   num_keyframes_ -= 1;
   num_landmarks_ = n_landmarks;
   num_observations_ = n_obs;

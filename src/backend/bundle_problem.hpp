@@ -17,9 +17,11 @@
 #include <limits>
 #include <span>
 
+#include "backend/keyframe_image.hpp"
 #include "backend/marginal_prior.hpp"
 #include "backend/se3_tangent.hpp"
 #include "backend/window_capacity.hpp"
+#include "uno/camera/camera.hpp"
 #include "uno/result.hpp"
 #include "uno/se3.hpp"
 
@@ -33,6 +35,11 @@ struct BundleKeyframe {
   bool has_affine = false;
   double affine_scale = 1.0;    // A, metres per prior unit
   double affine_shift_m = 0.0;  // B
+  // Affine brightness of the image (photometric_residual.hpp): estimated
+  // when the keyframe takes part in the photometric term, except in the
+  // first keyframe with an image, which holds the brightness gauge.
+  double brightness_a = 0.0;
+  double brightness_b = 0.0;
 };
 
 struct BundleLandmark {
@@ -53,6 +60,15 @@ struct BundleObservation {
   int landmark = -1;
   int keyframe = -1;  // never the landmark's host (the host bearing is the anchor)
   Vec2 xy = Vec2::Zero();  // normalised image point
+};
+
+// A pixel with gradient of a host keyframe's image, the unknown its inverse
+// depth along the fixed bearing: the direct (photometric) term's point.
+struct PhotometricPoint {
+  int host_keyframe = -1;
+  Vec2 uv_host_px = Vec2::Zero();  // level-0 pixel in the host image
+  Vec2 xy_host = Vec2::Zero();     // its normalised bearing (the undistorted uv)
+  double inv_depth_per_m = 0.0;
 };
 
 // Pose-graph edge: a measured T_j_i = T_cam_j_world * T_cam_i_world^-1 (maps
@@ -84,6 +100,18 @@ class BundleProblem {
   Result<int> add_landmark(const BundleLandmark& landmark);
   Result<int> add_observation(int landmark, int keyframe, const Vec2& xy);
   Result<int> add_relative_pose_edge(const RelativePoseEdge& edge);
+  // Photometric term: the camera that maps bearings to the images' pixels
+  // (not owned; must outlive the solves), each keyframe's image (views not
+  // owned, see keyframe_image.hpp) and the points. Without a camera or
+  // points the term is absent. clear() removes images and points.
+  void set_camera(const Camera* camera) { camera_ = camera; }
+  const Camera* camera() const { return camera_; }
+  void set_image(int keyframe, const KeyframeImage& image) { images_[static_cast<std::size_t>(keyframe)] = image; }
+  const KeyframeImage& image(int keyframe) const { return images_[static_cast<std::size_t>(keyframe)]; }
+  Result<int> add_photometric_point(const PhotometricPoint& point);
+  int num_photometric_points() const { return num_points_; }
+  PhotometricPoint& photometric_point(int p) { return points_[static_cast<std::size_t>(p)]; }
+  const PhotometricPoint& photometric_point(int p) const { return points_[static_cast<std::size_t>(p)]; }
   void set_scale_gauge(const ScaleGauge& gauge) { scale_gauge_ = gauge; }
   // A marginalisation prior on some keyframes' poses (its keyframe indices
   // must be valid here); num_blocks == 0 removes it. clear() removes it too.
@@ -108,7 +136,8 @@ class BundleProblem {
   // p_world of landmark l from its host pose and inverse depth (inf when inv_depth == 0).
   Vec3 landmark_point_world(int l) const;
 
-  // Sliding: removes keyframe 0 and renumbers the rest (k -> k - 1). Its
+  // Sliding: removes keyframe 0 and renumbers the rest (k -> k - 1). The
+  // photometric points it hosts go with it (their bearings are its pixels). Its
   // information is dropped, not marginalised: its observations and edges go,
   // and each landmark it hosted is re-anchored in the keyframe of its first
   // remaining observation (bearing and inverse depth from the current
@@ -133,6 +162,10 @@ class BundleProblem {
   std::array<BundleLandmark, kMaxWindowLandmarks> landmarks_{};
   std::array<BundleObservation, kMaxWindowObservations> observations_{};
   std::array<RelativePoseEdge, kMaxRelativePoseEdges> edges_{};
+  std::array<KeyframeImage, kMaxWindowKeyframes> images_{};
+  std::array<PhotometricPoint, kMaxPhotometricPoints> points_{};
+  const Camera* camera_ = nullptr;
+  int num_points_ = 0;
   ScaleGauge scale_gauge_{};
   MarginalPrior prior_{};
   int num_keyframes_ = 0;

@@ -140,6 +140,7 @@ void BundleAdjuster::eliminate_landmark(const LandmarkBlock& block, double H_ll)
   for (int k = 0; k < problem_->num_keyframes(); ++k) {
     if (block.touches_pose[at(k)]) add_run(pose_offset_[at(k)], kPoseDof);
     if (block.touches_affine[at(k)]) add_run(affine_offset_[at(k)], kAffineDof);
+    if (block.touches_brightness[at(k)]) add_run(brightness_offset_[at(k)], kBrightnessDof);
   }
   const double inv_H_ll = 1.0 / H_ll;
   const double* W = block.W.data();
@@ -235,6 +236,10 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
   add_edges(state);
   add_scale_gauge(state);
   add_marginal_prior(state);
+  if (photometric_on_) {
+    for (int p = 0; p < problem_->num_photometric_points(); ++p) add_photometric_point(p, state, lambda);
+    add_brightness_prior(state);
+  }
 
   // S = H_cc + D - schur, mirrored from the upper triangle.
   damp_c_.resize(n);
@@ -280,8 +285,15 @@ void BundleAdjuster::compute_trial(const WindowState& state) {
       trial_.affine_scale[at(k)] += dx_c_[affine_offset_[at(k)]];
       trial_.affine_shift_m[at(k)] += dx_c_[affine_offset_[at(k)] + 1];
     }
+    if (brightness_offset_[at(k)] >= 0) {
+      trial_.brightness_a[at(k)] += dx_c_[brightness_offset_[at(k)]];
+      trial_.brightness_b[at(k)] += dx_c_[brightness_offset_[at(k)] + 1];
+    }
   }
   for (int l = 0; l < p.num_landmarks(); ++l) trial_.inv_depth_per_m[at(l)] += dx_l_[at(l)];
+  if (!photometric_on_) return;
+  photometric_back_substitute();
+  for (int q = 0; q < p.num_photometric_points(); ++q) trial_.point_inv_depth_per_m[at(q)] += dx_p_[at(q)];
 }
 
 // Gain of the damped Gauss-Newton model for the step just solved:
@@ -295,6 +307,7 @@ double BundleAdjuster::predicted_reduction() const {
     g_dx += g_l_[at(l)] * dx_l_[at(l)];
     dx_D_dx += damp_l_[at(l)] * dx_l_[at(l)] * dx_l_[at(l)];
   }
+  if (photometric_on_) g_dx += photometric_predicted_gain(&dx_D_dx);
   return -g_dx + dx_D_dx;
 }
 
