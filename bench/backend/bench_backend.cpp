@@ -9,6 +9,7 @@
 
 #include "backend/bundle_adjuster.hpp"
 #include "bundle_scene.hpp"
+#include "photometric_scene.hpp"
 
 namespace uno {
 namespace {
@@ -90,6 +91,41 @@ void BM_MarginaliseOldestK7(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MarginaliseOldestK7)->Unit(benchmark::kMicrosecond);
+
+// The photometric term alone, K = 7 keyframes of 640 x 480 at f = 500 px
+// looking at a textured plane, the window's budget of points (36 per
+// keyframe), 3 levels; keyframes 2.. start 2-3 cm and ~0.6 deg off, the
+// depths 5 % off. Each iteration restores the start and solves.
+void BM_PhotometricK7(benchmark::State& state) {
+  const test::PhotometricScene scene = test::make_photometric_scene(
+      {.keyframes = 7, .width = 640, .height = 480, .focal_px = 500.0, .step_m = 0.05,
+       .points_per_keyframe = kMaxPhotometricPoints / 7});
+  auto start = std::make_unique<BundleProblem>();
+  test::fill_photometric_problem(scene, 3, start.get());
+  for (int k = 2; k < 7; ++k) {
+    start->keyframe(k).T_cam_world =
+        SE3::exp((Vec6() << 0.02, -0.01, 0.015, 0.006, -0.004, 0.005).finished() * (k % 2 ? 1.0 : -1.0)) *
+        start->keyframe(k).T_cam_world;
+  }
+  for (int p = 0; p < start->num_photometric_points(); ++p) start->photometric_point(p).inv_depth_per_m *= 1.05;
+  auto problem = std::make_unique<BundleProblem>(*start);
+  BundleAdjusterOptions options;
+  options.photometric_weight = 4e-3;
+  options.brightness_prior_weight = 4e-3;
+  auto adjuster = std::make_unique<BundleAdjuster>(options);
+  long iterations = 0;
+  for (auto _ : state) {
+    *problem = *start;
+    const BundleReport report = adjuster->solve(*problem);
+    if (!report.ok) state.SkipWithError("solve failed");
+    iterations += report.iterations;
+    state.counters["pairs"] = report.photometric_residuals;
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["points"] = static_cast<double>(start->num_photometric_points());
+}
+BENCHMARK(BM_PhotometricK7)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace uno

@@ -11,6 +11,13 @@
 
 namespace uno {
 
+// The window BA's data terms (src/backend/README.md). kReprojection: the
+// tracked corners' reprojection residuals (with the depth prior when there
+// is one). kPhotometric: the keyframes' images warped into each other at
+// pixels with gradient, in place of the corners (the landmarks then follow
+// their hosts). kBoth: the two summed.
+enum class WindowTerms { kReprojection, kPhotometric, kBoth };
+
 struct OdometryConfig {
   int max_features = 400;         // tracked corners per frame (capacity-bounded)
   int pyramid_levels = 4;         // KLT pyramid depth
@@ -44,7 +51,19 @@ struct OdometryConfig {
   // until the next re-initialisation, so the prior carries the initial scale
   // forward and holds back scale drift.
   bool depth_prior_one_map = false;
+  // YAML key `backend: reprojection | photometric | both`. The default stays
+  // reprojection: the photometric term did not measure better on every
+  // sequence (bench/experiments/2026-12-24-photometric-backend.md).
+  WindowTerms backend = WindowTerms::kReprojection;
+  // alpha of the photometric term: multiplies its weight balanced against
+  // the reprojection term (an intensity error of photometric_sigma against
+  // 1 px; vo_params.hpp). 1 is the paper's alpha when the two terms are
+  // balanced so; without the photometric term: no effect.
+  double photometric_weight = 1.0;
 };
+
+// "reprojection", "photometric", "both".
+const char* to_string(WindowTerms terms);
 
 // One "key: value" of a configuration file as the file's reader typed it:
 // the keys, their types and their bounds are the estimator's, the file

@@ -82,7 +82,14 @@ struct BundleAdjusterOptions {
   double photometric_weight = 0.0;
   double photometric_huber_delta = 8.0 / 255.0;  // intensity units
   int photometric_levels = kMaxPhotometricLevels;  // 1 .. kMaxPhotometricLevels
-  int photometric_coarse_iterations = 4;         // LM iterations on each level above 0
+  int photometric_coarse_iterations = 3;         // LM iterations on each level above 0
+  // A point's pairs reach at most this many keyframes from its host: the
+  // patch deforms with the baseline, and the cost grows with the pairs.
+  int photometric_max_keyframe_gap = 3;
+  // Pattern rms (intensity) beyond which a pair is an outlier at a level's start.
+  double photometric_outlier_rms = 24.0 / 255.0;
+  // Inverse-depth search: candidates seed * 2^(i / 2), |i| <= this.
+  int photometric_depth_search_steps = 4;
   // Holds brightness unknowns that few pixels see; per unit of a or b.
   double brightness_prior_weight = 1e-3;
 };
@@ -203,7 +210,15 @@ class BundleAdjuster {
   void layout_brightness(int k);
   // The (point, target) pairs valid at the start of a level and the hosts'
   // pattern intensities on it.
-  void select_photometric(int level);
+  // reject_outliers: pairs whose pattern already disagrees by more than
+  // photometric_outlier_rms stay out (occlusions, a wrong depth).
+  void select_photometric(int level, bool reject_outliers);
+  // The points' inverse depths by a search along each one's epipolar lines
+  // (poses held) around the start value, on the current level's pairs.
+  void search_point_depths();
+  // Mean Huber cost per pair of point q at inverse depth d on the current
+  // level, +inf when no pair is readable.
+  double point_cost(int q, double inv_depth_per_m) const;
   double photometric_cost(const WindowState& state) const;
   void add_photometric_point(int p, const WindowState& state, double lambda);
   void add_brightness_prior(const WindowState& state);
@@ -265,6 +280,10 @@ class BundleAdjuster {
   std::array<int, kMaxWindowKeyframes> brightness_offset_{};
   std::array<std::uint8_t, kMaxPhotometricPoints * kMaxWindowKeyframes> pair_used_{};
   std::array<std::array<double, kPatternPixels>, kMaxPhotometricPoints> host_values_{};
+  std::array<std::array<Vec2, kPatternPixels>, kMaxPhotometricPoints> pattern_xy_{};  // host bearings on the level
+  // Gradient weights of each used pair's pattern, fixed at the level's start
+  // (so that the level's cost is one weighted least-squares problem).
+  std::array<std::array<double, kPatternPixels>, kMaxPhotometricPoints * kMaxWindowKeyframes> pair_weight_{};
   std::array<LandmarkBlock, kMaxPhotometricPoints> point_blocks_{};
   std::array<double, kMaxPhotometricPoints> g_p_{};
   std::array<double, kMaxPhotometricPoints> H_pp_damped_{};

@@ -3,6 +3,9 @@
 // points' inverse depths, and the coarse-to-fine loop.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <cstdio>
+#include <cstdlib>
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_blocks.hpp"
@@ -23,9 +26,17 @@ constexpr int kPairDof = 2 * (kPoseDof + kBrightnessDof) + 1;
 constexpr int kInvDepthColumn = kPairDof - 1;
 using PairMatrix = Eigen::Matrix<double, kPairDof, kPairDof>;
 using PairVector = Eigen::Matrix<double, kPairDof, 1>;
-// d r / d (uv, a_h, b_h, a_t, b_t): the pattern's Jacobians before the chain rule.
-using Mat66 = Eigen::Matrix<double, 6, 6>;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// DSO's gradient weight c^2 / (c^2 + |grad I|^2), c = 50 grey levels per
+// level-0 pixel: a pixel on a strong edge turns a small misregistration
+// into a large residual, so it counts for less than its intensity error
+// says. gradient is d I / d uv_l in [0, 1] units per level-l pixel.
+constexpr double kGradientWeightC = 50.0 / 255.0;
+
+double gradient_weight(const Vec2& gradient, double level_scale) {
+  const double g2 = gradient.squaredNorm() * level_scale * level_scale;  // per level-0 pixel
+  return kGradientWeightC * kGradientWeightC / (kGradientWeightC * kGradientWeightC + g2);
+}
 
 // Marquardt damping floor, as for the landmarks.
 constexpr double kMinDampingDiagonal = 1e-9;
@@ -51,7 +62,7 @@ void BundleAdjuster::layout_brightness(int k) {
   // The first keyframe with an image: its brightness is the gauge.
 }
 
-void BundleAdjuster::select_photometric(int level) {
+void BundleAdjuster::select_photometric(int level, bool reject_outliers) {
   const BundleProblem& p = *problem_;
   const int K = p.num_keyframes();
   level_ = level;
@@ -64,13 +75,15 @@ void BundleAdjuster::select_photometric(int level) {
     if (!p.image(h).has(level)) continue;
     const ImageView& host = p.image(h).level[at(level)];
     const Vec2 uv = level_scale_ * point.uv_host_px;
-    if (!readable(host, uv.x(), uv.y(), kPatternReachPx)) continue;
+    if (!readable(host, uv.x(), uv.y(), kPatternReachPx) ||
+        !pattern_bearings(*p.camera(), point.uv_host_px, level_scale_, &pattern_xy_[at(q)]))
+      continue;
     for (int i = 0; i < kPatternPixels; ++i) {
       const PatternOffset& o = kPattern[at(i)];
       host_values_[at(q)][at(i)] = sample_intensity(host, uv.x() + o.dx, uv.y() + o.dy).value;
     }
     for (int t = 0; t < K; ++t) {
-      if (t == h || !p.image(t).has(level)) continue;
+      if (t == h || !p.image(t).has(level) || std::abs(t - h) > options_.photometric_max_keyframe_gap) continue;
       const ImageView& target = p.image(t).level[at(level)];
       Vec2 uv_t;
       // In the image at the start (the border is slack for the iterations).
@@ -79,7 +92,66 @@ void BundleAdjuster::select_photometric(int level) {
                              level_scale_, target, &uv_t) &&
           uv_t.x() >= kPatternReachPx && uv_t.y() >= kPatternReachPx &&
           uv_t.x() <= target.width - 1 - kPatternReachPx && uv_t.y() <= target.height - 1 - kPatternReachPx;
+      const std::size_t pair = at(q * kMaxWindowKeyframes + t);
+      if (!pair_used_[pair]) continue;
+      PatternValues r;
+      PatternGradients grad;
+      const Brightness bh{state_.brightness_a[at(h)], state_.brightness_b[at(h)]};
+      const Brightness bt{state_.brightness_a[at(t)], state_.brightness_b[at(t)]};
+      double sum_r2 = 0.0;
+      if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], state_.point_inv_depth_per_m[at(q)],
+                                host_values_[at(q)], bh, bt, *p.camera(), level_scale_, target, &r, &grad)) {
+        pair_used_[pair] = 0;
+        continue;
+      }
+      for (int i = 0; i < kPatternPixels; ++i) {
+        sum_r2 += r[at(i)] * r[at(i)];
+        pair_weight_[pair][at(i)] = options_.photometric_weight * gradient_weight(grad[at(i)], level_scale_);
+      }
+      const double max_r2 = options_.photometric_outlier_rms * options_.photometric_outlier_rms * kPatternPixels;
+      if (reject_outliers && !(sum_r2 <= max_r2)) pair_used_[pair] = 0;
     }
+  }
+}
+
+double BundleAdjuster::point_cost(int q, double inv_depth_per_m) const {
+  const BundleProblem& p = *problem_;
+  const PhotometricPoint& point = p.photometric_point(q);
+  const HuberLoss huber(options_.photometric_huber_delta);
+  const int h = point.host_keyframe;
+  const Brightness host{state_.brightness_a[at(h)], state_.brightness_b[at(h)]};
+  double cost = 0.0;
+  int pairs = 0;
+  for (int t = 0; t < p.num_keyframes(); ++t) {
+    if (!pair_used_[at(q * kMaxWindowKeyframes + t)]) continue;
+    const Brightness target{state_.brightness_a[at(t)], state_.brightness_b[at(t)]};
+    PatternValues r;
+    PatternGradients grad;
+    if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], inv_depth_per_m, host_values_[at(q)], host, target,
+                              *p.camera(), level_scale_, p.image(t).level[at(level_)], &r, &grad))
+      continue;
+    for (int i = 0; i < kPatternPixels; ++i)
+      cost += gradient_weight(grad[at(i)], level_scale_) * huber.cost(r[at(i)] * r[at(i)]);
+    ++pairs;
+  }
+  return pairs > 0 ? cost / pairs : kInfinity;
+}
+
+void BundleAdjuster::search_point_depths() {
+  const int n = options_.photometric_depth_search_steps;
+  for (int q = 0; q < problem_->num_photometric_points(); ++q) {
+    const double seed = state_.point_inv_depth_per_m[at(q)];
+    double best = point_cost(q, seed), best_inv_depth = seed;
+    for (int i = -n; i <= n; ++i) {
+      if (i == 0) continue;
+      const double candidate = seed * det_exp(0.5 * std::numbers::ln2 * i);
+      const double c = point_cost(q, candidate);
+      if (c < best) {
+        best = c;
+        best_inv_depth = candidate;
+      }
+    }
+    state_.point_inv_depth_per_m[at(q)] = best_inv_depth;
   }
 }
 
@@ -97,10 +169,11 @@ double BundleAdjuster::photometric_cost(const WindowState& state) const {
       if (!pair_used_[at(q * kMaxWindowKeyframes + t)]) continue;
       const Brightness target{state.brightness_a[at(t)], state.brightness_b[at(t)]};
       PatternValues r;
-      if (!photometric_residual(relative_pose(t, h), point.xy_host, inv_depth, host_values_[at(q)], host, target,
+      if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], inv_depth, host_values_[at(q)], host, target,
                                 *p.camera(), level_scale_, p.image(t).level[at(level_)], &r))
         return kInfinity;
-      for (const double ri : r) cost += options_.photometric_weight * huber.cost(ri * ri);
+      const auto& weight = pair_weight_[at(q * kMaxWindowKeyframes + t)];
+      for (int i = 0; i < kPatternPixels; ++i) cost += weight[at(i)] * huber.cost(r[at(i)] * r[at(i)]);
     }
   }
   for (int k = 0; k < p.num_keyframes(); ++k) {
@@ -131,28 +204,29 @@ void BundleAdjuster::add_photometric_point(int q, const WindowState& state, doub
     const Brightness target{state.brightness_a[at(t)], state.brightness_b[at(t)]};
     PhotometricLinearization lin;
     // A used pair stays readable: steps that break that are rejected.
-    if (!linearize_photometric(relative_pose(t, h), point.xy_host, inv_depth, host_values_[at(q)], host, target,
+    if (!linearize_photometric(relative_pose(t, h), pattern_xy_[at(q)], inv_depth, host_values_[at(q)], host, target,
                                *p.camera(), level_scale_, p.image(t).level[at(level_)], &lin))
       continue;
-    // The pattern in (uv, brightness) first: 6x6, then the chain rule once per pair.
-    Mat66 A = Mat66::Zero();
-    Vec6 b = Vec6::Zero();
+    // Pixel by pixel, one row of the pair's Jacobian in pair order (upper triangle of H).
+    PairMatrix H = PairMatrix::Zero();
+    PairVector g = PairVector::Zero();
     for (int i = 0; i < kPatternPixels; ++i) {
-      Vec6 j;
-      j << lin.gradient[at(i)], lin.J_brightness[at(i)];
+      const Vec2& grad = lin.gradient[at(i)];
+      PairVector j;
+      j.segment<6>(0) = lin.J_uv_host[at(i)].transpose() * grad;
+      j.segment<2>(6) = lin.J_brightness[at(i)].head<2>();
+      j.segment<6>(8) = lin.J_uv_target[at(i)].transpose() * grad;
+      j.segment<2>(14) = lin.J_brightness[at(i)].tail<2>();
+      j[kInvDepthColumn] = lin.J_uv_inv_depth[at(i)].dot(grad);
       const double r = lin.residual[at(i)];
-      const double w = options_.photometric_weight * huber.weight(r * r);
-      A.noalias() += (w * j) * j.transpose();
-      b += (w * r) * j;
+      const double w = pair_weight_[at(q * kMaxWindowKeyframes + t)][at(i)] * huber.weight(r * r);
+      for (int c = 0; c < kPairDof; ++c) {
+        const double wj = w * j[c];
+        for (int rr = 0; rr <= c; ++rr) H(rr, c) += j[rr] * wj;
+        g[c] += wj * r;
+      }
     }
-    Eigen::Matrix<double, 6, kPairDof> M = Eigen::Matrix<double, 6, kPairDof>::Zero();
-    M.block<2, 6>(0, 0) = lin.J_uv_host;
-    M.block<2, 6>(0, 8) = lin.J_uv_target;
-    M.block<2, 1>(0, kInvDepthColumn) = lin.J_uv_inv_depth;
-    M(2, 6) = M(3, 7) = M(4, 14) = M(5, 15) = 1.0;
-    const PairMatrix H = M.transpose() * A * M;
-    const PairVector g = M.transpose() * b;
-
+    H.triangularView<Eigen::StrictlyLower>() = H.transpose();
     const Segment segments[4] = {{pose_offset_[at(h)], 0, kPoseDof},
                                  {brightness_offset_[at(h)], 6, kBrightnessDof},
                                  {pose_offset_[at(t)], 8, kPoseDof},
@@ -240,8 +314,13 @@ double BundleAdjuster::solve_photometric_levels(BundleReport* report) {
   start_state_ = state_;
   const int max_iterations = options_.max_iterations;
   double cost = kInfinity;
-  for (int level = options_.photometric_levels - 1; level >= 0; --level) {
-    select_photometric(level);
+  const int top = options_.photometric_levels - 1;
+  // The depths start from the nearest landmark's: searched first on the
+  // coarsest level (poses held), then outliers are judged at each level.
+  select_photometric(top, /*reject_outliers=*/false);
+  search_point_depths();
+  for (int level = top; level >= 0; --level) {
+    select_photometric(level, /*reject_outliers=*/true);
     BundleReport level_report;
     options_.max_iterations = level > 0 ? std::min(max_iterations, options_.photometric_coarse_iterations)
                                         : max_iterations;
@@ -251,6 +330,30 @@ double BundleAdjuster::solve_photometric_levels(BundleReport* report) {
     report->converged = level_report.converged;
   }
   options_.max_iterations = max_iterations;
+  if (std::getenv("UNO_PM_HIST")) {
+    for (int pass = 0; pass < 2; ++pass) {
+      const WindowState& st = pass == 0 ? start_state_ : state_;
+      compute_relative_poses(st);
+      int hist[8] = {0};
+      for (int q = 0; q < problem_->num_photometric_points(); ++q) {
+        const PhotometricPoint& point = problem_->photometric_point(q);
+        const int h = point.host_keyframe;
+        for (int t = 0; t < problem_->num_keyframes(); ++t) {
+          if (!pair_used_[at(q * kMaxWindowKeyframes + t)]) continue;
+          PatternValues r;
+          if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], st.point_inv_depth_per_m[at(q)],
+                                    host_values_[at(q)], {st.brightness_a[at(h)], st.brightness_b[at(h)]},
+                                    {st.brightness_a[at(t)], st.brightness_b[at(t)]}, *problem_->camera(), 1.0,
+                                    problem_->image(t).level[0], &r)) continue;
+          double e = 0; for (double ri : r) e += ri * ri;
+          const double rms = std::sqrt(e / 8) * 255;
+          int b = rms < 1 ? 0 : rms < 2 ? 1 : rms < 4 ? 2 : rms < 8 ? 3 : rms < 16 ? 4 : rms < 32 ? 5 : 6;
+          hist[b]++;
+        }
+      }
+      std::fprintf(stderr, "%s rms hist <1 <2 <4 <8 <16 <32 >: %d %d %d %d %d %d %d\n", pass ? "end  " : "start", hist[0], hist[1], hist[2], hist[3], hist[4], hist[5], hist[6]);
+    }
+  }
   // Level 0's cost of the start, with the pairs level 0 uses.
   report->initial_cost = evaluate_cost(start_state_);
   if (!(cost <= report->initial_cost)) {  // the coarse levels led astray: keep the start

@@ -62,4 +62,16 @@ inline IntensitySample sample_intensity(const ImageView& image, double u, double
   return s;
 }
 
+// The intensity alone (the cost's inner loop): the same value as
+// sample_intensity's, from the 2x2 pixels it interpolates.
+inline double sample_value(const ImageView& image, double u, double v) {
+  const double fu = std::floor(u), fv = std::floor(v);
+  const int x = static_cast<int>(fu), y = static_cast<int>(fv);
+  const double ax = u - fu, ay = v - fv;
+  const std::uint8_t* r0 = image.row(y) + x;
+  const std::uint8_t* r1 = image.row(y + 1) + x;
+  const double w00 = (1 - ax) * (1 - ay), w10 = ax * (1 - ay), w01 = (1 - ax) * ay, w11 = ax * ay;
+  return (1.0 / 255.0) * (w00 * r0[0] + w10 * r0[1] + w01 * r1[0] + w11 * r1[1]);
+}
+
 }  // namespace uno

@@ -3,6 +3,7 @@ target_sources(uno_vo PRIVATE
   backend_scheduler.cpp
   depth_prior_fitter.cpp
   initialiser.cpp
+  keyframe_images.cpp
   keyframe_policy.cpp
   landmark_triangulation.cpp
   odometry.cpp

@@ -1,5 +1,6 @@
 #include "vo/backend_scheduler.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "pipeline/pipeline_capacity.hpp"
@@ -9,15 +10,22 @@
 namespace uno {
 
 Status BackendScheduler::configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks,
-                                   bool with_samples, StageThreadHook* thread_hook) {
+                                   bool with_samples, const Camera& camera, StageThreadHook* thread_hook) {
   bundle_adjustment_ = config.bundle_adjustment;
+  terms_ = options.terms;
+  camera_ = &camera;
   window_.configure(max_tracks, with_samples);
-  bundle_.configure(options);
+  const bool photometric = bundle_adjustment_ && terms_ != WindowTerms::kReprojection;
+  UNO_TRY(images_.configure(camera.width(), camera.height(),
+                            photometric ? std::min(config.pyramid_levels, kMaxPhotometricLevels) : 0));
+  bundle_.configure(options, max_tracks);
+  bundle_.set_images(&images_, &camera);
   return worker_.start(bundle_, config.threads >= pipeline::kBackendStageThreads, thread_hook);
 }
 
 void BackendScheduler::clear() {
   window_.clear();
+  images_.clear();
   bundle_.reset_prior();
 }
 
@@ -27,8 +35,13 @@ void BackendScheduler::restart(const WindowKeyframe& reference, std::span<const 
   window_.push(reference, ids, xy_ref);
 }
 
+void BackendScheduler::store_reference(std::uint64_t frame_index, const ImagePyramid& pyramid) {
+  images_.store(frame_index, pyramid, window_, *camera_);
+}
+
 void BackendScheduler::add_keyframe(const WindowKeyframe& keyframe, const TrackSet& tracks,
-                                    std::span<const float> samples) {
+                                    std::span<const float> samples, const ImagePyramid& pyramid) {
+  images_.store(keyframe.frame_index, pyramid, window_, *camera_);
   if (window_.full()) {
     // No solve is in flight here: the frame's collect() came before tracking.
     if (bundle_adjustment_) bundle_.marginalise_oldest(window_, tracks);
@@ -55,6 +68,10 @@ std::optional<HeldKeyframe> BackendScheduler::collect(TrackSet& tracks, bool* re
   solve_ns_.record(report.solve_ns);
   if (report.solved) {
     ++solves_;
+    reprojection_cost_sum_ += report.final_terms.reprojection;
+    prior_cost_sum_ += report.final_terms.depth_prior;
+    photometric_cost_sum_ += report.final_terms.photometric;
+    photometric_points_sum_ += report.photometric_points;
     held_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;
     *refined = true;
   }
@@ -67,6 +84,23 @@ std::string BackendScheduler::timing_summary() const {
   std::snprintf(line, sizeof line, " (back-end %s: solve ms p50/p99/max %s, front-end waited %s)",
                 worker_.threaded() ? "thread" : "inline", pipeline::latency_ms_triple(solve_ns_).c_str(),
                 pipeline::latency_ms_triple(wait_ns_).c_str());
+  return line;
+}
+
+std::string BackendScheduler::terms_summary() const {
+  if (solves_ == 0) return "";
+  const double n = static_cast<double>(solves_);
+  char line[256];
+  if (terms_ == WindowTerms::kReprojection) {
+    std::snprintf(line, sizeof line, ", window terms: reprojection (mean final cost per solve: reprojection %.3g, depth prior %.3g)",
+                  reprojection_cost_sum_ / n, prior_cost_sum_ / n);
+  } else {
+    std::snprintf(line, sizeof line,
+                  ", window terms: %s (mean final cost per solve: reprojection %.3g, depth prior %.3g, photometric %.3g "
+                  "over %.0f points)",
+                  to_string(terms_), reprojection_cost_sum_ / n, prior_cost_sum_ / n, photometric_cost_sum_ / n,
+                  static_cast<double>(photometric_points_sum_) / n);
+  }
   return line;
 }
 

@@ -18,6 +18,8 @@
 #include "pipeline/stage_worker.hpp"
 #include "uno/odometry_config.hpp"
 #include "uno/pose_estimate.hpp"
+#include "uno/camera/camera.hpp"
+#include "vo/keyframe_images.hpp"
 #include "vo/keyframe_window.hpp"
 #include "vo/track_set.hpp"
 #include "vo/window_bundle.hpp"
@@ -34,8 +36,10 @@ struct HeldKeyframe {
 
 class BackendScheduler {
  public:
+  // camera: not owned, outlives this object (the photometric term maps
+  // bearings into the keyframes' images with it).
   Status configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks, bool with_samples,
-                   StageThreadHook* thread_hook);
+                   const Camera& camera, StageThreadHook* thread_hook);
 
   const KeyframeWindow& window() const { return window_; }
   // Empties the window (a new reference frame).
@@ -46,7 +50,11 @@ class BackendScheduler {
   // Adds the keyframe with the tracks' current positions (the oldest
   // keyframe leaves when the window is full) and hands the window's solve
   // to the back-end stage.
-  void add_keyframe(const WindowKeyframe& keyframe, const TrackSet& tracks, std::span<const float> samples);
+  // pyramid: the keyframe's, kept for the photometric term when it is on.
+  void add_keyframe(const WindowKeyframe& keyframe, const TrackSet& tracks, std::span<const float> samples,
+                    const ImagePyramid& pyramid);
+  // A reference frame's pyramid, kept for when the window restarts with it.
+  void store_reference(std::uint64_t frame_index, const ImagePyramid& pyramid);
 
   // While a solve is in flight, holds the keyframe for collect() and
   // returns true; false: nothing in flight, the caller emits it now.
@@ -59,10 +67,20 @@ class BackendScheduler {
   int solves() const { return solves_; }
   // " (back-end thread|inline: solve ms p50/p99/max ..., front-end waited ...)", "" before any solve.
   std::string timing_summary() const;
+  // ", window terms: ... (mean final cost per solve: ...)", "" before any solve.
+  std::string terms_summary() const;
 
  private:
   bool bundle_adjustment_ = true;
+  WindowTerms terms_ = WindowTerms::kReprojection;
+  const Camera* camera_ = nullptr;
   KeyframeWindow window_;
+  KeyframeImages images_;
+  // Sums of the solves' final costs by term, for the summary.
+  double reprojection_cost_sum_ = 0.0;
+  double prior_cost_sum_ = 0.0;
+  double photometric_cost_sum_ = 0.0;
+  long photometric_points_sum_ = 0;
   WindowBundle bundle_;
   // After bundle_: destroyed first, so its thread is joined before the job goes.
   pipeline::StageWorker worker_;

@@ -55,7 +55,43 @@ Status read_int_key(const IntKey& k, const OdometryConfigValue& value, OdometryC
   return ok_status();
 }
 
+// Beyond this the photometric term drowns every other.
+constexpr double kMaxPhotometricWeight = 1000.0;
+
+Status read_weight(const std::string& key, const OdometryConfigValue& value, double max_weight, double* out) {
+  if (!is_number(value)) return usage_error("'" + key + "' must be a number");
+  const double weight = number(value);
+  if (!(weight >= 0.0 && weight <= max_weight)) {
+    return usage_error("'" + key + "' = " + std::to_string(weight) + " is outside [0, " +
+                       std::to_string(static_cast<int>(max_weight)) + "]");
+  }
+  *out = weight;
+  return ok_status();
+}
+
+Status read_window_terms(const OdometryConfigValue& value, WindowTerms* out) {
+  constexpr WindowTerms kAll[] = {WindowTerms::kReprojection, WindowTerms::kPhotometric, WindowTerms::kBoth};
+  if (value.type == Type::kText) {
+    for (const WindowTerms terms : kAll) {
+      if (value.text == to_string(terms)) {
+        *out = terms;
+        return ok_status();
+      }
+    }
+  }
+  return usage_error("'backend' must be reprojection, photometric or both");
+}
+
 }  // namespace
+
+const char* to_string(WindowTerms terms) {
+  switch (terms) {
+    case WindowTerms::kReprojection: return "reprojection";
+    case WindowTerms::kPhotometric: return "photometric";
+    case WindowTerms::kBoth: return "both";
+  }
+  return "?";
+}
 
 Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config) {
   if (key == "ransac_seed") {
@@ -77,6 +113,8 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
     config->depth_prior_weight = weight;
     return ok_status();
   }
+  if (key == "backend") return read_window_terms(value, &config->backend);
+  if (key == "photometric_weight") return read_weight(key, value, kMaxPhotometricWeight, &config->photometric_weight);
   for (const IntKey& k : kIntKeys) {
     if (key == k.name) return read_int_key(k, value, config);
   }

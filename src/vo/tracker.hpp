@@ -46,6 +46,9 @@ class Tracker {
   // or wrong depths). nullopt: tracking is lost.
   std::optional<SE3> locate(TrackSet& tracks, const SE3& T_world_pred, std::uint64_t seed);
 
+  // The pyramid of the frame next_frame() took last.
+  const ImagePyramid& pyramid() const { return pyramids_[current_pyramid_]; }
+
  private:
   void track_features(TrackSet& tracks, const SE3* T_cam_world_pred);
 

@@ -33,7 +33,13 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle.marginalise = config.marginalise_keyframes;
-  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
+  bundle.terms = config.backend;
+  // alpha times the weight that balances an intensity error of
+  // kPhotometricSigma against a reprojection error of 1 px.
+  const double balance = px_to_norm(vo_params::kPhotometricPixelSigmaPx) / vo_params::kPhotometricSigma;
+  bundle.adjuster.photometric_weight = config.photometric_weight * balance * balance;
+  bundle.adjuster.brightness_prior_weight = bundle.adjuster.photometric_weight * vo_params::kBrightnessPriorPixels;
+  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook);
 }
 
 std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {
@@ -73,6 +79,7 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   backend_.clear();
   pending_.clear();
   detect(frame.index, T_world_cam);
+  backend_.store_reference(frame.index, tracker_.pyramid());
   initialiser_.start_reference(frame.index, T_world_cam, tracks_.size());
   phase_ = Phase::kInitialising;
   return out.emit(frame.index, frame.t_ns, recovered ? TrackingState::kRecovered : TrackingState::kInitialising,
@@ -151,7 +158,7 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
     fitter_.fit_keyframe(tracks_, T_world_cam, &keyframe);
     samples = fitter_.samples(tracks_.size());
   }
-  backend_.add_keyframe(keyframe, tracks_, samples);
+  backend_.add_keyframe(keyframe, tracks_, samples, tracker_.pyramid());
   return ok_status();
 }
 
@@ -185,7 +192,7 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
-  std::string text = line + backend_.timing_summary();
+  std::string text = line + backend_.timing_summary() + backend_.terms_summary();
   if (depth_prior_ == nullptr) return text;
   std::snprintf(line, sizeof line, ", depth prior fitted on %d keyframe(s)", fitter_.fitted_keyframes());
   return text + line;

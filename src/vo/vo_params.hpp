@@ -62,6 +62,18 @@ constexpr double kPriorPixelSigmaPx = 1.0;
 // leaves the start unanchored (bench/experiments/2026-12-18-depth-prior.md).
 constexpr int kHeldMapSkipKeyframes = 3;
 
+// Photometric term of the window BA: the intensity error (u8 / 255) that
+// weighs as much as kPhotometricPixelSigmaPx of reprojection error at
+// photometric_weight = 1. 8 grey levels: what u8 noise, interpolation and
+// the patch's unmodelled deformation between keyframes leave on textured
+// pixels; the Huber threshold (backend) sits at the same value.
+constexpr double kPhotometricSigma = 8.0 / 255.0;
+constexpr double kPhotometricPixelSigmaPx = 1.0;
+// The brightness prior weighs as much as this many pattern pixels at (a, b)
+// = 1: enough to hold a keyframe that few points see, too little to bias
+// one that many see.
+constexpr double kBrightnessPriorPixels = 1.0;
+
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;
 

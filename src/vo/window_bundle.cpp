@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "pipeline/stage_clock.hpp"
 
 namespace uno {
 
-void WindowBundle::configure(const WindowBundleOptions& options) {
+void WindowBundle::configure(const WindowBundleOptions& options, int max_tracks) {
   options_ = options;
+  seeds_.resize(static_cast<std::size_t>(max_tracks));
   problem_ = std::make_unique<BundleProblem>();
   adjuster_ = std::make_unique<BundleAdjuster>(options.adjuster);
   landmark_track_id_ = std::make_unique<std::uint32_t[]>(static_cast<std::size_t>(kMaxWindowLandmarks));
@@ -49,6 +52,7 @@ bool WindowBundle::prepare(const KeyframeWindow& window, const TrackSet& tracks)
   problem.set_scale_gauge(gauge);
   report.landmarks = add_landmarks(window, tracks);
   report.observations = problem.num_observations();
+  if (photometric()) add_photometric_points(window, tracks);
   if (options_.marginalise) (void)attach_prior(window);
   // Only keyframes that host a prior get (A, B) unknowns: an affine map no
   // residual touches would make the system singular. A held map stays a
@@ -113,7 +117,14 @@ void WindowBundle::run() {
   report_.iterations = solved.iterations;
   report_.initial_cost = solved.initial_cost;
   report_.final_cost = solved.final_cost;
+  report_.final_terms = solved.final_terms;
+  report_.photometric_points = solved.photometric_points;
   report_.solved = solved.ok && solved.final_cost <= solved.initial_cost;
+  if (std::getenv("UNO_PM_DEBUG"))
+    std::fprintf(stderr, "solve: it %d acc %d init %.4g final %.4g rep %.4g photo %.4g pts %d res %d ms %.2f\n",
+                 solved.iterations, solved.accepted_steps, solved.initial_cost, solved.final_cost,
+                 solved.final_terms.reprojection, solved.final_terms.photometric, solved.photometric_points,
+                 solved.photometric_residuals, 1e-6 * static_cast<double>(report_.solve_ns));
 }
 
 WindowBundleReport WindowBundle::apply(KeyframeWindow& window, TrackSet& tracks) const {
@@ -150,16 +161,76 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     landmark.xy_host = window.xy_norm(host)[static_cast<std::size_t>(seen_at[host])];
     landmark.inv_depth_per_m = 1.0 / depth_m;
     const auto samples = window.samples(host);
-    if (!samples.empty() && host_only < 0) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
+    if (!samples.empty() && host_only < 0 && reprojection()) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
     const Result<int> l = problem.add_landmark(landmark);
     if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
     landmark_track_id_[static_cast<std::size_t>(*l)] = id;
-    for (int k = host + 1; k < window.size(); ++k) {
+    for (int k = host + 1; k < window.size() && (reprojection() || host_only >= 0); ++k) {
       if (seen_at[k] < 0) continue;
       (void)problem.add_observation(*l, k, window.xy_norm(k)[static_cast<std::size_t>(seen_at[k])]);
     }
   }
   return problem.num_landmarks();
+}
+
+int WindowBundle::collect_depth_seeds(const KeyframeWindow& window, const TrackSet& tracks, int k) {
+  const SE3& T_cam_world = problem_->keyframe(k).T_cam_world;
+  const auto ids = window.ids(k);
+  const auto xy = window.xy_norm(k);
+  int n = 0;
+  int t = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {  // both id lists ascend: a merge
+    while (t < tracks.size() && tracks.id(t) < ids[i]) ++t;
+    if (t == tracks.size()) break;
+    if (tracks.id(t) != ids[i] || !tracks.has_point(t)) continue;
+    const double depth_m = (T_cam_world * tracks.p_world(t)).z();
+    if (!(depth_m > 0.0) || n >= static_cast<int>(seeds_.size())) continue;
+    seeds_[static_cast<std::size_t>(n++)] = {xy[i], 1.0 / depth_m};
+  }
+  return n;
+}
+
+void WindowBundle::add_photometric_points(const KeyframeWindow& window, const TrackSet& tracks) {
+  BundleProblem& problem = *problem_;
+  problem.set_camera(camera_);
+  for (int k = 0; k < window.size(); ++k) {
+    const KeyframeImageSlot* slot = images_->find(window.record(k).frame_index);
+    if (slot == nullptr) continue;
+    problem.set_image(k, slot->image);
+    const int n_seeds = collect_depth_seeds(window, tracks, k);
+    if (n_seeds == 0) continue;
+    if (std::getenv("UNO_PM_TRACKS")) {
+      for (int s = 0; s < n_seeds && s < 30; ++s) {
+        PhotometricPoint point;
+        point.host_keyframe = k;
+        point.xy_host = seeds_[static_cast<std::size_t>(s)].xy;
+        Vec2 uv;
+        (void)camera_->distort(point.xy_host, &uv);
+        point.uv_host_px = uv;
+        point.inv_depth_per_m = seeds_[static_cast<std::size_t>(s)].inv_depth_per_m;
+        if (!problem.add_photometric_point(point).ok()) return;
+      }
+      continue;
+    }
+    for (int i = 0; i < slot->num_points; ++i) {
+      const Vec2& xy = slot->xy[static_cast<std::size_t>(i)];
+      int nearest = 0;
+      double nearest_d2 = (seeds_[0].xy - xy).squaredNorm();
+      for (int s = 1; s < n_seeds; ++s) {
+        const double d2 = (seeds_[static_cast<std::size_t>(s)].xy - xy).squaredNorm();
+        if (d2 < nearest_d2) {
+          nearest_d2 = d2;
+          nearest = s;
+        }
+      }
+      PhotometricPoint point;
+      point.host_keyframe = k;
+      point.uv_host_px = slot->uv_px[static_cast<std::size_t>(i)];
+      point.xy_host = xy;
+      point.inv_depth_per_m = seeds_[static_cast<std::size_t>(nearest)].inv_depth_per_m;
+      if (!problem.add_photometric_point(point).ok()) return;  // capacity: the budget is spent
+    }
+  }
 }
 
 // Weight: the prior's inverse-depth sigma is sigma_rel * inv_depth (a

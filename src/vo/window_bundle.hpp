@@ -41,14 +41,24 @@
 // disagrees with (beyond kPriorGateSigmas) stay out, since the prior
 // residual is not robustified. Without samples the problem is exactly the
 // triangulation-only one.
+//
+// Photometric term (options.terms photometric or both, with the keyframes'
+// images, vo/keyframe_images.hpp): each window keyframe hosts its selected
+// pixels, their inverse depth started from the nearest tracked landmark in
+// that keyframe (image distance), and the adjuster warps them into the
+// other keyframes. With terms = photometric the tracks' observations (and
+// depth priors) stay out: the landmarks then only follow their hosts.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_problem.hpp"
 #include "pipeline/stage_worker.hpp"
+#include "uno/odometry_config.hpp"
+#include "vo/keyframe_images.hpp"
 #include "vo/keyframe_window.hpp"
 #include "vo/track_set.hpp"
 
@@ -72,6 +82,8 @@ struct WindowBundleOptions {
   double prior_weight = 1.0;
   // A keyframe leaving the window is marginalised (marginalise_oldest).
   bool marginalise = false;
+  // The data terms (uno/odometry_config.hpp).
+  WindowTerms terms = WindowTerms::kReprojection;
 };
 
 struct WindowBundleReport {
@@ -83,13 +95,21 @@ struct WindowBundleReport {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::int64_t solve_ns = 0;  // wall time of run() (statistics only: no decision reads it)
+  int photometric_points = 0;  // with a residual at level 0
+  BundleTermCosts final_terms;
 };
 
 class WindowBundle final : public pipeline::StageJob {
  public:
   // Allocates the problem and the solver's scratch once (both are large
   // fixed-capacity objects).
-  void configure(const WindowBundleOptions& options);
+  void configure(const WindowBundleOptions& options, int max_tracks = kMaxWindowLandmarks);
+  // The keyframes' images and the camera of the photometric term (not
+  // owned; nullptr: no photometric term).
+  void set_images(const KeyframeImages* images, const Camera* camera) {
+    images_ = images;
+    camera_ = camera;
+  }
 
   WindowBundleReport optimise(KeyframeWindow& window, TrackSet& tracks);
 
@@ -116,6 +136,12 @@ class WindowBundle final : public pipeline::StageJob {
   bool attach_prior(const KeyframeWindow& window);
   void add_prior(const WindowKeyframe& host, float sample, BundleLandmark* landmark) const;
   void write_back(KeyframeWindow& window, TrackSet& tracks) const;
+  bool photometric() const { return options_.terms != WindowTerms::kReprojection && images_ != nullptr; }
+  bool reprojection() const { return options_.terms != WindowTerms::kPhotometric; }
+  // The images and the photometric points of every window keyframe stored.
+  void add_photometric_points(const KeyframeWindow& window, const TrackSet& tracks);
+  // Keyframe k's tracked landmarks as (bearing, inverse depth) into seeds_; returns how many.
+  int collect_depth_seeds(const KeyframeWindow& window, const TrackSet& tracks, int k);
 
   std::unique_ptr<BundleProblem> problem_;
   std::unique_ptr<BundleAdjuster> adjuster_;
@@ -124,6 +150,13 @@ class WindowBundle final : public pipeline::StageJob {
   WindowBundleOptions options_;
   WindowBundleReport report_;  // of the problem prepared last
   MarginalPrior prior_;        // blocks keyed by frame_index
+  const KeyframeImages* images_ = nullptr;
+  const Camera* camera_ = nullptr;
+  struct DepthSeed {
+    Vec2 xy;
+    double inv_depth_per_m;
+  };
+  std::vector<DepthSeed> seeds_;  // one keyframe's, sized in configure()
 };
 
 }  // namespace uno

@@ -1,6 +1,6 @@
 // A synthetic window for the photometric term's tests and benchmark: K
 // keyframes looking at a textured plane (z_world = plane_depth_m; a sum of
-// sinusoids of 0.2-1 m wavelength, u8), rendered by ray casting into
+// sinusoids of 0.2-1 m wavelength at f = 160 px, finer in proportion to f, u8), rendered by ray casting into
 // front-end pyramids (frontend/image_pyramid.hpp), with points selected by
 // the back-end's selector at their true inverse depths.
 #pragma once
@@ -31,7 +31,10 @@ struct PhotometricSceneSpec {
   int levels = 3;
 };
 
-inline double plane_texture(double x_m, double y_m) {
+// f: spatial frequency scale (1: 0.2-1 m wavelengths).
+inline double plane_texture(double x_m, double y_m, double f = 1.0) {
+  x_m *= f;
+  y_m *= f;
   return 128.0 + 40.0 * det_sin(9.0 * x_m + 2.0 * y_m) + 30.0 * det_sin(-3.0 * x_m + 11.0 * y_m + 1.0) +
          20.0 * det_sin(6.0 * x_m - 7.0 * y_m + 2.0);
 }
@@ -79,7 +82,8 @@ inline PhotometricScene make_photometric_scene(const PhotometricSceneSpec& spec 
       for (int u = 0; u < spec.width; ++u) {
         const Vec3 d = R_world_cam * Vec3((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
         const double t = (spec.plane_depth_m - c_world.z()) / d.z();
-        const double value = plane_texture(c_world.x() + t * d.x(), c_world.y() + t * d.y());
+        const double value =
+            plane_texture(c_world.x() + t * d.x(), c_world.y() + t * d.y(), spec.focal_px / 160.0);
         image.at(u, v) = static_cast<std::uint8_t>(std::lround(std::fmin(255.0, std::fmax(0.0, value))));
       }
     }

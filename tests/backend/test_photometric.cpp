@@ -57,17 +57,21 @@ TEST(PhotometricResidual, JacobiansMatchNumeric) {
   const double inv_depth = 0.3;
   const PatternValues host_values = {0.3, 0.32, 0.35, 0.31, 0.33, 0.36, 0.34, 0.37};
   const Brightness host{0.05, 0.01}, target{-0.03, 0.02};
+  Vec2 uv0;
+  ASSERT_TRUE(camera.distort(xy_host, &uv0));
   for (const double scale : {1.0, 0.5}) {
+    PatternBearings xy;
+    ASSERT_TRUE(pattern_bearings(camera, uv0, scale, &xy));
     auto residual = [&](const SE3& T_tw, const SE3& T_hw, double d, const Brightness& bh, const Brightness& bt) {
       PatternValues r{};
-      EXPECT_TRUE(photometric_residual(T_tw * T_hw.inverse(), xy_host, d, host_values, bh, bt, camera, scale,
+      EXPECT_TRUE(photometric_residual(T_tw * T_hw.inverse(), xy, d, host_values, bh, bt, camera, scale,
                                        ramp.view, &r));
       Eigen::Matrix<double, kPatternPixels, 1> out = Eigen::Matrix<double, kPatternPixels, 1>::Zero();
       for (int i = 0; i < kPatternPixels; ++i) out[i] = r[static_cast<std::size_t>(i)];
       return out;
     };
     PhotometricLinearization lin;
-    ASSERT_TRUE(linearize_photometric(T_target_world * T_host_world.inverse(), xy_host, inv_depth, host_values, host,
+    ASSERT_TRUE(linearize_photometric(T_target_world * T_host_world.inverse(), xy, inv_depth, host_values, host,
                                       target, camera, scale, ramp.view, &lin));
     const PatternVector r0 = residual(T_target_world, T_host_world, inv_depth, host, target);
     for (int i = 0; i < kPatternPixels; ++i) EXPECT_NEAR(lin.residual[static_cast<std::size_t>(i)], r0[i], 1e-12);
@@ -78,15 +82,17 @@ TEST(PhotometricResidual, JacobiansMatchNumeric) {
       const PatternVector dh = (residual(T_target_world, SE3::exp(e) * T_host_world, inv_depth, host, target) -
                        residual(T_target_world, SE3::exp(-e) * T_host_world, inv_depth, host, target)) / (2 * kStep);
       for (int i = 0; i < kPatternPixels; ++i) {
-        const Vec2& g = lin.gradient[static_cast<std::size_t>(i)];
-        EXPECT_NEAR(g.dot(lin.J_uv_target.col(j)), dt[i], 1e-6) << "target " << j;
-        EXPECT_NEAR(g.dot(lin.J_uv_host.col(j)), dh[i], 1e-6) << "host " << j;
+        const std::size_t k = static_cast<std::size_t>(i);
+        const Vec2& g = lin.gradient[k];
+        EXPECT_NEAR(g.dot(lin.J_uv_target[k].col(j)), dt[i], 1e-6) << "target " << j;
+        EXPECT_NEAR(g.dot(lin.J_uv_host[k].col(j)), dh[i], 1e-6) << "host " << j;
       }
     }
     const PatternVector dd = (residual(T_target_world, T_host_world, inv_depth + kStep, host, target) -
                      residual(T_target_world, T_host_world, inv_depth - kStep, host, target)) / (2 * kStep);
     for (int i = 0; i < kPatternPixels; ++i)
-      EXPECT_NEAR(lin.gradient[static_cast<std::size_t>(i)].dot(lin.J_uv_inv_depth), dd[i], 1e-6);
+      EXPECT_NEAR(lin.gradient[static_cast<std::size_t>(i)].dot(lin.J_uv_inv_depth[static_cast<std::size_t>(i)]), dd[i],
+                  1e-6);
     for (int j = 0; j < 4; ++j) {
       Brightness hp = host, hm = host, tp = target, tm = target;
       double* fields_p[4] = {&hp.a, &hp.b, &tp.a, &tp.b};
