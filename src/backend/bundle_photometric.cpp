@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <cstdio>
-#include <cstdlib>
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_blocks.hpp"
@@ -330,30 +328,6 @@ double BundleAdjuster::solve_photometric_levels(BundleReport* report) {
     report->converged = level_report.converged;
   }
   options_.max_iterations = max_iterations;
-  if (std::getenv("UNO_PM_HIST")) {
-    for (int pass = 0; pass < 2; ++pass) {
-      const WindowState& st = pass == 0 ? start_state_ : state_;
-      compute_relative_poses(st);
-      int hist[8] = {0};
-      for (int q = 0; q < problem_->num_photometric_points(); ++q) {
-        const PhotometricPoint& point = problem_->photometric_point(q);
-        const int h = point.host_keyframe;
-        for (int t = 0; t < problem_->num_keyframes(); ++t) {
-          if (!pair_used_[at(q * kMaxWindowKeyframes + t)]) continue;
-          PatternValues r;
-          if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], st.point_inv_depth_per_m[at(q)],
-                                    host_values_[at(q)], {st.brightness_a[at(h)], st.brightness_b[at(h)]},
-                                    {st.brightness_a[at(t)], st.brightness_b[at(t)]}, *problem_->camera(), 1.0,
-                                    problem_->image(t).level[0], &r)) continue;
-          double e = 0; for (double ri : r) e += ri * ri;
-          const double rms = std::sqrt(e / 8) * 255;
-          int b = rms < 1 ? 0 : rms < 2 ? 1 : rms < 4 ? 2 : rms < 8 ? 3 : rms < 16 ? 4 : rms < 32 ? 5 : 6;
-          hist[b]++;
-        }
-      }
-      std::fprintf(stderr, "%s rms hist <1 <2 <4 <8 <16 <32 >: %d %d %d %d %d %d %d\n", pass ? "end  " : "start", hist[0], hist[1], hist[2], hist[3], hist[4], hist[5], hist[6]);
-    }
-  }
   // Level 0's cost of the start, with the pairs level 0 uses.
   report->initial_cost = evaluate_cost(start_state_);
   if (!(cost <= report->initial_cost)) {  // the coarse levels led astray: keep the start

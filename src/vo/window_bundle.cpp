@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "pipeline/stage_clock.hpp"
 
@@ -120,11 +118,6 @@ void WindowBundle::run() {
   report_.final_terms = solved.final_terms;
   report_.photometric_points = solved.photometric_points;
   report_.solved = solved.ok && solved.final_cost <= solved.initial_cost;
-  if (std::getenv("UNO_PM_DEBUG"))
-    std::fprintf(stderr, "solve: it %d acc %d init %.4g final %.4g rep %.4g photo %.4g pts %d res %d ms %.2f\n",
-                 solved.iterations, solved.accepted_steps, solved.initial_cost, solved.final_cost,
-                 solved.final_terms.reprojection, solved.final_terms.photometric, solved.photometric_points,
-                 solved.photometric_residuals, 1e-6 * static_cast<double>(report_.solve_ns));
 }
 
 WindowBundleReport WindowBundle::apply(KeyframeWindow& window, TrackSet& tracks) const {
@@ -199,19 +192,6 @@ void WindowBundle::add_photometric_points(const KeyframeWindow& window, const Tr
     problem.set_image(k, slot->image);
     const int n_seeds = collect_depth_seeds(window, tracks, k);
     if (n_seeds == 0) continue;
-    if (std::getenv("UNO_PM_TRACKS")) {
-      for (int s = 0; s < n_seeds && s < 30; ++s) {
-        PhotometricPoint point;
-        point.host_keyframe = k;
-        point.xy_host = seeds_[static_cast<std::size_t>(s)].xy;
-        Vec2 uv;
-        (void)camera_->distort(point.xy_host, &uv);
-        point.uv_host_px = uv;
-        point.inv_depth_per_m = seeds_[static_cast<std::size_t>(s)].inv_depth_per_m;
-        if (!problem.add_photometric_point(point).ok()) return;
-      }
-      continue;
-    }
     for (int i = 0; i < slot->num_points; ++i) {
       const Vec2& xy = slot->xy[static_cast<std::size_t>(i)];
       int nearest = 0;

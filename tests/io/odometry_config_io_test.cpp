@@ -55,6 +55,24 @@ TEST(OdometryConfig, MarginalisationSwitch) {
   EXPECT_NE(bad.error().message.find("marginalise_keyframes"), std::string::npos);
 }
 
+TEST(OdometryConfig, WindowTermsAndPhotometricWeight) {
+  const ScratchDir dir("config");
+  EXPECT_EQ(OdometryConfig{}.backend, WindowTerms::kReprojection);
+  auto both = load(dir, "backend: both\nphotometric_weight: 0.5\n");
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  EXPECT_EQ(both->backend, WindowTerms::kBoth);
+  EXPECT_EQ(both->photometric_weight, 0.5);
+  auto photometric = load(dir, "backend: photometric\n");
+  ASSERT_TRUE(photometric.ok()) << photometric.error().message;
+  EXPECT_EQ(photometric->backend, WindowTerms::kPhotometric);
+  auto bad = load(dir, "backend: direct\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("backend"), std::string::npos);
+  auto negative = load(dir, "photometric_weight: -1\n");
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.error().message.find("photometric_weight"), std::string::npos);
+}
+
 TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
   const ScratchDir dir("config");
   auto config = load(dir, "bundle_adjustment: maybe\n");

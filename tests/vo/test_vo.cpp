@@ -177,6 +177,35 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
   }
 }
 
+// The same with the photometric term in the window: its solve reads the
+// keyframes' stored images on whichever thread runs it, and gives the same
+// bits; the summary names the terms that ran.
+TEST(VoSynthetic, PhotometricBackEndGivesTheSameBitsOnEveryThreadCount) {
+  SyntheticConfig sequence_config;
+  sequence_config.profile = MotionProfile::kCar;
+  sequence_config.frames = 16;
+  std::vector<PoseEstimate> inline_estimates;
+  for (const int threads : {1, 4}) {
+    auto sequence = SyntheticSequence::create(sequence_config);
+    ASSERT_TRUE(sequence.ok());
+    OdometryConfig config;
+    config.threads = threads;
+    config.backend = WindowTerms::kBoth;
+    auto run = run_vo(**sequence, config);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    EXPECT_NE(run->summary.find("window terms: both (mean final cost per solve: reprojection "), std::string::npos)
+        << run->summary;
+    const std::vector<PoseEstimate>& estimates = run->sink.estimates;
+    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(sequence_config.frames));
+    if (threads == 1) {
+      inline_estimates = estimates;
+      continue;
+    }
+    for (std::size_t i = 0; i < estimates.size(); ++i)
+      EXPECT_EQ(estimates[i].T_world_cam.matrix(), inline_estimates[i].T_world_cam.matrix()) << "frame " << i;
+  }
+}
+
 // Tracking lost on a blank stretch: the frames until the re-initialisation
 // know only their rotation, and they move on at the speed the camera had
 // rather than stopping dead (which would offset every later pose by the
