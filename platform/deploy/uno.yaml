@@ -12,3 +12,5 @@ bundle_adjustment: true    # false: front-end poses only (no window BA)
 marginalise_keyframes: false # true: a keyframe leaving the window becomes a prior on the rest
 depth_prior_weight: 0.003  # with --depth-prior: x the balanced prior weight [0, 1000]
 depth_prior_one_map: false # with --depth-prior: true when the maps share one affine map (GT/stereo depth)
+backend: reprojection      # window BA terms: reprojection | photometric | both (src/backend/README.md)
+photometric_weight: 1.0    # with backend photometric|both: alpha, x the balanced weight [0, 1000]

@@ -47,6 +47,8 @@ TEST(DeployFiles, ExampleConfigParses) {
   EXPECT_TRUE(config->bundle_adjustment);
   EXPECT_EQ(config->depth_prior_weight, defaults.depth_prior_weight);
   EXPECT_EQ(config->depth_prior_one_map, defaults.depth_prior_one_map);
+  EXPECT_EQ(config->backend, defaults.backend);
+  EXPECT_EQ(config->photometric_weight, defaults.photometric_weight);
 }
 
 TEST(DeployFiles, UnitHasTheRealTimeSettings) {
