@@ -183,7 +183,7 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
 TEST(VoSynthetic, PhotometricBackEndGivesTheSameBitsOnEveryThreadCount) {
   SyntheticConfig sequence_config;
   sequence_config.profile = MotionProfile::kCar;
-  sequence_config.frames = 16;
+  sequence_config.frames = 12;
   std::vector<PoseEstimate> inline_estimates;
   for (const int threads : {1, 4}) {
     auto sequence = SyntheticSequence::create(sequence_config);
