@@ -14,3 +14,5 @@ depth_prior_weight: 0.003  # with --depth-prior: x the balanced prior weight [0,
 depth_prior_one_map: false # with --depth-prior: true when the maps share one affine map (GT/stereo depth)
 graph: chain               # window pose edges: chain (none), dense (every pair), gumbel (a model's graph scorer)
 graph_samples: 1           # gumbel: Gumbel draws per pair, majority kept; 1 = the noise-free limit [1, 1001]
+backend: reprojection      # window BA terms: reprojection | photometric | both (src/backend/README.md)
+photometric_weight: 1.0    # with backend photometric|both: alpha, x the balanced weight [0, 1000]

@@ -6,6 +6,7 @@ target_sources(uno_vo PRIVATE
   ground_plane.cpp
   graph_pair_scorer.cpp
   initialiser.cpp
+  keyframe_images.cpp
   keyframe_policy.cpp
   landmark_triangulation.cpp
   moe_frontend.cpp

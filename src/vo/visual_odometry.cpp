@@ -46,7 +46,13 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.edges.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.edges.weight = vo_params::kPairEdgeWeight;
   backend_.set_graph(expert_, pair_scorer_);
-  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
+  bundle.terms = config.backend;
+  // alpha times the weight that balances an intensity error of
+  // kPhotometricSigma against a reprojection error of 1 px.
+  const double balance = px_to_norm(vo_params::kPhotometricPixelSigmaPx) / vo_params::kPhotometricSigma;
+  bundle.adjuster.photometric_weight = config.photometric_weight * balance * balance;
+  bundle.adjuster.brightness_prior_weight = bundle.adjuster.photometric_weight * vo_params::kBrightnessPriorPixels;
+  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook);
 }
 
 std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {
@@ -89,6 +95,7 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   backend_.clear();
   pending_.clear();
   detect(frame.index, T_world_cam);
+  backend_.store_reference(frame.index, tracker_.pyramid());
   initialiser_.start_reference(frame.index, T_world_cam, tracks_.size());
   moe_.hold_reference();
   phase_ = Phase::kInitialising;
@@ -182,7 +189,7 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
     samples = fitter_.samples(tracks_.size());
   }
   moe_.keep_keyframe();
-  backend_.add_keyframe(keyframe, tracks_, samples);
+  backend_.add_keyframe(keyframe, tracks_, samples, tracker_.pyramid());
   return ok_status();
 }
 
@@ -223,7 +230,7 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
-  std::string text = line + backend_.timing_summary() + backend_.graph_summary();
+  std::string text = line + backend_.timing_summary() + backend_.graph_summary() + backend_.terms_summary();
   if (moe_.active()) {
     std::snprintf(line, sizeof line, ", %llu lost frame(s) seeded by a learned expert",
                   static_cast<unsigned long long>(moe_.usage().learned_seeds()));

@@ -48,16 +48,24 @@
 // problem is the one without a graph, bit for bit. The expert and the
 // scorer run in prepare(), on the front-end thread, as the initialiser's
 // expert does: they are never used from two threads.
+// Photometric term (options.terms photometric or both, with the keyframes'
+// images, vo/keyframe_images.hpp): each window keyframe hosts its selected
+// pixels, their inverse depth started from the nearest tracked landmark in
+// that keyframe (image distance), and the adjuster warps them into the
+// other keyframes. With terms = photometric the tracks' observations (and
+// depth priors) stay out: the landmarks then only follow their hosts.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "backend/bundle_adjuster.hpp"
 #include "backend/bundle_problem.hpp"
 #include "experts/pose_expert.hpp"
 #include "pipeline/stage_worker.hpp"
 #include "uno/odometry_config.hpp"
+#include "vo/keyframe_images.hpp"
 #include "vo/keyframe_window.hpp"
 #include "vo/pair_edges.hpp"
 #include "vo/pair_scorer.hpp"
@@ -88,6 +96,8 @@ struct WindowBundleOptions {
   int graph_samples = 1;
   std::uint64_t graph_seed = 0;  // with the pair's frame indices: the vote's and the expert's seeds
   PairEdgeOptions edges;
+  // The data terms (uno/odometry_config.hpp).
+  WindowTerms terms = WindowTerms::kReprojection;
 };
 
 struct WindowBundleReport {
@@ -104,6 +114,8 @@ struct WindowBundleReport {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::int64_t solve_ns = 0;  // wall time of run() (statistics only: no decision reads it)
+  int photometric_points = 0;  // with a residual at level 0
+  BundleTermCosts final_terms;
 };
 
 class WindowBundle final : public pipeline::StageJob {
@@ -112,13 +124,19 @@ class WindowBundle final : public pipeline::StageJob {
   // fixed-capacity objects).
   // max_tracks: the most tracks a window keyframe holds (the pair edges'
   // correspondence buffers).
-  void configure(const WindowBundleOptions& options, int max_tracks = 0);
+  void configure(const WindowBundleOptions& options, int max_tracks = kMaxWindowLandmarks);
   // The pair graph's expert and scorer (not owned; must outlive this
   // object). Without an expert no pair gets an edge; the gumbel policy
   // keeps nothing without a scorer.
   void set_graph(PoseExpert* expert, PairScorer* scorer) {
     expert_ = expert;
     scorer_ = scorer;
+  }
+  // The keyframes' images and the camera of the photometric term (not
+  // owned; nullptr: no photometric term).
+  void set_images(const KeyframeImages* images, const Camera* camera) {
+    images_ = images;
+    camera_ = camera;
   }
 
   WindowBundleReport optimise(KeyframeWindow& window, TrackSet& tracks);
@@ -147,6 +165,12 @@ class WindowBundle final : public pipeline::StageJob {
   bool attach_prior(const KeyframeWindow& window);
   void add_prior(const WindowKeyframe& host, float sample, BundleLandmark* landmark) const;
   void write_back(KeyframeWindow& window, TrackSet& tracks) const;
+  bool photometric() const { return options_.terms != WindowTerms::kReprojection && images_ != nullptr; }
+  bool reprojection() const { return options_.terms != WindowTerms::kPhotometric; }
+  // The images and the photometric points of every window keyframe stored.
+  void add_photometric_points(const KeyframeWindow& window, const TrackSet& tracks);
+  // Keyframe k's tracked landmarks as (bearing, inverse depth) into seeds_; returns how many.
+  int collect_depth_seeds(const KeyframeWindow& window, const TrackSet& tracks, int k);
 
   std::unique_ptr<BundleProblem> problem_;
   std::unique_ptr<BundleAdjuster> adjuster_;
@@ -158,6 +182,13 @@ class WindowBundle final : public pipeline::StageJob {
   PairEdges pair_edges_;
   PoseExpert* expert_ = nullptr;
   PairScorer* scorer_ = nullptr;
+  const KeyframeImages* images_ = nullptr;
+  const Camera* camera_ = nullptr;
+  struct DepthSeed {
+    Vec2 xy;
+    double inv_depth_per_m;
+  };
+  std::vector<DepthSeed> seeds_;  // one keyframe's, sized in configure()
 };
 
 }  // namespace uno

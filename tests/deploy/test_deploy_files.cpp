@@ -49,6 +49,8 @@ TEST(DeployFiles, ExampleConfigParses) {
   EXPECT_EQ(config->depth_prior_one_map, defaults.depth_prior_one_map);
   EXPECT_EQ(config->graph, defaults.graph);
   EXPECT_EQ(config->graph_samples, defaults.graph_samples);
+  EXPECT_EQ(config->backend, defaults.backend);
+  EXPECT_EQ(config->photometric_weight, defaults.photometric_weight);
 }
 
 TEST(DeployFiles, UnitHasTheRealTimeSettings) {
