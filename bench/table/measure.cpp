@@ -76,6 +76,7 @@ RunMetrics measure(const SequenceSpec& spec, PipelineKind kind, const MeasureOpt
   m.height = recording->camera->height();
   fill_timing(*recording, *replayed, &m);
   fill_allocations(*replayed, &m);
+  m.has_stages = uno_stage_profile(**created, &m.stages);
   if (recording->groundtruth) {
     evaluate_accuracy(replayed->estimate, *recording->groundtruth, &m);
   } else {

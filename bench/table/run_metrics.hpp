@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "uno/stage_profile.hpp"
+
 namespace uno::bench {
 
 constexpr int kMessageCapacity = 240;
@@ -32,6 +34,9 @@ struct RunMetrics {
   double rss_start_mb = 0;  // resident set when the pipeline is created (frames loaded)
   double peak_rss_mb = 0;   // filled in by the parent from wait4()
   double pipeline_rss_mb = 0;  // peak_rss_mb - rss_start_mb: what the pipeline added
+
+  bool has_stages = false;  // uno only: CPU time per VO stage (uno::Odometry::stage_profile)
+  StageProfile stages{};
 
   bool has_ate = false;
   char accuracy_note[kMessageCapacity] = {};  // why there is no ATE (no ground truth, evaluation refused)

@@ -11,6 +11,7 @@ class UnoPipeline final : public pipeline::FrameProcessor {
   explicit UnoPipeline(std::unique_ptr<Odometry> odometry) : odometry_(std::move(odometry)) {}
   Status process(const Frame& frame, PoseSink& sink) override { return odometry_->process(frame, sink); }
   Status finish(PoseSink& sink) override { return odometry_->finish(sink); }
+  StageProfile stage_profile() const { return odometry_->stage_profile(); }
 
  private:
   std::unique_ptr<Odometry> odometry_;
@@ -24,6 +25,13 @@ Result<std::unique_ptr<pipeline::FrameProcessor>> make_uno_pipeline(const Camera
   auto odometry = Odometry::create(camera, config);
   if (!odometry.ok()) return odometry.error();
   return std::unique_ptr<pipeline::FrameProcessor>(std::make_unique<UnoPipeline>(std::move(*odometry)));
+}
+
+bool uno_stage_profile(const pipeline::FrameProcessor& processor, StageProfile* out) {
+  const auto* uno = dynamic_cast<const UnoPipeline*>(&processor);
+  if (uno == nullptr) return false;
+  *out = uno->stage_profile();
+  return true;
 }
 
 }  // namespace uno::bench

@@ -19,6 +19,7 @@
 #include "uno/odometry_config.hpp"
 #include "uno/pose_sink.hpp"
 #include "uno/result.hpp"
+#include "uno/stage_profile.hpp"
 #include "uno/stage_thread_hook.hpp"
 
 namespace uno {
@@ -57,6 +58,9 @@ class Odometry {
   Status finish(PoseSink& sink);
 
   const OdometryStats& stats() const;
+  // CPU time per stage so far (see uno/stage_profile.hpp); read it between
+  // frames or after finish(), not while a frame is being processed.
+  StageProfile stage_profile() const;
   // One line on how tracking went (re-initialisations, degeneracies seen).
   std::string summary() const;
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -54,6 +55,22 @@ class RunSink final : public PoseSink {
   std::unique_ptr<TrajectoryFileSink> file_;
   Trajectory trajectory_;
 };
+
+// --stats: one row per VO stage that ran: runs, p50, p99, max, total and
+// the mean per frame over `frames`.
+std::string stage_profile_table(const StageProfile& profile, std::uint64_t frames) {
+  std::string table = "vo stage (thread CPU) runs    p50 ms    p99 ms    max ms  total ms  ms/frame\n";
+  char row[160];
+  for (int s = 0; s < kVoStageCount; ++s) {
+    const StageTiming& t = profile[static_cast<std::size_t>(s)];
+    if (t.runs == 0) continue;
+    const double per_frame = frames > 0 ? t.total_ms / static_cast<double>(frames) : 0.0;
+    std::snprintf(row, sizeof row, "%-17s %9llu %9.3f %9.3f %9.3f %9.1f %9.3f\n", to_string(static_cast<VoStage>(s)),
+                  static_cast<unsigned long long>(t.runs), t.median_ms, t.p99_ms, t.max_ms, t.total_ms, per_frame);
+    table += row;
+  }
+  return table;
+}
 
 int fail(std::FILE* err, const Error& error) {
   std::fprintf(err, "uno run: %s\n", error.message.c_str());
@@ -238,7 +255,10 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
                frames > 0 ? timed.elapsed_ms / static_cast<double>(frames) : 0.0);
   if (!options.quiet) std::fprintf(out, "%s\n", session.odometry->summary().c_str());
   if (!options.quiet || report.frames_dropped > 0) print_pipeline(out, report);
-  if (options.stats) std::fputs(pipeline::latency_table(report.latency).c_str(), out);
+  if (options.stats) {
+    std::fputs(pipeline::latency_table(report.latency).c_str(), out);
+    std::fputs(stage_profile_table(session.odometry->stage_profile(), stats.frames).c_str(), out);
+  }
   if (!options.quiet) std::fprintf(out, "depth prior: %s\n", session.depth_prior->describe().c_str());
   const Trajectory& estimate = session.sink->trajectory();
   if (session.opened.groundtruth && !estimate.empty()) print_evaluation(out, estimate, *session.opened.groundtruth);

@@ -8,6 +8,7 @@ target_sources(uno_vo PRIVATE
   odometry.cpp
   odometry_config.cpp
   pending_frame_poser.cpp
+  stage_times.cpp
   track_pnp.cpp
   track_set.cpp
   tracker.cpp

@@ -9,7 +9,8 @@
 namespace uno {
 
 Status BackendScheduler::configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks,
-                                   bool with_samples, StageThreadHook* thread_hook) {
+                                   bool with_samples, StageThreadHook* thread_hook, StageTimes* times) {
+  times_ = times;
   bundle_adjustment_ = config.bundle_adjustment;
   window_.configure(max_tracks, with_samples);
   bundle_.configure(options);
@@ -53,6 +54,7 @@ std::optional<HeldKeyframe> BackendScheduler::collect(TrackSet& tracks, bool* re
   wait_ns_.record(pipeline::stage_now_ns() - wait_start_ns);
   const WindowBundleReport report = bundle_.apply(window_, tracks);
   solve_ns_.record(report.solve_ns);
+  if (times_ != nullptr) times_->record(VoStage::kBundleSolve, report.solve_cpu_ns);
   if (report.solved) {
     ++solves_;
     held_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;

@@ -19,6 +19,7 @@
 #include "uno/odometry_config.hpp"
 #include "uno/pose_estimate.hpp"
 #include "vo/keyframe_window.hpp"
+#include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 #include "vo/window_bundle.hpp"
 
@@ -35,7 +36,7 @@ struct HeldKeyframe {
 class BackendScheduler {
  public:
   Status configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks, bool with_samples,
-                   StageThreadHook* thread_hook);
+                   StageThreadHook* thread_hook, StageTimes* times = nullptr);
 
   const KeyframeWindow& window() const { return window_; }
   // Empties the window (a new reference frame).
@@ -62,6 +63,7 @@ class BackendScheduler {
 
  private:
   bool bundle_adjustment_ = true;
+  StageTimes* times_ = nullptr;  // not owned: the solves' thread CPU time
   KeyframeWindow window_;
   WindowBundle bundle_;
   // After bundle_: destroyed first, so its thread is joined before the job goes.

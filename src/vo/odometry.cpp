@@ -23,6 +23,7 @@ Odometry::~Odometry() = default;
 Status Odometry::process(const Frame& frame, PoseSink& sink) { return impl_->vo.process(frame, sink); }
 Status Odometry::finish(PoseSink& sink) { return impl_->vo.finish(sink); }
 const OdometryStats& Odometry::stats() const { return impl_->vo.stats(); }
+StageProfile Odometry::stage_profile() const { return impl_->vo.stage_profile(); }
 std::string Odometry::summary() const { return impl_->vo.summary(); }
 
 }  // namespace uno

@@ -4,7 +4,8 @@
 
 namespace uno {
 
-Status Tracker::configure(const OdometryConfig& config, const PnpParams& pnp) {
+Status Tracker::configure(const OdometryConfig& config, const PnpParams& pnp, StageTimes* times) {
+  times_ = times;
   const int w = camera_.width();
   const int h = camera_.height();
   const int n = config.max_features;
@@ -24,7 +25,10 @@ Status Tracker::configure(const OdometryConfig& config, const PnpParams& pnp) {
 
 void Tracker::next_frame(const ImageView& image, TrackSet& tracks, const SE3* T_cam_world_pred) {
   current_pyramid_ ^= 1;
-  pyramids_[current_pyramid_].build(image);
+  {
+    const ScopedStageTimer timer(times_, VoStage::kPyramid);
+    pyramids_[current_pyramid_].build(image);
+  }
   if (have_previous_) track_features(tracks, T_cam_world_pred);
   have_previous_ = true;
 }
@@ -43,15 +47,17 @@ void Tracker::track_features(TrackSet& tracks, const SE3* T_cam_world_pred) {
   }
   const ImagePyramid& prev = pyramids_[current_pyramid_ ^ 1];
   const ImagePyramid& cur = pyramids_[current_pyramid_];
-  klt_.track(prev, cur, uv, std::span<Vec2f>(guess_uv_.data(), n), std::span<TrackStatus>(klt_status_.data(), n));
+  {
+    const ScopedStageTimer timer(times_, VoStage::kKlt);
+    klt_.track(prev, cur, uv, std::span<Vec2f>(guess_uv_.data(), n), std::span<TrackStatus>(klt_status_.data(), n));
+  }
+  if (affine_refinement_) refine_tracked(tracks, n);
 
   const std::span<Vec2> xy = tracks.xy_norm();
   for (int i = 0; i < n; ++i) {
     keep_[i] = 0;
     if (klt_status_[i] != TrackStatus::kTracked) continue;
     Vec2 xy_new;
-    // A refinement that fails leaves the KLT position (see the refiner).
-    if (affine_refinement_) (void)refiner_.refine(cur.level(0), &tracks.patch(i), &guess_uv_[i]);
     if (!camera_.undistort(guess_uv_[i].cast<double>(), &xy_new)) continue;
     uv[i] = guess_uv_[i];
     xy[i] = xy_new;
@@ -60,14 +66,34 @@ void Tracker::track_features(TrackSet& tracks, const SE3* T_cam_world_pred) {
   tracks.compact(std::span<const std::uint8_t>(keep_.data(), n));
 }
 
+// A refinement that fails leaves the KLT position (see the refiner).
+void Tracker::refine_tracked(TrackSet& tracks, int n) {
+  const ScopedStageTimer timer(times_, VoStage::kAffineRefinement);
+  const ImageView image = pyramids_[current_pyramid_].level(0);
+  for (int i = 0; i < n; ++i) {
+    if (klt_status_[i] == TrackStatus::kTracked) (void)refiner_.refine(image, &tracks.patch(i), &guess_uv_[i]);
+  }
+}
+
+// The templates of the tracks [first, size) just born at their corners.
+void Tracker::make_templates(TrackSet& tracks, int first) {
+  const ScopedStageTimer timer(times_, VoStage::kTemplates);
+  const ImageView image = pyramids_[current_pyramid_].level(0);
+  for (int i = first; i < tracks.size(); ++i) refiner_.make_template(image, tracks.uv_px()[i], &tracks.patch(i));
+}
+
 bool Tracker::detect(TrackSet& tracks, const TrackOrigin& origin) {
   const int free_slots = tracks.capacity() - tracks.size();
   if (free_slots <= 0) return false;
   const int n = tracks.size();
   const ImageView& image = pyramids_[current_pyramid_].level(0);
   std::copy(tracks.uv_px().begin(), tracks.uv_px().end(), existing_uv_.begin());
-  const int found = detector_.detect(image, std::span<const Vec2f>(existing_uv_.data(), n),
-                                     std::span<Corner>(corners_.data(), corners_.size()));
+  int found = 0;
+  {
+    const ScopedStageTimer timer(times_, VoStage::kCorners);
+    found = detector_.detect(image, std::span<const Vec2f>(existing_uv_.data(), n),
+                             std::span<Corner>(corners_.data(), corners_.size()));
+  }
   const int added = std::min(found, free_slots);
   for (int k = 0; k < added; ++k) {
     Vec2 xy;
@@ -75,12 +101,13 @@ bool Tracker::detect(TrackSet& tracks, const TrackOrigin& origin) {
     TrackOrigin o = origin;
     o.xy_norm = xy;
     tracks.add(next_track_id_++, corners_[k].uv_px, xy, o);
-    if (affine_refinement_) refiner_.make_template(image, corners_[k].uv_px, &tracks.patch(tracks.size() - 1));
   }
+  if (affine_refinement_) make_templates(tracks, n);
   return found > free_slots;
 }
 
 std::optional<SE3> Tracker::locate(TrackSet& tracks, const SE3& T_world_pred, std::uint64_t seed) {
+  const ScopedStageTimer timer(times_, VoStage::kPnp);
   const int n = tracks.size();
   const int m = pnp_.gather(tracks, tracks.ids(), tracks.xy_norm());
   PnpResult r = pnp_.refine(m, T_world_pred.inverse());

@@ -18,6 +18,7 @@
 #include "uno/image_view.hpp"
 #include "uno/odometry_config.hpp"
 #include "vo/track_pnp.hpp"
+#include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 
 namespace uno {
@@ -26,7 +27,8 @@ class Tracker {
  public:
   explicit Tracker(const Camera& camera) : camera_(camera) {}
 
-  Status configure(const OdometryConfig& config, const PnpParams& pnp);
+  // times (not owned, may be nullptr): where the stages' CPU time is recorded.
+  Status configure(const OdometryConfig& config, const PnpParams& pnp, StageTimes* times = nullptr);
 
   // Builds the frame's pyramid and moves the tracks into it (from the
   // second frame on); tracks KLT loses or that leave the camera's domain
@@ -48,8 +50,13 @@ class Tracker {
 
  private:
   void track_features(TrackSet& tracks, const SE3* T_cam_world_pred);
+  // Out of line so that each is one frame in an instruction profile
+  // (bench/callgrind_stages.sh) rather than part of its caller.
+  [[gnu::noinline]] void refine_tracked(TrackSet& tracks, int n);
+  [[gnu::noinline]] void make_templates(TrackSet& tracks, int first);
 
   Camera camera_;
+  StageTimes* times_ = nullptr;
   bool affine_refinement_ = true;
   ImagePyramid pyramids_[2];
   int current_pyramid_ = 0;

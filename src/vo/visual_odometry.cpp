@@ -15,7 +15,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   pnp.inlier_threshold_norm = px_to_norm(vo_params::kPnpThresholdPx);
   pnp.min_inliers = vo_params::kPnpMinInliers;
   pnp.huber_delta_norm = px_to_norm(vo_params::kPnpHuberPx);
-  UNO_TRY(tracker_.configure(config, pnp));
+  UNO_TRY(tracker_.configure(config, pnp, &times_));
 
   ExpertConfig expert;
   expert.max_points = n;
@@ -33,7 +33,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.prior_weight = config.depth_prior_weight;
   bundle.marginalise = config.marginalise_keyframes;
-  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook);
+  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, thread_hook, &times_);
 }
 
 std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {
@@ -86,9 +86,16 @@ Status VisualOdometry::initialise(const Frame& frame, PoseOutput& out) {
     UNO_TRY(pending_.flush(0, initialiser_, out));
     return start_reference(frame, initialiser_.pose_by_rotation(initialiser_.R_ref_cam(), frame.index), out);
   }
-  const bool has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index));
+  bool has_baseline = false;
+  {
+    const ScopedStageTimer timer(&times_, VoStage::kInitialisation);
+    has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index));
+  }
   // A recovery with a depth prior reads it at the tracks now, for the scale.
-  if (has_baseline && fitter_.has_recovery_map()) UNO_TRY(fitter_.sample(frame, tracks_));
+  if (has_baseline && fitter_.has_recovery_map()) {
+    const ScopedStageTimer timer(&times_, VoStage::kDepthPrior);
+    UNO_TRY(fitter_.sample(frame, tracks_));
+  }
   if (has_baseline && initialiser_.initialise_map(tracks_, frame.index, fitter_, motion_)) {
     return start_tracking(frame, out);
   }
@@ -119,7 +126,10 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   }
   const SE3 T_world_cam = *located;
   motion_.advance(T_world_cam, frame.index);
-  triangulate_new_points(tracks_, T_world_cam, px_to_norm(vo_params::kTriangulationMaxReprojPx));
+  {
+    const ScopedStageTimer timer(&times_, VoStage::kTriangulation);
+    triangulate_new_points(tracks_, T_world_cam, px_to_norm(vo_params::kTriangulationMaxReprojPx));
+  }
 
   // New tracks start only at keyframes, so that every track's origin is a
   // window keyframe whose pose the bundle adjustment keeps up to date.
@@ -147,6 +157,7 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
   std::span<const float> samples;
   // Only the window bundle adjustment uses the prior: without it, no decode.
   if (fitter_.active() && config_.bundle_adjustment) {
+    const ScopedStageTimer timer(&times_, VoStage::kDepthPrior);
     UNO_TRY(fitter_.sample(frame, tracks_));
     fitter_.fit_keyframe(tracks_, T_world_cam, &keyframe);
     samples = fitter_.samples(tracks_.size());

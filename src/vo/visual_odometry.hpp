@@ -41,6 +41,7 @@
 #include "vo/motion_model.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
+#include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 #include "vo/tracker.hpp"
 
@@ -59,6 +60,7 @@ class VisualOdometry {
   Status finish(PoseSink& sink);
 
   const OdometryStats& stats() const { return stats_; }
+  StageProfile stage_profile() const { return times_.profile(); }
   std::string summary() const;
 
  private:
@@ -83,6 +85,7 @@ class VisualOdometry {
   OdometryConfig config_;
   Phase phase_ = Phase::kWaitingForReference;
   OdometryStats stats_;
+  StageTimes times_;
 
   TrackSet tracks_;
   Tracker tracker_;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pipeline/stage_clock.hpp"
+#include "vo/stage_times.hpp"
 
 namespace uno {
 
@@ -108,8 +109,10 @@ void WindowBundle::marginalise_oldest(const KeyframeWindow& window, const TrackS
 
 void WindowBundle::run() {
   const std::int64_t start_ns = pipeline::stage_now_ns();
+  const std::int64_t start_cpu_ns = thread_cpu_now_ns();
   const BundleReport solved = adjuster_->solve(*problem_);
   report_.solve_ns = pipeline::stage_now_ns() - start_ns;
+  report_.solve_cpu_ns = thread_cpu_now_ns() - start_cpu_ns;
   report_.iterations = solved.iterations;
   report_.initial_cost = solved.initial_cost;
   report_.final_cost = solved.final_cost;

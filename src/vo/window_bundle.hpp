@@ -83,6 +83,7 @@ struct WindowBundleReport {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::int64_t solve_ns = 0;  // wall time of run() (statistics only: no decision reads it)
+  std::int64_t solve_cpu_ns = 0;  // CPU time of run() on the thread that ran it
 };
 
 class WindowBundle final : public pipeline::StageJob {

@@ -143,6 +143,33 @@ TEST(VoSynthetic, SameInputGivesTheSameBits) {
   }
 }
 
+// The stage profile counts each stage where it ran: the pyramid every
+// frame, KLT and the refinement from the second frame on, the corners at
+// least at the reference, and every window solve; times are ordered.
+TEST(VoSynthetic, StageProfileCountsEveryStageWhereItRan) {
+  SyntheticConfig config;
+  config.profile = MotionProfile::kDrone;
+  config.frames = 30;
+  auto sequence = SyntheticSequence::create(config);
+  ASSERT_TRUE(sequence.ok());
+  auto run = run_vo(**sequence);
+  ASSERT_TRUE(run.ok());
+  const auto stage = [&](VoStage s) { return run->stages[static_cast<std::size_t>(s)]; };
+  EXPECT_EQ(stage(VoStage::kPyramid).runs, 30u);
+  EXPECT_EQ(stage(VoStage::kKlt).runs, 29u);
+  EXPECT_EQ(stage(VoStage::kAffineRefinement).runs, 29u);
+  EXPECT_GE(stage(VoStage::kCorners).runs, 1u);
+  EXPECT_EQ(stage(VoStage::kTemplates).runs, stage(VoStage::kCorners).runs);
+  EXPECT_GT(stage(VoStage::kBundleSolve).runs, 0u);
+  EXPECT_EQ(stage(VoStage::kDepthPrior).runs, 0u);  // no prior
+  for (const StageTiming& t : run->stages) {
+    EXPECT_LE(t.median_ms, t.p99_ms);
+    EXPECT_LE(t.p99_ms, t.max_ms);
+    EXPECT_LE(t.max_ms, t.total_ms + 1e-9);
+  }
+  EXPECT_GT(stage(VoStage::kKlt).total_ms, 0.0);
+}
+
 // The back-end stage (threads >= 4: the window solve on its own thread,
 // collected at the next frame) gives the inline run's estimates bit for
 // bit; every frame comes out once, in index order, including a keyframe

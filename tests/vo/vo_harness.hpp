@@ -31,6 +31,7 @@ class RecordingSink final : public PoseSink {
 struct VoRun {
   RecordingSink sink;
   OdometryStats stats;
+  StageProfile stages{};
   std::string summary;
 };
 
@@ -47,6 +48,7 @@ inline Result<VoRun> run_vo(FrameSource& source, const OdometryConfig& config = 
   }
   UNO_TRY((*odometry)->finish(run.sink));
   run.stats = (*odometry)->stats();
+  run.stages = (*odometry)->stage_profile();
   run.summary = (*odometry)->summary();
   return run;
 }
