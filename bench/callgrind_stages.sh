@@ -49,7 +49,9 @@ for s in "${sources[@]}"; do
   frames=$(sed -n 's/^frames \([0-9]*\) .*/\1/p' "$work/log" | head -1)
   callgrind_annotate --inclusive=yes --threshold=100 "$out" > "$work/annotated" 2>/dev/null
   ir_of() {  # inclusive Ir of the first line naming the function, 0 if absent
-    grep -F ":$1" "$work/annotated" | head -1 | awk '{gsub(",", "", $1); print $1 + 0}' || echo 0
+    local ir
+    ir=$(grep -F ":$1" "$work/annotated" | head -1 | awk '{gsub(",", "", $1); print $1}')
+    echo "${ir:-0}"
   }
   total=$(( $(ir_of "uno::Odometry::process(") + $(ir_of "uno::Odometry::finish(") ))
   row="| $(basename "$s") | $frames | $(awk -v t="$total" -v f="$frames" 'BEGIN { printf "%.2f", t / f / 1e6 }')"
