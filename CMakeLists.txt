@@ -6,6 +6,7 @@ project(uno VERSION 0.1.0 LANGUAGES CXX
 option(UNO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(UNO_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(UNO_WERROR "Treat warnings as errors (CI sets this)" OFF)
+option(UNO_SIMD "Front-end pixel kernels also for AVX2 (x86-64) / NEON (armhf), picked at run time (src/frontend/kernels)" ON)
 option(UNO_WITH_V4L2 "Build the V4L2 capture adapter (platform/v4l2; Linux only)" ON)
 # libcamera: ON when pkg-config finds it (Debian: libcamera-dev), as V4L2 is
 # ON on Linux; ON without it is an error rather than a silent OFF.

@@ -1,8 +1,11 @@
 #include "frontend/affine_patch_refiner.hpp"
 
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
 #include <cstdint>
+
+#include "frontend/kernels/frontend_kernels.hpp"
 
 namespace uno {
 namespace {
@@ -42,56 +45,60 @@ bool warped_patch_inside(const ImageView& image, const Eigen::Matrix2d& M, const
   return true;
 }
 
-// Bilinear sample of a u8 image; false when the 2x2 neighbourhood leaves it.
-bool bilinear(const ImageView& image, double x, double y, double* value) {
-  if (!inside(image, x, y)) return false;
-  *value = bilinear_inside(image, x, y);
-  return true;
+// The template's values and central differences at (cx, cy), whose
+// stencils (one pixel beyond the patch) are inside the image. At an integer
+// position (a corner's) every bilinear sample is the pixel itself, exactly
+// ((1 - 0) p + 0 q = p), so the pixels are read without the arithmetic.
+void sample_template(const ImageView& image, double cx, double cy, PatchTemplate* t) {
+  const bool integral = cx == std::floor(cx) && cy == std::floor(cy);
+  const auto at = [&](double x, double y) -> double {
+    if (!integral) return bilinear_inside(image, x, y);
+    return image.row(static_cast<int>(y))[static_cast<int>(x)];
+  };
+  std::size_t k = 0;
+  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
+    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
+      t->value[k] = static_cast<float>(at(cx + x, cy + y));
+      t->gx[k] = static_cast<float>(0.5 * (at(cx + x + 1, cy + y) - at(cx + x - 1, cy + y)));
+      t->gy[k] = static_cast<float>(0.5 * (at(cx + x, cy + y + 1) - at(cx + x, cy + y - 1)));
+    }
+  }
 }
 
-// d residual / d (M00, M01, M10, M11, cx, cy, b) at the identity warp.
-Vec7 steepest_descent(const PatchTemplate& t, int k, int x, int y) {
-  const double gx = t.gx[static_cast<std::size_t>(k)];
-  const double gy = t.gy[static_cast<std::size_t>(k)];
-  Vec7 sd;
-  sd << gx * x, gx * y, gy * x, gy * y, gx, gy, 1.0;
-  return sd;
+// sum_x SD(x) SD(x)^T over the template, in pixel order; SD is
+// d residual / d (M00, M01, M10, M11, cx, cy, b) at the identity warp. Only
+// the upper triangle is summed and then mirrored: each entry is the same
+// sum of the same products (IEEE multiplication commutes) as the full
+// outer-product sum, for half the work.
+Mat7 template_hessian(const PatchTemplate& t) {
+  Mat7 H = Mat7::Zero();
+  std::size_t k = 0;
+  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
+    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
+      const double gx = t.gx[k];
+      const double gy = t.gy[k];
+      const std::array<double, kAffineUnknowns> sd = {gx * x, gx * y, gy * x, gy * y, gx, gy, 1.0};
+      for (int i = 0; i < kAffineUnknowns; ++i) {
+        for (int j = i; j < kAffineUnknowns; ++j) {
+          H(i, j) += sd[static_cast<std::size_t>(i)] * sd[static_cast<std::size_t>(j)];
+        }
+      }
+    }
+  }
+  for (int i = 0; i < kAffineUnknowns; ++i) {
+    for (int j = 0; j < i; ++j) H(i, j) = H(j, i);
+  }
+  return H;
 }
 
 // One Gauss-Newton gradient, sum_x SD(x)^T r(x), over the warped patch;
-// false when a sample leaves the image. The sums over each row are taken
-// first and weighted by the row's y once, which halves the multiplies.
+// false when a sample leaves the image.
 bool gradient(const ImageView& image, const PatchTemplate& t, const Eigen::Matrix2d& M, const Eigen::Vector2d& c,
               double offset, Vec7* g) {
   if (!warped_patch_inside(image, M, c)) return false;
-  double s_gx_x = 0.0, s_gx_y = 0.0, s_gy_x = 0.0, s_gy_y = 0.0, s_gx = 0.0, s_gy = 0.0, s_r = 0.0;
-  std::size_t k = 0;
-  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
-    double row_gx = 0.0, row_gy = 0.0, row_gx_x = 0.0, row_gy_x = 0.0, row_r = 0.0;
-    // Warped position of the row's first pixel, then one column step each.
-    double px = c.x() + M(0, 0) * -kAffinePatchHalf + M(0, 1) * y;
-    double py = c.y() + M(1, 0) * -kAffinePatchHalf + M(1, 1) * y;
-    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
-      const double r = bilinear_inside(image, px, py) - t.value[k] - offset;
-      const double gx_r = t.gx[k] * r;
-      const double gy_r = t.gy[k] * r;
-      row_gx += gx_r;
-      row_gy += gy_r;
-      row_gx_x += gx_r * x;
-      row_gy_x += gy_r * x;
-      row_r += r;
-      px += M(0, 0);
-      py += M(1, 0);
-    }
-    s_gx_x += row_gx_x;
-    s_gy_x += row_gy_x;
-    s_gx_y += row_gx * y;
-    s_gy_y += row_gy * y;
-    s_gx += row_gx;
-    s_gy += row_gy;
-    s_r += row_r;
-  }
-  *g << s_gx_x, s_gx_y, s_gy_x, s_gy_y, s_gx, s_gy, s_r;
+  const frontend_kernels::AffineTemplateView view{t.value.data(), t.gx.data(), t.gy.data(), kAffinePatchHalf};
+  const frontend_kernels::AffineWarp warp{M(0, 0), M(0, 1), M(1, 0), M(1, 1), c.x(), c.y()};
+  frontend_kernels::active().affine_gradient(image, view, warp, offset, g->data());
   return true;
 }
 
@@ -103,24 +110,12 @@ void AffinePatchRefiner::make_template(const ImageView& image, const Vec2f& uv_p
   t->offset = 0.0;
   const double cx = uv_px.x();
   const double cy = uv_px.y();
-  Mat7 H = Mat7::Zero();
-  int k = 0;
-  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
-    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
-      double c, left, right, up, down;
-      if (!bilinear(image, cx + x, cy + y, &c) || !bilinear(image, cx + x - 1, cy + y, &left) ||
-          !bilinear(image, cx + x + 1, cy + y, &right) || !bilinear(image, cx + x, cy + y - 1, &up) ||
-          !bilinear(image, cx + x, cy + y + 1, &down)) {
-        return;
-      }
-      const std::size_t i = static_cast<std::size_t>(k);
-      t->value[i] = static_cast<float>(c);
-      t->gx[i] = static_cast<float>(0.5 * (right - left));
-      t->gy[i] = static_cast<float>(0.5 * (down - up));
-      const Vec7 sd = steepest_descent(*t, k, x, y);
-      H += sd * sd.transpose();
-    }
-  }
+  // The stencils reach one pixel beyond the patch; the extremes decide
+  // (written so that NaN fails).
+  constexpr double kReach = kAffinePatchHalf + 1;
+  if (!inside(image, cx - kReach, cy - kReach) || !inside(image, cx + kReach, cy + kReach)) return;
+  sample_template(image, cx, cy, t);
+  const Mat7 H = template_hessian(*t);
   // The affine part's columns scale with x, y (up to 7 px): compare the
   // smallest eigenvalue per pixel with the translation's own scale. It
   // exceeds the bound exactly when H less the bound is positive definite,

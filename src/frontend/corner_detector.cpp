@@ -8,7 +8,6 @@
 #include <string>
 #include <limits>
 
-#include "frontend/gradient.hpp"
 #include "frontend/integer_math.hpp"
 
 namespace uno {
@@ -19,68 +18,6 @@ constexpr int kWindowRows = 2 * kCornerWindowRadius + 1;
 constexpr float kMaxScoreFloorGrey2 = 255.0f * 255.0f;
 
 using WindowRows = std::array<const std::int32_t*, kWindowRows>;
-
-using OlderRows = std::array<const std::int32_t*, kWindowRows - 1>;
-
-// Scharr products of one image row, shifted so that window sums fit int32.
-struct Products {
-  std::int32_t xx, xy, yy;
-};
-inline Products products_at(const std::uint8_t* above, const std::uint8_t* row, const std::uint8_t* below, int x) {
-  const ScharrGradient g = scharr_at(above, row, below, x);
-  return {(g.gx * g.gx) >> kCornerProductShift, (g.gx * g.gy) >> kCornerProductShift,
-          (g.gy * g.gy) >> kCornerProductShift};
-}
-
-// __restrict on every pointer parameter (and kept out of line, where the
-// qualifiers survive): u8 rows may alias anything, and without it the
-// compiler gives up on the alias checks instead of vectorising these loops.
-[[gnu::noinline]] void gradient_products(const std::uint8_t* __restrict above, const std::uint8_t* __restrict row,
-                       const std::uint8_t* __restrict below, int begin, int end, std::int32_t* __restrict xx,
-                       std::int32_t* __restrict xy, std::int32_t* __restrict yy) {
-  for (int x = begin; x < end; ++x) {
-    const Products p = products_at(above, row, below, x);
-    xx[x] = p.xx;
-    xy[x] = p.xy;
-    yy[x] = p.yy;
-  }
-}
-
-// The same products, plus the vertical [1 4 6 4 1] sums of xx and yy over
-// the four older rows (oldest first) and this one: one pass over the row
-// instead of a pass per stage.
-[[gnu::noinline]] void gradient_products_and_vertical(const std::uint8_t* __restrict above, const std::uint8_t* __restrict row,
-                                    const std::uint8_t* __restrict below, int begin, int end,
-                                    std::int32_t* __restrict xx, std::int32_t* __restrict xy,
-                                    std::int32_t* __restrict yy, const std::int32_t* __restrict xx0,
-                                    const std::int32_t* __restrict xx1, const std::int32_t* __restrict xx2,
-                                    const std::int32_t* __restrict xx3, const std::int32_t* __restrict yy0,
-                                    const std::int32_t* __restrict yy1, const std::int32_t* __restrict yy2,
-                                    const std::int32_t* __restrict yy3, std::int32_t* __restrict col_xx,
-                                    std::int32_t* __restrict col_yy) {
-  for (int x = begin; x < end; ++x) {
-    const Products p = products_at(above, row, below, x);
-    xx[x] = p.xx;
-    xy[x] = p.xy;
-    yy[x] = p.yy;
-    col_xx[x] = xx0[x] + 4 * (xx1[x] + xx3[x]) + 6 * xx2[x] + p.xx;
-    col_yy[x] = yy0[x] + 4 * (yy1[x] + yy3[x]) + 6 * yy2[x] + p.yy;
-  }
-}
-
-// [1 4 6 4 1] along the row for xx and yy, and their minimum, for columns
-// [begin, end).
-void binomial_horizontal(const std::int32_t* __restrict cxx, const std::int32_t* __restrict cyy, int begin, int end,
-                         std::int32_t* __restrict sxx, std::int32_t* __restrict syy,
-                         std::int32_t* __restrict bound) {
-  for (int x = begin; x < end; ++x) {
-    const std::int32_t a = cxx[x - 2] + 4 * (cxx[x - 1] + cxx[x + 1]) + 6 * cxx[x] + cxx[x + 2];
-    const std::int32_t c = cyy[x - 2] + 4 * (cyy[x - 1] + cyy[x + 1]) + 6 * cyy[x] + cyy[x + 2];
-    sxx[x] = a;
-    syy[x] = c;
-    bound[x] = std::min(a, c);
-  }
-}
 
 // The 5x5 binomial sum at one column.
 std::int32_t binomial_at(const WindowRows& r, int x) {
@@ -124,6 +61,7 @@ Status CornerDetector::configure(int width, int height, int cell_px, int border_
       !(params.min_distance_px >= 0.0f && params.min_distance_px <= static_cast<float>(kMaxImageWidth))) {
     return usage_error("CornerDetector: min_score_grey2 must be in [0, 65025] and min_distance_px in [0, 2048]");
   }
+  kernels_ = &frontend_kernels::active();
   width_ = width;
   height_ = height;
   cell_px_ = cell_px;
@@ -218,15 +156,15 @@ void CornerDetector::push_gradient_row(const ImageView& image, int y, int slot, 
   std::int32_t* xy = ring_row(ring_xy_, 0);
   std::int32_t* yy = ring_row(ring_yy_, 0);
   if (!window_full) {
-    gradient_products(above, centre, below, begin, end, xx, xy, yy);
+    kernels_->gradient_products(above, centre, below, begin, end, xx, xy, yy);
     return;
   }
   // The four older rows, oldest first: with this one they make the window
   // of row y - 2, whose vertical sums come out of the same pass.
-  gradient_products_and_vertical(above, centre, below, begin, end, xx, xy, yy, ring_row(ring_xx_, 4),
-                                 ring_row(ring_xx_, 3), ring_row(ring_xx_, 2), ring_row(ring_xx_, 1),
-                                 ring_row(ring_yy_, 4), ring_row(ring_yy_, 3), ring_row(ring_yy_, 2),
-                                 ring_row(ring_yy_, 1), col_xx_.data(), col_yy_.data());
+  kernels_->gradient_products_and_vertical(above, centre, below, begin, end, xx, xy, yy, ring_row(ring_xx_, 4),
+                                           ring_row(ring_xx_, 3), ring_row(ring_xx_, 2), ring_row(ring_xx_, 1),
+                                           ring_row(ring_yy_, 4), ring_row(ring_yy_, 3), ring_row(ring_yy_, 2),
+                                           ring_row(ring_yy_, 1), col_xx_.data(), col_yy_.data());
 }
 
 void CornerDetector::scan_row(int y, int oldest_slot) {
@@ -240,7 +178,8 @@ void CornerDetector::scan_row(int y, int oldest_slot) {
   // The vertical sums came with the newest products (push_gradient_row).
   // lambda_min <= min(a, c): a bound computed for the whole row in vector
   // code, so that most of a cell is rejected without the square root.
-  binomial_horizontal(col_xx_.data(), col_yy_.data(), x_begin, x_end, sum_xx_.data(), sum_yy_.data(), bound_.data());
+  kernels_->binomial_horizontal(col_xx_.data(), col_yy_.data(), x_begin, x_end, sum_xx_.data(), sum_yy_.data(),
+                                bound_.data());
   const std::int32_t* sxx = sum_xx_.data();
   const std::int32_t* syy = sum_yy_.data();
   const std::int32_t* bound = bound_.data();

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "frontend/frontend_types.hpp"
+#include "frontend/kernels/frontend_kernels.hpp"
 #include "uno/image_view.hpp"
 #include "uno/result.hpp"
 
@@ -107,6 +108,7 @@ class CornerDetector {
   void scan_row(int y, int oldest_slot);
   int select(std::span<Corner> out);
 
+  const frontend_kernels::KernelSet* kernels_ = nullptr;  // the pixel kernels (chosen once)
   int width_ = 0;
   int height_ = 0;
   int cell_px_ = 0;

@@ -4,15 +4,13 @@
 #include <cstring>
 #include <string>
 
+#include "frontend/kernels/frontend_kernels.hpp"
+
 namespace uno {
 namespace {
 
 constexpr int kKernelRadius = 2;
 static_assert(kPyramidBorderPx >= kKernelRadius, "the border must cover the kernel");
-// [1 4 6 4 1] in x and y sums to 256: one shift normalises, after adding
-// half of it for round-to-nearest.
-constexpr std::uint32_t kKernelShift = 8;
-constexpr std::uint32_t kKernelRound = 1u << (kKernelShift - 1);
 
 int next_level_side(int side) { return (side + 1) / 2; }
 
@@ -98,26 +96,9 @@ void ImagePyramid::fill_border(int l) {
 }
 
 void ImagePyramid::downsample(int dst_level) {
-  const ImageView& src = views_[static_cast<std::size_t>(dst_level - 1)];
-  const ImageView& dst = views_[static_cast<std::size_t>(dst_level)];
-  std::uint8_t* dst_pixels = interior(dst_level);
-  // The source border replicates its edge, so rows -2, -1, h, h+1 and the
-  // columns beyond either end read as the clamped image: no branches.
-  std::uint16_t* sums = row_sums_.data() + kKernelRadius;
-  const int sum_end = 2 * dst.width + kKernelRadius - 1;  // last column the horizontal pass reads
-  for (int y = 0; y < dst.height; ++y) {
-    const std::uint8_t* r2 = src.row(2 * y);
-    const std::ptrdiff_t s = src.stride_bytes;
-    for (int x = -kKernelRadius; x <= sum_end; ++x) {
-      sums[x] = static_cast<std::uint16_t>(r2[x - 2 * s] + 4 * (r2[x - s] + r2[x + s]) + 6 * r2[x] + r2[x + 2 * s]);
-    }
-    std::uint8_t* out = dst_pixels + static_cast<std::ptrdiff_t>(y) * dst.stride_bytes;
-    for (int x = 0; x < dst.width; ++x) {
-      const std::uint16_t* c = sums + 2 * x;
-      const std::uint32_t v = static_cast<std::uint32_t>(c[-2]) + 4u * (c[-1] + c[1]) + 6u * c[0] + c[2];
-      out[x] = static_cast<std::uint8_t>((v + kKernelRound) >> kKernelShift);
-    }
-  }
+  frontend_kernels::active().downsample(views_[static_cast<std::size_t>(dst_level - 1)],
+                                        views_[static_cast<std::size_t>(dst_level)], interior(dst_level),
+                                        row_sums_.data());
 }
 
 }  // namespace uno

@@ -10,52 +10,14 @@ namespace {
 
 static_assert(kMaxKltWindowHalf + 2 <= kPyramidBorderPx, "patches at the far margin must stay in the border");
 
-// Products of two int16 patch quantities (|value| <= 4080 = 255 in Q4) are
-// below 2^24, so 64 of them fit int32 exactly; chunks are added in int64.
-constexpr int kDotChunk = 64;
+using frontend_kernels::Dot3;
+using frontend_kernels::kDotChunk;
 // g = 32 * dI/dx (central difference of Q4 values), so sum g g^T is 1024
 // times the tensor in (grey level / px)^2.
 constexpr double kGradientScaleSq = 1024.0;
 // Solution scale: dI = g / 32, residual = (I - T) / 16, so
 // d = -(sum g g^T / 1024)^-1 sum g (I - T) / 512 = -2 (sum g g^T)^-1 sum g (I - T).
 constexpr double kUpdateScale = 2.0;
-
-struct Dot3 {
-  std::int64_t a = 0, b = 0, c = 0;
-};
-
-// (a . s, b . s, c . s) in one pass over s. n is a multiple of kDotChunk
-// (the patch buffers are padded with zeros to one), so every chunk is a
-// fixed-length vector loop (16-bit multiply-adds into int32).
-Dot3 dot3(const std::int16_t* __restrict a, const std::int16_t* __restrict b, const std::int16_t* __restrict c,
-          const std::int16_t* __restrict s, int n) {
-  Dot3 total;
-  for (int i = 0; i < n; i += kDotChunk) {
-    std::int32_t pa = 0, pb = 0, pc = 0;
-    for (int k = i; k < i + kDotChunk; ++k) {
-      pa += a[k] * s[k];
-      pb += b[k] * s[k];
-      pc += c[k] * s[k];
-    }
-    total.a += pa;
-    total.b += pb;
-    total.c += pc;
-  }
-  return total;
-}
-
-// One template row and its central differences over a whole padded row
-// (a vector trip count); `keep` is all ones on the patch and 0 on the
-// padding columns, which must not enter the sums.
-void template_row(const std::int16_t* __restrict up, const std::int16_t* __restrict mid,
-                  const std::int16_t* __restrict down, const std::int16_t* __restrict keep, int n,
-                  std::int16_t* __restrict t, std::int16_t* __restrict gx, std::int16_t* __restrict gy) {
-  for (int col = 0; col < n; ++col) {
-    t[col] = static_cast<std::int16_t>(mid[col] & keep[col]);
-    gx[col] = static_cast<std::int16_t>((mid[col + 1] - mid[col - 1]) & keep[col]);
-    gy[col] = static_cast<std::int16_t>((down[col] - up[col]) & keep[col]);
-  }
-}
 
 bool inside_image(const Vec2f& uv_px, const ImageView& image, float margin_px) {
   // Written so that NaN fails.
@@ -93,6 +55,7 @@ Status KltTracker::configure(int max_points, const KltParams& params) {
     return usage_error("KltTracker: epsilon_px must be > 0, min_eigen_grey2 >= 0, fb_threshold_px a number");
   }
   params_ = params;
+  kernels_ = &frontend_kernels::active();
   side_ = 2 * params.window_half + 1;
   stride_ = padded_patch_cols(side_);
   pixels_ = side_ * side_;
@@ -181,23 +144,18 @@ bool KltTracker::prepare_template(const ImageView& from, const Vec2f& from_uv, f
   template_centre_ = quantize_uv(from_uv);
   // One extra row/column on each side for the central differences.
   const std::int32_t ext_half_q7 = (params_.window_half + 1) * kSubpixelOne;
-  sample_patch(from, kPyramidBorderPx, {template_centre_.u_q7 - ext_half_q7, template_centre_.v_q7 - ext_half_q7},
-               ext_stride_, side_ + 2, template_ext_.data());
-  for (int row = 0; row < side_; ++row) {
-    const std::int16_t* up = template_ext_.data() + row * ext_stride_ + 1;
-    const std::int16_t* mid = up + ext_stride_;
-    const std::int16_t* down = mid + ext_stride_;
-    const auto o = static_cast<std::ptrdiff_t>(row * stride_);
-    template_row(up, mid, down, keep_columns_.data(), stride_, template_.data() + o, grad_x_.data() + o,
-                 grad_y_.data() + o);
-  }
+  kernels_->sample_patch(from, kPyramidBorderPx,
+                         {template_centre_.u_q7 - ext_half_q7, template_centre_.v_q7 - ext_half_q7}, ext_stride_,
+                         side_ + 2, template_ext_.data());
+  kernels_->template_rows(template_ext_.data(), ext_stride_, keep_columns_.data(), side_, stride_, template_.data(),
+                          grad_x_.data(), grad_y_.data());
   const std::int16_t* gx = grad_x_.data();
   const std::int16_t* gy = grad_y_.data();
   const std::int16_t* t = template_.data();
   const std::int16_t* ones = mask_.data();
-  const Dot3 with_t = dot3(gx, gy, ones, t, values_);
-  const Dot3 with_gx = dot3(gx, gy, ones, gx, values_);
-  const Dot3 with_gy = dot3(gy, ones, ones, gy, values_);
+  const Dot3 with_t = kernels_->dot3(gx, gy, ones, t, values_);
+  const Dot3 with_gx = kernels_->dot3(gx, gy, ones, gx, values_);
+  const Dot3 with_gy = kernels_->dot3(gy, ones, ones, gy, values_);
   sum_t_ = with_t.c;
   sum_gx_t_ = with_t.a;
   sum_gy_t_ = with_t.b;
@@ -249,8 +207,9 @@ KltTracker::LevelResult KltTracker::refine_level(const ImageView& from, const Im
       return result;
     }
     const FixedPointUv at_q7 = quantize_uv(at);
-    sample_patch(to, kPyramidBorderPx, {at_q7.u_q7 - half_q7, at_q7.v_q7 - half_q7}, stride_, side_, sample_.data());
-    const Dot3 with_sample = dot3(grad_x_.data(), grad_y_.data(), mask_.data(), sample_.data(), values_);
+    kernels_->sample_patch(to, kPyramidBorderPx, {at_q7.u_q7 - half_q7, at_q7.v_q7 - half_q7}, stride_, side_,
+                           sample_.data());
+    const Dot3 with_sample = kernels_->dot3(grad_x_.data(), grad_y_.data(), mask_.data(), sample_.data(), values_);
     std::int64_t b_x = with_sample.a - sum_gx_t_;
     std::int64_t b_y = with_sample.b - sum_gy_t_;
     if (params_.compensate_offset) {

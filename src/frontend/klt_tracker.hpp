@@ -46,6 +46,7 @@
 
 #include "frontend/fixed_point_patch.hpp"
 #include "frontend/frontend_types.hpp"
+#include "frontend/kernels/frontend_kernels.hpp"
 #include "frontend/image_pyramid.hpp"
 #include "uno/result.hpp"
 
@@ -126,6 +127,7 @@ class KltTracker {
   bool prepare_template(const ImageView& from, const Vec2f& from_uv, float* min_eigen_grey2);
 
   KltParams params_;
+  const frontend_kernels::KernelSet* kernels_ = nullptr;  // the pixel kernels (chosen once)
   int side_ = 0;    // 2 * window_half + 1
   int stride_ = 0;  // padded_patch_cols(side_): row stride of the patch buffers
   int pixels_ = 0;  // side_^2, the patch

@@ -7,6 +7,7 @@ uno_add_test(test_frontend
   test_klt_tracker.cpp
   test_affine_patch_refiner.cpp
   test_klt_drift.cpp
-  test_no_allocation.cpp LABELS unit cross)
+  test_no_allocation.cpp
+  test_frontend_kernels.cpp LABELS unit cross)
 target_link_libraries(test_frontend PRIVATE uno_tools)
 target_link_libraries(test_frontend PRIVATE uno_allocation_counter)

@@ -1,0 +1,7 @@
+// The AVX2 twin of reference/klt_sums.cpp: the same source, compiled for AVX2
+// (the headers first, as baseline code: see frontend_kernels.hpp).
+#include "frontend/kernels/frontend_kernels.hpp"
+
+#pragma GCC target("avx2")
+#define UNO_KERNEL_SET avx2
+#include "frontend/kernels/reference/klt_sums.cpp"

@@ -1,0 +1,68 @@
+// The affine refiner's per-iteration work (affine_patch_refiner.cpp):
+// resample the warped patch (bilinear, double) and sum the Gauss-Newton
+// gradient. Double arithmetic in the source's order: one IEEE operation
+// per source operation, the row sums in column order, so every kernel set
+// (and every target) gives the same bits.
+#include "frontend/kernels/reference/kernel_set.hpp"
+
+namespace uno::frontend_kernels::UNO_KERNEL_SET {
+namespace {
+
+// Bilinear sample at a position whose 2x2 neighbourhood is inside the
+// image (x, y >= 0, so truncation is the floor, without a libm call).
+double bilinear_inside(const ImageView& image, double x, double y) {
+  const int ix = static_cast<int>(x);
+  const int iy = static_cast<int>(y);
+  const double ax = x - ix;
+  const double ay = y - iy;
+  const std::uint8_t* r0 = image.row(iy) + ix;
+  const std::uint8_t* r1 = r0 + image.stride_bytes;
+  const double top = (1.0 - ax) * r0[0] + ax * r0[1];
+  const double bottom = (1.0 - ax) * r1[0] + ax * r1[1];
+  return (1.0 - ay) * top + ay * bottom;
+}
+
+}  // namespace
+
+// The sums over each row are taken first and weighted by the row's y
+// once, which halves the multiplies.
+void affine_gradient(const ImageView& image, const AffineTemplateView& t, const AffineWarp& w, double offset,
+                     double* g) {
+  const int half = t.half;
+  double s_gx_x = 0.0, s_gx_y = 0.0, s_gy_x = 0.0, s_gy_y = 0.0, s_gx = 0.0, s_gy = 0.0, s_r = 0.0;
+  int k = 0;
+  for (int y = -half; y <= half; ++y) {
+    double row_gx = 0.0, row_gy = 0.0, row_gx_x = 0.0, row_gy_x = 0.0, row_r = 0.0;
+    // Warped position of the row's first pixel, then one column step each.
+    double px = w.cx + w.m00 * -half + w.m01 * y;
+    double py = w.cy + w.m10 * -half + w.m11 * y;
+    for (int x = -half; x <= half; ++x, ++k) {
+      const double r = bilinear_inside(image, px, py) - t.value[k] - offset;
+      const double gx_r = t.gx[k] * r;
+      const double gy_r = t.gy[k] * r;
+      row_gx += gx_r;
+      row_gy += gy_r;
+      row_gx_x += gx_r * x;
+      row_gy_x += gy_r * x;
+      row_r += r;
+      px += w.m00;
+      py += w.m10;
+    }
+    s_gx_x += row_gx_x;
+    s_gy_x += row_gy_x;
+    s_gx_y += row_gx * y;
+    s_gy_y += row_gy * y;
+    s_gx += row_gx;
+    s_gy += row_gy;
+    s_r += row_r;
+  }
+  g[0] = s_gx_x;
+  g[1] = s_gx_y;
+  g[2] = s_gy_x;
+  g[3] = s_gy_y;
+  g[4] = s_gx;
+  g[5] = s_gy;
+  g[6] = s_r;
+}
+
+}  // namespace uno::frontend_kernels::UNO_KERNEL_SET
