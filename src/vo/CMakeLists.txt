@@ -15,6 +15,7 @@ target_sources(uno_vo PRIVATE
   pair_edges.cpp
   pair_selection.cpp
   pending_frame_poser.cpp
+  stage_times.cpp
   track_pnp.cpp
   track_set.cpp
   tracker.cpp

@@ -10,7 +10,9 @@
 namespace uno {
 
 Status BackendScheduler::configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks,
-                                   bool with_samples, const Camera& camera, StageThreadHook* thread_hook) {
+                                   bool with_samples, const Camera& camera, StageThreadHook* thread_hook,
+                                   StageTimes* times) {
+  times_ = times;
   bundle_adjustment_ = config.bundle_adjustment;
   graph_ = options.graph;
   terms_ = options.terms;
@@ -74,6 +76,7 @@ std::optional<HeldKeyframe> BackendScheduler::collect(TrackSet& tracks, bool* re
     graph_totals_.pairs_no_answer += report.pairs_no_answer;
     graph_totals_.pairs_gated += report.pairs_gated;
   }
+  if (times_ != nullptr) times_->record(VoStage::kBundleSolve, report.solve_cpu_ns);
   if (report.solved) {
     ++solves_;
     reprojection_cost_sum_ += report.final_terms.reprojection;

@@ -21,6 +21,7 @@
 #include "uno/camera/camera.hpp"
 #include "vo/keyframe_images.hpp"
 #include "vo/keyframe_window.hpp"
+#include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 #include "vo/window_bundle.hpp"
 
@@ -39,7 +40,7 @@ class BackendScheduler {
   // camera: not owned, outlives this object (the photometric term maps
   // bearings into the keyframes' images with it).
   Status configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks, bool with_samples,
-                   const Camera& camera, StageThreadHook* thread_hook);
+                   const Camera& camera, StageThreadHook* thread_hook, StageTimes* times = nullptr);
 
   // The window pair graph's expert and scorer (WindowBundle::set_graph).
   void set_graph(PoseExpert* expert, PairScorer* scorer) { bundle_.set_graph(expert, scorer); }
@@ -80,6 +81,7 @@ class BackendScheduler {
   GraphPolicy graph_ = GraphPolicy::kChain;
   WindowTerms terms_ = WindowTerms::kReprojection;
   const Camera* camera_ = nullptr;
+  StageTimes* times_ = nullptr;  // not owned: the solves' thread CPU time
   KeyframeWindow window_;
   KeyframeImages images_;
   // Sums of the solves' final costs by term, for the summary.

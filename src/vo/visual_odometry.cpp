@@ -15,7 +15,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   pnp.inlier_threshold_norm = px_to_norm(vo_params::kPnpThresholdPx);
   pnp.min_inliers = vo_params::kPnpMinInliers;
   pnp.huber_delta_norm = px_to_norm(vo_params::kPnpHuberPx);
-  UNO_TRY(tracker_.configure(config, pnp));
+  UNO_TRY(tracker_.configure(config, pnp, &times_));
   UNO_TRY(moe_.configure(model_, config, camera_.width(), camera_.height(), camera_.intrinsics().fx, n));
   if (moe_.active() && expert_ == &geometric_expert_) expert_ = moe_.expert();
   if (pair_scorer_ == nullptr) pair_scorer_ = moe_.pair_scorer();
@@ -52,7 +52,8 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   const double balance = px_to_norm(vo_params::kPhotometricPixelSigmaPx) / vo_params::kPhotometricSigma;
   bundle.adjuster.photometric_weight = config.photometric_weight * balance * balance;
   bundle.adjuster.brightness_prior_weight = bundle.adjuster.photometric_weight * vo_params::kBrightnessPriorPixels;
-  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook);
+  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook,
+                            &times_);
 }
 
 std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {
@@ -110,9 +111,16 @@ Status VisualOdometry::initialise(const Frame& frame, PoseOutput& out) {
     UNO_TRY(pending_.flush(0, initialiser_, out));
     return start_reference(frame, initialiser_.pose_by_rotation(initialiser_.R_ref_cam(), frame.index), out);
   }
-  const bool has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index), moe_.reference_pair());
+  bool has_baseline = false;
+  {
+    const ScopedStageTimer timer(&times_, VoStage::kInitialisation);
+    has_baseline = initialiser_.propose(tracks_, frame.index, seed(frame.index), moe_.reference_pair());
+  }
   // A recovery with a depth prior reads it at the tracks now, for the scale.
-  if (has_baseline && fitter_.has_recovery_map()) UNO_TRY(fitter_.sample(frame, tracks_));
+  if (has_baseline && fitter_.has_recovery_map()) {
+    const ScopedStageTimer timer(&times_, VoStage::kDepthPrior);
+    UNO_TRY(fitter_.sample(frame, tracks_));
+  }
   if (has_baseline && initialiser_.initialise_map(tracks_, frame.index, fitter_, motion_)) {
     return start_tracking(frame, out);
   }
@@ -142,7 +150,10 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   const SE3 T_world_cam = *located;
   moe_.record(decision, motion_.last().inverse() * T_world_cam);
   motion_.advance(T_world_cam, frame.index);
-  triangulate_new_points(tracks_, T_world_cam, px_to_norm(vo_params::kTriangulationMaxReprojPx));
+  {
+    const ScopedStageTimer timer(&times_, VoStage::kTriangulation);
+    triangulate_new_points(tracks_, T_world_cam, px_to_norm(vo_params::kTriangulationMaxReprojPx));
+  }
 
   // New tracks start only at keyframes, so that every track's origin is a
   // window keyframe whose pose the bundle adjustment keeps up to date.
@@ -184,6 +195,7 @@ Status VisualOdometry::add_keyframe(const Frame& frame, const SE3& T_world_cam) 
   std::span<const float> samples;
   // Only the window bundle adjustment uses the prior: without it, no decode.
   if (fitter_.active() && config_.bundle_adjustment) {
+    const ScopedStageTimer timer(&times_, VoStage::kDepthPrior);
     UNO_TRY(fitter_.sample(frame, tracks_));
     fitter_.fit_keyframe(tracks_, T_world_cam, &keyframe);
     samples = fitter_.samples(tracks_.size());

@@ -48,6 +48,7 @@
 #include "vo/pair_scorer.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
+#include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 #include "vo/tracker.hpp"
 
@@ -77,6 +78,7 @@ class VisualOdometry {
   Status finish(PoseSink& sink);
 
   const OdometryStats& stats() const { return stats_; }
+  StageProfile stage_profile() const { return times_.profile(); }
   std::string summary() const;
   const ExpertUsage& expert_usage() const { return moe_.usage(); }
   // The encoder's outputs: the current frame's, the previous one's and a
@@ -110,6 +112,7 @@ class VisualOdometry {
   OdometryConfig config_;
   Phase phase_ = Phase::kWaitingForReference;
   OdometryStats stats_;
+  StageTimes times_;
 
   TrackSet tracks_;
   Tracker tracker_;

@@ -116,6 +116,7 @@ struct WindowBundleReport {
   std::int64_t solve_ns = 0;  // wall time of run() (statistics only: no decision reads it)
   int photometric_points = 0;  // with a residual at level 0
   BundleTermCosts final_terms;
+  std::int64_t solve_cpu_ns = 0;  // CPU time of run() on the thread that ran it
 };
 
 class WindowBundle final : public pipeline::StageJob {
