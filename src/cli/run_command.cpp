@@ -15,6 +15,7 @@
 #include "cli/camera_source.hpp"
 #include "cli/expert_plot.hpp"
 #include "cli/mavlink_output.hpp"
+#include "cli/run_options.hpp"
 #include "cli/source_factory.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
@@ -31,29 +32,6 @@
 
 namespace uno::cli {
 namespace {
-
-const std::vector<OptionSpec> kRunOptions = with_camera_options({
-    {"--calib", true},
-    {"--out", true},
-    {"--format", true},
-    {"--max-frames", true},
-    {"--threads", true},
-    {"--config", true},
-    {"--quiet", false},
-    {"--stats", false},
-    {"--realtime", false},
-    {"--depth-prior", true},
-    {"--mavlink", true},
-    {"--mavlink-system", true},
-    {"--mavlink-component", true},
-    {"--camera-height", true},
-    {"--model", true},
-    {"--experts", true},
-    {"--learned-experts", true},
-    {"--expert-plot", true},
-    {"--graph", true},
-    {"--graph-samples", true},
-});
 
 // Ground truth in TUM files is sampled at the frame times; 20 ms matches
 // `uno eval`'s default association window.
@@ -112,122 +90,6 @@ int fail(std::FILE* err, const Error& error) {
   return static_cast<int>(error.code);
 }
 
-struct RunOptions {
-  std::string source;
-  SourceOptions source_options;
-  std::string out_path;
-  TrajectoryFormat format = TrajectoryFormat::kTum;
-  std::optional<std::uint64_t> max_frames;
-  OdometryConfig config;
-  std::string depth_prior_dir;  // empty: no prior
-  std::string model_path;       // empty: the embedded default model, if the build has one
-  std::string expert_plot_path;  // empty: no plot
-  bool quiet = false;
-  bool stats = false;  // the full per-stage latency table
-  bool realtime = false;  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
-  MavlinkOptions mavlink;                 // link empty: no --mavlink
-  std::optional<double> camera_height_m;  // --camera-height: the scale source
-};
-
-// --mavlink and its ids, and the refusal to send poses without a scale.
-Status parse_mavlink_options(const ParsedArgs& parsed, RunOptions& options) {
-  options.mavlink.link = parsed.get("--mavlink").value_or("");
-  for (auto [name, id] : {std::pair{"--mavlink-system", &options.mavlink.system_id},
-                          std::pair{"--mavlink-component", &options.mavlink.component_id}}) {
-    auto text = parsed.get(name);
-    if (!text) continue;
-    if (options.mavlink.link.empty()) return usage_error(std::string("option '") + name + "' needs --mavlink");
-    auto value = parse_count(name, *text);
-    if (!value) return value.error();
-    if (*value < 1 || *value > 255) return usage_error(std::string("option '") + name + "' must be in 1..255");
-    *id = static_cast<int>(*value);
-  }
-  if (auto text = parsed.get("--camera-height")) {
-    auto metres = parse_positive("--camera-height", *text);
-    if (!metres) return metres.error();
-    options.camera_height_m = *metres;
-  }
-  if (!options.mavlink.link.empty() && !options.camera_height_m) {
-    return usage_error(
-        "--mavlink refuses to start without a metric scale: monocular odometry measures the path only up to an "
-        "unknown scale, and a flight controller fusing such poses as metres would fly on wrong distances and "
-        "speeds. Give the scale source: --camera-height M (the camera's height above the ground in metres, for a "
-        "camera on a ground vehicle)");
-  }
-  return ok_status();
-}
-
-// --graph and --graph-samples go through the configuration's own keys, so
-// the flags and the file accept the same values.
-Status read_graph_options(const ParsedArgs& parsed, OdometryConfig* config) {
-  if (auto policy = parsed.get("--graph")) {
-    OdometryConfigValue value;
-    value.type = OdometryConfigValue::Type::kText;
-    value.text = *policy;
-    if (Status s = set_odometry_config_key("graph", value, config); !s) {
-      return usage_error("option '--graph' must be chain, dense or gumbel, got '" + *policy + "'");
-    }
-  }
-  if (auto n = parsed.get("--graph-samples")) {
-    auto count = parse_count("--graph-samples", *n);
-    if (!count) return count.error();
-    OdometryConfigValue value;
-    value.type = OdometryConfigValue::Type::kInteger;
-    value.integer = static_cast<int>(std::min<long long>(*count, 1'000'000));
-    if (Status s = set_odometry_config_key("graph_samples", value, config); !s) {
-      return usage_error("option '--graph-samples': " + s.error().message);
-    }
-  }
-  return ok_status();
-}
-
-Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
-  auto parsed = parse_args(argc, argv, 1, kRunOptions);
-  if (!parsed) return parsed.error();
-  RunOptions options;
-  if (parsed->positional.size() > 1) return usage_error("run takes at most one SOURCE, got " + std::to_string(parsed->positional.size()));
-  if (!parsed->positional.empty()) options.source = parsed->positional[0];
-  options.source_options.calib_path = parsed->get("--calib").value_or("");
-  read_camera_options(*parsed, options.source_options);
-  options.out_path = parsed->get("--out").value_or("");
-  options.quiet = parsed->has("--quiet");
-  options.stats = parsed->has("--stats");
-  options.realtime = parsed->has("--realtime");
-  options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
-  options.model_path = parsed->get("--model").value_or("");
-  options.expert_plot_path = parsed->get("--expert-plot").value_or("");
-  UNO_TRY(parse_mavlink_options(*parsed, options));
-  if (auto f = parsed->get("--format")) {
-    auto format = parse_trajectory_format(*f);
-    if (!format) return format.error();
-    options.format = *format;
-  }
-  if (auto config_path = parsed->get("--config")) {
-    auto config = load_odometry_config(*config_path);
-    if (!config) return config.error();
-    options.config = *config;
-  }
-  if (auto n = parsed->get("--max-frames")) {
-    auto count = parse_count("--max-frames", *n);
-    if (!count) return count.error();
-    options.max_frames = static_cast<std::uint64_t>(*count);
-  }
-  if (auto n = parsed->get("--threads")) {
-    auto count = parse_count("--threads", *n);
-    if (!count) return count.error();
-    if (*count < 1) return usage_error("option '--threads' must be at least 1");
-    options.config.threads = static_cast<int>(*count);
-  }
-  if (auto mode = parsed->get("--experts")) UNO_TRY(parse_expert_mode(*mode, &options.config.experts));
-  if (auto n = parsed->get("--learned-experts")) {
-    auto count = parse_count("--learned-experts", *n);
-    if (!count) return count.error();
-    if (*count < 1 || *count > kMaxExperts - 1) return usage_error("option '--learned-experts' must be in 1 .. 8");
-    options.config.learned_experts = static_cast<int>(*count);
-  }
-  UNO_TRY(read_graph_options(*parsed, &options.config));
-  return options;
-}
 
 void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint64_t> total, const OdometryStats& s) {
   if (total) {
