@@ -201,6 +201,7 @@ std::vector<torch::Tensor> SpecModuleImpl::forward_all(const std::vector<torch::
     values[i] = inputs[i];
   }
   for (std::size_t i = 0; i < params_.size(); ++i) values[inputs.size() + i] = run_layer(i, values);
+  if (observer_) observer_(spec_, values);
   return values;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <torch/torch.h>
@@ -43,6 +44,11 @@ class SpecModuleImpl : public torch::nn::Module {
   void load_dequantised(const nn::Graph& graph);
 
   const nn::NetworkSpec& spec() const { return spec_; }
+
+  // Called by every forward_all() with all the tensors of that call (the
+  // exporter's calibration, calibration.hpp); an empty function: none.
+  using Observer = std::function<void(const nn::NetworkSpec& spec, const std::vector<torch::Tensor>& values)>;
+  void set_observer(Observer observer) { observer_ = std::move(observer); }
   // The parameters of layer i: {weight, bias or undefined} (GRU:
   // {w_ih, w_hh, b_ih or undefined, b_hh or undefined}). Weight layouts
   // are torch's (conv [O, I, k, k], depthwise [C, 1, k, k], linear [O, I]).
@@ -54,6 +60,7 @@ class SpecModuleImpl : public torch::nn::Module {
 
   nn::NetworkSpec spec_;
   std::vector<std::vector<torch::Tensor>> params_;
+  Observer observer_;
 };
 TORCH_MODULE(SpecModule);
 

@@ -20,8 +20,14 @@ Status parse_number(std::string_view flag, std::string_view text, T min, T* out)
 }
 
 Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o) {
-  if (flag == "--out" || flag == "--calib") {
-    (flag == "--out" ? o.out_dir : o.data.calib_path) = value;
+  if (flag == "--out" || flag == "--calib" || flag == "--export") {
+    (flag == "--out" ? o.out_dir : flag == "--calib" ? o.data.calib_path : o.export_path) = value;
+    return ok_status();
+  }
+  if (flag == "--calibration-batches") return parse_number<int>(flag, value, 1, &o.calibration_batches);
+  if (flag == "--calibration") {
+    if (value != "minmax" && value != "percentile") return usage_error("--calibration expects minmax or percentile");
+    o.calibration_percentile = value == "percentile";
     return ok_status();
   }
   if (flag == "--steps") return parse_number<std::int64_t>(flag, value, 1, &o.steps);
@@ -59,6 +65,13 @@ const char* train_usage() {
          "                       and on Ctrl-C)\n"
          "  --log-every N        steps between loss.csv/loss.svg rows (default 10)\n"
          "  --threads N          torch threads, 0 = torch's default (default 0)\n"
+         "  --export FILE        after training (at once if DIR already holds --steps steps), write the\n"
+         "                       runtime's model file: int8 post-training quantisation calibrated on the\n"
+         "                       SOURCEs' frames, then loaded back and measured against the float networks\n"
+         "                       (int8 vs float per layer and per output, printed)\n"
+         "  --calibration-batches N  batches of --batch triplets the ranges are taken on (default 16)\n"
+         "  --calibration S      minmax (each tensor's extremes over the calibration; default) or\n"
+         "                       percentile (per-batch 0.01 / 99.99 % quantiles, averaged)\n"
          "  --help               this text\n"
          "Exit codes: 0 done, 2 usage, 3 input, 4 runtime, 130 interrupted (checkpoint written).\n";
 }

@@ -21,6 +21,9 @@ struct TrainOptions {
   std::int64_t checkpoint_every = 100;
   std::int64_t log_every = 10;
   int threads = 0;  // 0: torch's default
+  std::string export_path;  // --export: write the model file after training
+  int calibration_batches = 16;
+  bool calibration_percentile = false;  // the 99.99 % quantiles instead of the extremes
   bool restart = false;
   bool help = false;
 };

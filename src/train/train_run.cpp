@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "train/export_model.hpp"
 #include "train/loss_log.hpp"
 #include "train/progress_bar.hpp"
 #include "train/trainer.hpp"
@@ -41,6 +42,16 @@ void describe(const std::vector<SequenceFrames>& sequences) {
     std::fprintf(stderr, "uno-train: %s: %d frames, depth input %dx%d, encoder input %dx%d\n", s.name.c_str(), s.frames,
                  s.depth_width, s.depth_height, s.encoder_width, s.encoder_height);
   }
+}
+
+ExportOptions export_options(const TrainOptions& o) {
+  ExportOptions e;
+  e.path = o.export_path;
+  e.batch = o.batch;
+  e.calibration_batches = o.calibration_batches;
+  e.seed = o.seed;
+  e.statistic = o.calibration_percentile ? RangeStatistic::kPercentile : RangeStatistic::kMinMax;
+  return e;
 }
 
 int fail(ProgressBar& bar, const Error& e) {
@@ -109,11 +120,14 @@ int run_training(const TrainOptions& o, const volatile std::sig_atomic_t* interr
   std::vector<HistoryRow> history;
   if (auto s = prepare_run_dir(o, trainer, history); !s) return report(s.error());
   if (trainer.steps_done() >= o.steps) {
-    std::fprintf(stderr, "uno-train: %s already holds %lld steps (--steps %lld): nothing to do\n", o.out_dir.c_str(),
-                 static_cast<long long>(trainer.steps_done()), static_cast<long long>(o.steps));
-    return 0;
+    std::fprintf(stderr, "uno-train: %s already holds %lld steps (--steps %lld): nothing to train\n",
+                 o.out_dir.c_str(), static_cast<long long>(trainer.steps_done()), static_cast<long long>(o.steps));
+  } else if (const int rc = Loop{o, *sequences, trainer, history, interrupted}.run(); rc != 0) {
+    return rc;
   }
-  return Loop{o, *sequences, trainer, history, interrupted}.run();
+  if (o.export_path.empty()) return 0;
+  const auto s = export_model(trainer, *sequences, export_options(o), stdout);
+  return s ? 0 : report(s.error());
 }
 
 }  // namespace uno::train
