@@ -44,6 +44,8 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 // One short training and its export, shared by the tests of this file.
+// .ci/test's train stage runs uno on the model this writes
+// (TEST_TMPDIR/uno_export_run/model.unomodel): keep the path.
 class Exported : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
