@@ -30,12 +30,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Tolerances in steps of the output's quantisation, about twice what this
-// test measures (the worst pixel of the depth map is one the calibration's
-// 99.99 % range clips; the pose chain adds the encoder's and the volume's
-// rounding to the expert's own).
-constexpr double kDepthWorstSteps = 10.0;
-constexpr double kPoseWorstSteps = 3.0;
+// Tolerances in steps of the output's quantisation, about twice the worst
+// this test measures (depth 1.8 steps; the pose chain 0.3: the expert's
+// own rounding plus what the encoder's and the volume's add); the depth
+// map's mean error within one step.
+constexpr double kDepthWorstSteps = 4.0;
+constexpr double kPoseWorstSteps = 1.0;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("uno_export_" + name);
