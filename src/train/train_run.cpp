@@ -120,8 +120,8 @@ int run_training(const TrainOptions& o, const volatile std::sig_atomic_t* interr
   std::vector<HistoryRow> history;
   if (auto s = prepare_run_dir(o, trainer, history); !s) return report(s.error());
   if (trainer.steps_done() >= o.steps) {
-    std::fprintf(stderr, "uno-train: %s already holds %lld steps (--steps %lld): nothing to train\n",
-                 o.out_dir.c_str(), static_cast<long long>(trainer.steps_done()), static_cast<long long>(o.steps));
+    std::fprintf(stderr, "uno-train: %s already holds %lld steps (--steps %lld): nothing to train\n", o.out_dir.c_str(),
+                 static_cast<long long>(trainer.steps_done()), static_cast<long long>(o.steps));
   } else if (const int rc = Loop{o, *sequences, trainer, history, interrupted}.run(); rc != 0) {
     return rc;
   }
