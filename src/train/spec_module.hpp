@@ -49,6 +49,7 @@ class SpecModuleImpl : public torch::nn::Module {
   // exporter's calibration, calibration.hpp); an empty function: none.
   using Observer = std::function<void(const nn::NetworkSpec& spec, const std::vector<torch::Tensor>& values)>;
   void set_observer(Observer observer) { observer_ = std::move(observer); }
+
   // The parameters of layer i: {weight, bias or undefined} (GRU:
   // {w_ih, w_hh, b_ih or undefined, b_hh or undefined}). Weight layouts
   // are torch's (conv [O, I, k, k], depthwise [C, 1, k, k], linear [O, I]).
