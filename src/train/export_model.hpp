@@ -30,10 +30,11 @@ struct ExportOptions {
   int calibration_batches = 16;
   int held_batches = 4;
   std::uint64_t seed = 1;
-  // The extremes: on the smoke sequence the 99.99 % quantiles gave the same
-  // relative RMS error per layer but clipped outliers by up to 45 steps and
-  // a worse depth (max relative error 0.27 % against 0.06 %); these small
-  // ReLU networks have no heavy tails to cut (src/train/README.md).
+  // The extremes: on the smoke sequence and on tartanair_P000_189 the
+  // 99.99 % quantiles gave the same relative RMS error per layer but
+  // clipped outliers by up to 30-45 steps and a worse depth (worst pixel
+  // 0.39 % against 0.10 %); these small ReLU networks have no heavy tails
+  // to cut (src/train/README.md).
   RangeStatistic statistic = RangeStatistic::kMinMax;
 };
 
