@@ -2,8 +2,9 @@
 # the estimator and the CLI never link it. Torch translation units compile
 # slowly: the torch-free parts (data, options, loop, logs) stay torch-free.
 add_library(uno_train STATIC torch_losses.cpp spec_module.cpp torch_camera.cpp view_synthesis.cpp
-            self_supervised_loss.cpp trainer.cpp
-            training_data.cpp train_options.cpp train_run.cpp progress_bar.cpp loss_log.cpp)
+            self_supervised_loss.cpp trainer.cpp gumbel.cpp moe_forward.cpp
+            training_data.cpp geometric_pairs.cpp train_options.cpp train_run.cpp progress_bar.cpp loss_log.cpp
+            moe_log.cpp)
 uno_include_root(train train ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(uno_train PUBLIC ${UNO_INCLUDE_ROOTS}/train)
 target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_tools uno_cli_commands uno_build_flags)

@@ -22,11 +22,18 @@ LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& ca
     const WarpedView view = inverse_warp(p.source_images[s], p.source_depths[s], p.target_depth, p.T_source_target[s],
                                          camera, rays);
     const auto error = photometric_error_map(view.image, p.target_image);
-    reprojection.push_back(torch::where(view.valid > 0, error, torch::full_like(error, kInvalidError)));
+    auto warped = torch::where(view.valid > 0, error, torch::full_like(error, kInvalidError));
     identity.push_back(photometric_error_map(p.source_images[s], p.target_image));
+    auto source_valid = view.valid;
+    if (p.source_keep[s].defined()) {
+      const auto keep = p.source_keep[s].view({-1, 1, 1, 1});
+      warped = keep * warped + (1.0 - keep) * identity.back();
+      source_valid = source_valid * keep.detach();
+    }
+    reprojection.push_back(warped);
     geometric.push_back(
         geometric_error_map(torch::clamp_min(view.projected_depth, kMinProjectedDepth), view.sampled_depth));
-    valid.push_back(view.valid);
+    valid.push_back(source_valid);
   }
   const auto min_reprojection = std::get<0>(torch::stack(reprojection, 0).min(0));
   const auto min_identity = std::get<0>(torch::stack(identity, 0).min(0));

@@ -7,6 +7,8 @@
 namespace uno::train {
 namespace {
 
+constexpr int kMaxMoeExperts = 8;  // nn::networks::kMaxLearnedExperts (the options stay torch- and nn-free)
+
 template <typename T>
 Status parse_number(std::string_view flag, std::string_view text, T min, T* out) {
   T value{};
@@ -33,6 +35,12 @@ Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o
   if (flag == "--checkpoint-every") return parse_number<std::int64_t>(flag, value, 1, &o.checkpoint_every);
   if (flag == "--log-every") return parse_number<std::int64_t>(flag, value, 1, &o.log_every);
   if (flag == "--threads") return parse_number<int>(flag, value, 0, &o.threads);
+  if (flag == "--experts") return parse_number<int>(flag, value, 1, &o.moe.learned_experts);
+  if (flag == "--tau-start") return parse_number<double>(flag, value, 1e-3, &o.moe.tau.start);
+  if (flag == "--tau-end") return parse_number<double>(flag, value, 1e-3, &o.moe.tau.end);
+  if (flag == "--tau-anneal-steps") return parse_number<std::int64_t>(flag, value, 0, &o.moe.tau.anneal_steps);
+  if (flag == "--balance-weight") return parse_number<double>(flag, value, 0.0, &o.moe.balance_weight);
+  if (flag == "--edge-cost") return parse_number<double>(flag, value, 0.0, &o.moe.edge_cost);
   return usage_error("unknown option '" + std::string(flag) + "' (see --help)");
 }
 
@@ -59,18 +67,31 @@ const char* train_usage() {
          "                       and on Ctrl-C)\n"
          "  --log-every N        steps between loss.csv/loss.svg rows (default 10)\n"
          "  --threads N          torch threads, 0 = torch's default (default 0)\n"
+         "  --moe                train the mixture of experts: N learned experts + the geometric expert\n"
+         "                       (slot 0, the runtime's, run on every pair at load), the gate and the\n"
+         "                       graph by straight-through Gumbel-Softmax; writes moe.csv, gate_pairs.csv\n"
+         "  --experts N          learned experts with --moe (default 5, at most 8)\n"
+         "  --tau-start X        Gumbel-Softmax temperature at step 0 (default 1.0)\n"
+         "  --tau-end X          temperature after annealing (default 0.5)\n"
+         "  --tau-anneal-steps N exponential annealing length, 0 = --steps (default 0)\n"
+         "  --balance-weight X   weight of the experts' usage CV^2 (default 0.01)\n"
+         "  --edge-cost X        loss per kept pair, drops pairs that explain less (default 0.001)\n"
          "  --help               this text\n"
          "Exit codes: 0 done, 2 usage, 3 input, 4 runtime, 130 interrupted (checkpoint written).\n";
 }
 
 Result<TrainOptions> parse_train_options(int argc, const char* const* argv) {
   TrainOptions o;
+  o.moe.tau.anneal_steps = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       o.help = true;
     } else if (arg == "--restart") {
       o.restart = true;
+    } else if (arg == "--moe") {
+      o.moe.enabled = true;
+      o.data.geometric_pairs = true;
     } else if (arg.rfind("--", 0) == 0) {
       if (i + 1 >= argc) return usage_error("option '" + std::string(arg) + "' needs a value");
       UNO_TRY(parse_flag(arg, argv[++i], o));
@@ -79,6 +100,11 @@ Result<TrainOptions> parse_train_options(int argc, const char* const* argv) {
     }
   }
   if (!o.help && o.sources.empty()) return usage_error("no SOURCE given (see --help)");
+  if (o.moe.learned_experts > kMaxMoeExperts) {
+    return usage_error("--experts " + std::to_string(o.moe.learned_experts) + ": at most " +
+                       std::to_string(kMaxMoeExperts));
+  }
+  if (o.moe.tau.anneal_steps == 0) o.moe.tau.anneal_steps = o.steps;
   return o;
 }
 

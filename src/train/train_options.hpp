@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "train/trainer.hpp"
 #include "train/training_data.hpp"
 #include "uno/result.hpp"
 
@@ -18,6 +19,7 @@ struct TrainOptions {
   double learning_rate = 1e-4;
   std::uint64_t seed = 1;
   DataOptions data;
+  MoeConfig moe;  // --moe; tau.anneal_steps 0 = --steps
   std::int64_t checkpoint_every = 100;
   std::int64_t log_every = 10;
   int threads = 0;  // 0: torch's default

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "train/loss_log.hpp"
+#include "train/moe_log.hpp"
 #include "train/progress_bar.hpp"
 #include "train/trainer.hpp"
 
@@ -69,6 +70,7 @@ struct Loop {
         history.push_back({step, losses});
         auto s = write_logs(o.out_dir, history);
         if (s) s = append_timing(timing_csv_path(o.out_dir), step, seconds_per_step);
+        if (s && o.moe.enabled) s = append_moe_log(o.out_dir, step, o.moe.learned_experts, losses.moe);
         if (!s) return fail(bar, s.error());
       }
       bar.update(step, losses.total, seconds_per_step);
@@ -96,13 +98,17 @@ std::string loss_svg_path(const std::string& out_dir) { return out_dir + "/loss.
 std::string timing_csv_path(const std::string& out_dir) { return out_dir + "/timing.csv"; }
 
 int run_training(const TrainOptions& o, const volatile std::sig_atomic_t* interrupted) {
-  auto sequences = load_sequences(o.sources, o.data);
+  DataOptions data = o.data;
+  data.geometric_pairs = data.geometric_pairs || o.moe.enabled;
+  auto sequences = load_sequences(o.sources, data);
   if (!sequences) return report(sequences.error());
   describe(*sequences);
   configure_torch(o.threads);
   TrainerConfig config;
   config.seed = o.seed;
   config.learning_rate = o.learning_rate;
+  config.moe = o.moe;
+  if (config.moe.tau.anneal_steps == 0) config.moe.tau.anneal_steps = o.steps;
   Trainer trainer(config);
   for (std::size_t i = 0; i < sequences->size(); ++i)
     trainer.add_camera(static_cast<int>(i), (*sequences)[i].depth_camera);

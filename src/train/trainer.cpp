@@ -7,6 +7,9 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
+#include "core/prng.hpp"
+#include "nn/networks/gate.hpp"
+#include "nn/networks/graph_scorer.hpp"
 #include "train/trainer_impl.hpp"
 
 namespace uno::train {
@@ -16,6 +19,9 @@ using torch::indexing::Slice;
 namespace {
 
 constexpr std::int64_t kCheckpointFormat = 1;
+// Keeps the Gumbel noise apart from the batch order, which mixes the same seed.
+constexpr std::uint64_t kGumbelSeedSalt = 0x67756d62656cULL;
+constexpr double kRadToDeg = 57.29577951308232;
 constexpr int kHistoryColumns = 6;
 
 torch::Tensor frames_tensor(const std::vector<float>& data, int batch, int height, int width) {
@@ -25,9 +31,15 @@ torch::Tensor frames_tensor(const std::vector<float>& data, int batch, int heigh
 }
 
 torch::Tensor config_tensor(const TrainerConfig& c) {
-  return torch::tensor({static_cast<double>(kCheckpointFormat), static_cast<double>(c.seed), c.learning_rate,
-                        c.geometric_weight, c.smoothness_weight},
-                       torch::kFloat64);
+  std::vector<double> values = {static_cast<double>(kCheckpointFormat), static_cast<double>(c.seed), c.learning_rate,
+                                c.geometric_weight, c.smoothness_weight};
+  // A depth-only run's checkpoint keeps the first runs' format.
+  if (c.moe.enabled) {
+    const MoeConfig& m = c.moe;
+    values.insert(values.end(), {static_cast<double>(m.learned_experts), m.tau.start, m.tau.end,
+                                 static_cast<double>(m.tau.anneal_steps), m.balance_weight, m.edge_cost});
+  }
+  return torch::tensor(values, torch::kFloat64);
 }
 
 torch::Tensor history_tensor(std::span<const HistoryRow> history) {
@@ -46,7 +58,14 @@ std::vector<HistoryRow> history_rows(const torch::Tensor& t) {
   std::vector<HistoryRow> rows;
   auto a = t.accessor<double, 2>();
   for (std::int64_t i = 0; i < t.size(0); ++i) {
-    rows.push_back({static_cast<std::int64_t>(a[i][0]), {a[i][1], a[i][2], a[i][3], a[i][4], a[i][5]}});
+    HistoryRow r;
+    r.step = static_cast<std::int64_t>(a[i][0]);
+    r.losses.total = a[i][1];
+    r.losses.photometric = a[i][2];
+    r.losses.geometric = a[i][3];
+    r.losses.smoothness = a[i][4];
+    r.losses.auto_masked = a[i][5];
+    rows.push_back(r);
   }
   return rows;
 }
@@ -108,6 +127,35 @@ void read_adam_state(torch::serialize::InputArchive& archive, Trainer::Impl& imp
   }
 }
 
+// The chosen candidates' own motion per pair (the report's motion classes).
+MoeStats moe_stats(const MoeOutputs& m, const torch::Tensor& target_depth) {
+  torch::NoGradGuard no_grad;
+  MoeStats s;
+  s.tau = m.tau;
+  s.balance = m.balance.item<double>();
+  s.kept_share = m.keep.detach().mean().item<double>();
+  const std::int64_t pairs = m.chosen.size(0);
+  const std::int64_t n = target_depth.size(0);
+  // atan2(sin, cos) of the angle: acos of the trace alone loses small rotations to float rounding.
+  const auto& R = m.T_older_newer.R;
+  const auto cos_angle = (R.diagonal(0, 1, 2).sum(1) - 1.0) / 2.0;
+  const auto axis = torch::stack({R.select(1, 2).select(1, 1) - R.select(1, 1).select(1, 2),
+                                  R.select(1, 0).select(1, 2) - R.select(1, 2).select(1, 0),
+                                  R.select(1, 1).select(1, 0) - R.select(1, 0).select(1, 1)},
+                                 1);
+  const auto angle = torch::atan2(axis.norm(2, 1) / 2.0, cos_angle) * kRadToDeg;
+  const auto length = m.T_older_newer.t.view({pairs, 3}).norm(2, 1);
+  const auto mean_depth = target_depth.view({n, -1}).mean(1).repeat({pairs / n});
+  const auto relative = length / mean_depth;
+  for (std::int64_t i = 0; i < pairs; ++i) {
+    s.chosen.push_back(static_cast<int>(m.chosen[i].item<std::int64_t>()));
+    s.kept.push_back(m.keep[i].item<double>() > 0.5 ? 1 : 0);
+    s.rotation_deg.push_back(angle[i].item<double>());
+    s.translation_per_depth.push_back(relative[i].item<double>());
+  }
+  return s;
+}
+
 }  // namespace
 
 Trainer::Impl::Impl(const TrainerConfig& c) : config(c) {
@@ -120,6 +168,18 @@ Trainer::Impl::Impl(const TrainerConfig& c) : config(c) {
   pair = SpecModule(pair_correlation_spec(fh, fw));
   expert = SpecModule(pose_expert_spec(1, fh, fw));
   init_small_motion(expert);
+  // After the first runs' modules, so that a depth-only run draws the same initialisation.
+  if (c.moe.enabled) {
+    TORCH_CHECK(c.moe.learned_experts >= 1 && c.moe.learned_experts <= kMaxLearnedExperts,
+                "MoE: ", c.moe.learned_experts, " learned experts, expected 1 .. ", kMaxLearnedExperts);
+    moe.experts.push_back(expert);
+    for (std::int32_t k = 2; k <= c.moe.learned_experts; ++k) {
+      moe.experts.emplace_back(pose_expert_spec(k, fh, fw));
+      init_small_motion(moe.experts.back());
+    }
+    moe.gate = SpecModule(gate_spec(c.moe.learned_experts, fh, fw));
+    moe.graph = SpecModule(graph_scorer_spec());
+  }
   for_each_module([&](const char*, torch::nn::Module& m) {
     for (const auto& p : m.parameters()) parameters.push_back(p);
   });
@@ -143,7 +203,7 @@ void Trainer::add_camera(int id, const CameraIntrinsics& k) {
 
 std::int64_t Trainer::steps_done() const { return impl_->steps; }
 
-TripletPrediction Trainer::Impl::predict(const TripletBatch& b) {
+TripletPrediction Trainer::Impl::predict(const TripletBatch& b, MoeOutputs* moe_out) {
   const int n = b.size;
   const auto depth_in = frames_tensor(b.depth_frames, n, b.depth_height, b.depth_width);
   const auto encoder_in = frames_tensor(b.encoder_frames, n, b.encoder_height, b.encoder_width);
@@ -155,15 +215,10 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b) {
                                             .align_corners(false));
   const auto depth_m = 1.0 / (kMinDisparity + (kMaxDisparity - kMinDisparity) * disparity);
   const auto state = torch::zeros({n * kTripletFrames, nn::networks::kGruUnits, 1, 1});
-  const auto features = encoder->forward({encoder_in, state})[nn::networks::kEncoderFeatureOutput];
-  const auto f = features.view({n, kTripletFrames, features.size(1), features.size(2), features.size(3)});
-  // Pairs (t-1, t) and (t, t+1), older first, in one batch.
-  const auto older = torch::cat({f.select(1, 0), f.select(1, 1)}, 0);
-  const auto newer = torch::cat({f.select(1, 1), f.select(1, 2)}, 0);
-  const auto volume = pair->forward({older, newer})[0];
-  const auto pose = expert->forward({volume})[0].view({2 * n, nn::networks::kPoseOutputs});
-  const RigidTransform T_prev_t = transform_from_expert_outputs(pose.index({Slice(0, n)}));
-  const RigidTransform T_t_next = transform_from_expert_outputs(pose.index({Slice(n, 2 * n)}));
+  const auto encoded = encoder->forward({encoder_in, state});
+  const RigidTransform T_older_newer = pair_poses(encoded, n, b, moe_out);
+  const RigidTransform T_prev_t = {T_older_newer.R.index({Slice(0, n)}), T_older_newer.t.index({Slice(0, n)})};
+  const RigidTransform T_t_next = {T_older_newer.R.index({Slice(n, 2 * n)}), T_older_newer.t.index({Slice(n, 2 * n)})};
 
   const auto image = depth_in.view({n, kTripletFrames, 1, b.depth_height, b.depth_width});
   const auto d = depth_m.view({n, kTripletFrames, 1, b.depth_height, b.depth_width});
@@ -174,33 +229,75 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b) {
   p.source_images = {image.select(1, 0), image.select(1, 2)};
   p.source_depths = {d.select(1, 0), d.select(1, 2)};
   p.T_source_target = {T_prev_t, T_t_next.inverse()};
+  if (moe_out != nullptr) p.source_keep = {moe_out->keep.index({Slice(0, n)}), moe_out->keep.index({Slice(n, 2 * n)})};
   return p;
 }
 
-LossTerms Trainer::Impl::losses(const TripletBatch& b) {
+RigidTransform Trainer::Impl::pair_poses(const std::vector<torch::Tensor>& encoded, int n, const TripletBatch& b,
+                                         MoeOutputs* moe_out) {
+  const auto& features = encoded[nn::networks::kEncoderFeatureOutput];
+  const auto f = features.view({n, kTripletFrames, features.size(1), features.size(2), features.size(3)});
+  // Pairs (t-1, t) and (t, t+1), older first, in one batch.
+  const auto older = torch::cat({f.select(1, 0), f.select(1, 1)}, 0);
+  const auto newer = torch::cat({f.select(1, 1), f.select(1, 2)}, 0);
+  const auto volume = pair->forward({older, newer})[0];
+  if (!config.moe.enabled || moe_out == nullptr) {
+    return transform_from_expert_outputs(expert->forward({volume})[0].view({2 * n, nn::networks::kPoseOutputs}));
+  }
+  const auto& descriptors = encoded[nn::networks::kEncoderDescriptorOutput];
+  const auto d = descriptors.view({n, kTripletFrames, descriptors.size(1), descriptors.size(2), descriptors.size(3)});
+  const auto d_older = torch::cat({d.select(1, 0), d.select(1, 1)}, 0);
+  const auto d_newer = torch::cat({d.select(1, 1), d.select(1, 2)}, 0);
+  const std::int64_t step = steps + 1;
+  *moe_out = moe_forward(moe, volume, d_older, d_newer, b.geometric, temperature(config.moe.tau, step),
+                         Prng::mix(config.seed ^ kGumbelSeedSalt, static_cast<std::uint64_t>(step)));
+  return moe_out->T_older_newer;
+}
+
+LossTerms Trainer::Impl::losses(const TripletBatch& b, MoeStats* stats) {
   const auto it = cameras.find(b.camera);
   TORCH_CHECK(it != cameras.end(), "triplet batch names camera ", b.camera, ", which was never added");
-  return self_supervised_loss(predict(b), it->second.camera, it->second.rays,
-                              LossWeights{config.geometric_weight, config.smoothness_weight});
+  MoeOutputs moe_out;
+  const bool with_moe = config.moe.enabled;
+  const TripletPrediction p = predict(b, with_moe ? &moe_out : nullptr);
+  LossTerms terms = self_supervised_loss(p, it->second.camera, it->second.rays,
+                                         LossWeights{config.geometric_weight, config.smoothness_weight});
+  if (!with_moe) return terms;
+  terms.balance = moe_out.balance;
+  terms.total = terms.total + config.moe.balance_weight * moe_out.balance + config.moe.edge_cost * moe_out.keep.mean();
+  if (stats != nullptr) *stats = moe_stats(moe_out, p.target_depth);
+  return terms;
 }
 
 StepLosses Trainer::Impl::to_step_losses(const LossTerms& t) {
-  return {t.total.item<double>(), t.photometric.item<double>(), t.geometric.item<double>(), t.smoothness.item<double>(),
-          t.auto_masked_share.item<double>()};
+  StepLosses s;
+  s.total = t.total.item<double>();
+  s.photometric = t.photometric.item<double>();
+  s.geometric = t.geometric.item<double>();
+  s.smoothness = t.smoothness.item<double>();
+  s.auto_masked = t.auto_masked_share.item<double>();
+  if (t.balance.defined()) s.balance = t.balance.item<double>();
+  return s;
 }
 
 StepLosses Trainer::step(const TripletBatch& batch) {
   impl_->optimizer->zero_grad();
-  const LossTerms terms = impl_->losses(batch);
+  MoeStats stats;
+  const LossTerms terms = impl_->losses(batch, &stats);
   terms.total.backward();
   impl_->optimizer->step();
   ++impl_->steps;
-  return Impl::to_step_losses(terms);
+  StepLosses out = Impl::to_step_losses(terms);
+  out.moe = std::move(stats);
+  return out;
 }
 
 StepLosses Trainer::evaluate(const TripletBatch& batch) {
   torch::NoGradGuard no_grad;
-  return Impl::to_step_losses(impl_->losses(batch));
+  MoeStats stats;
+  StepLosses out = Impl::to_step_losses(impl_->losses(batch, &stats));
+  out.moe = std::move(stats);
+  return out;
 }
 
 Status Trainer::save(const std::string& path, std::span<const HistoryRow> history) const {

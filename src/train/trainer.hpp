@@ -18,16 +18,29 @@
 #include <string>
 #include <vector>
 
+#include "train/geometric_pairs.hpp"
+#include "train/moe_schedule.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/result.hpp"
 
 namespace uno::train {
+
+// The mixture of experts (moe_forward.hpp): off, the trainer trains the
+// depth prior and learned expert 1 alone (the first runs' setup).
+struct MoeConfig {
+  bool enabled = false;
+  int learned_experts = 5;  // nn::networks::kDefaultLearnedExperts
+  TemperatureSchedule tau;
+  double balance_weight = 0.01;  // squared coefficient of variation of the learned experts' usage
+  double edge_cost = 1e-3;       // per kept pair, in photometric-error units: keep a pair only if it pays
+};
 
 struct TrainerConfig {
   std::uint64_t seed = 1;
   double learning_rate = 1e-4;  // Adam, betas 0.9 / 0.999 (the paper's)
   double geometric_weight = 0.1;
   double smoothness_weight = 1e-3;
+  MoeConfig moe;
 };
 
 inline constexpr int kTripletFrames = 3;  // t-1, t, t+1
@@ -41,11 +54,26 @@ struct TripletBatch {
   int encoder_width = 0, encoder_height = 0;
   std::vector<float> depth_frames;
   std::vector<float> encoder_frames;
+  std::vector<GeometricPair> geometric;  // the MoE's slot 0: pairs (t-1, t) of every triplet, then (t, t+1)
+};
+
+// What the gate and the graph did on a step's pairs (MoE only): pair i is
+// (t-1, t) of triplet i for i < size, else (t, t+1) of triplet i - size.
+// The motion is the chosen candidate's own (self-estimated, no ground truth):
+// rotation angle and translation length over the target's mean depth.
+struct MoeStats {
+  double tau = 0, balance = 0, kept_share = 0;
+  std::vector<int> chosen;
+  std::vector<int> kept;
+  std::vector<double> rotation_deg;
+  std::vector<double> translation_per_depth;
 };
 
 struct StepLosses {
   double total = 0, photometric = 0, geometric = 0, smoothness = 0;
   double auto_masked = 0;  // share of target pixels auto-masked as static
+  double balance = 0;      // MoE: the load-balancing term (included in total, weighted)
+  MoeStats moe;            // MoE only; not part of the history
 };
 
 // One row of the loss history kept in checkpoints and written as CSV.

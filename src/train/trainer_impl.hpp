@@ -12,6 +12,7 @@
 #include "nn/networks/encoder.hpp"
 #include "nn/networks/pair_correlation.hpp"
 #include "nn/networks/pose_expert.hpp"
+#include "train/moe_forward.hpp"
 #include "train/self_supervised_loss.hpp"
 #include "train/spec_module.hpp"
 #include "train/torch_camera.hpp"
@@ -40,8 +41,11 @@ struct Trainer::Impl {
 
   explicit Impl(const TrainerConfig& c);
 
-  TripletPrediction predict(const TripletBatch& b);
-  LossTerms losses(const TripletBatch& b);
+  TripletPrediction predict(const TripletBatch& b, MoeOutputs* moe = nullptr);
+  LossTerms losses(const TripletBatch& b, MoeStats* stats = nullptr);
+  // The pairs' poses: learned expert 1 alone, or the MoE (moe_out filled).
+  RigidTransform pair_poses(const std::vector<torch::Tensor>& encoded, int n, const TripletBatch& b,
+                            MoeOutputs* moe_out);
   static StepLosses to_step_losses(const LossTerms& t);
 
   template <typename Fn>
@@ -50,13 +54,20 @@ struct Trainer::Impl {
     fn("encoder", *encoder);
     fn("pair", *pair);
     fn("expert1", *expert);
+    if (!config.moe.enabled) return;
+    for (std::size_t k = 1; k < moe.experts.size(); ++k) {
+      fn(nn::networks::expert_name(static_cast<std::int32_t>(k + 1)), *moe.experts[k]);
+    }
+    fn("gate", *moe.gate);
+    fn("graph", *moe.graph);
   }
 
   TrainerConfig config;
   SpecModule depth{nullptr};
   SpecModule encoder{nullptr};
   SpecModule pair{nullptr};
-  SpecModule expert{nullptr};             // learned expert 1; the MoE's others and the gate come later
+  SpecModule expert{nullptr};             // learned expert 1 (also moe.experts[0])
+  MoeNetworks moe;                        // experts 1 .. N, gate, graph when config.moe.enabled
   std::vector<torch::Tensor> parameters;  // every module's, in for_each_module order
   std::unique_ptr<torch::optim::Adam> optimizer;
   std::map<int, CameraEntry> cameras;

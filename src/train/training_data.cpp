@@ -26,6 +26,8 @@ void append_input(const ImageView& image, const nn::networks::InputGeometry& g, 
 Status read_frames(FrameSource& source, const DataOptions& options, const nn::networks::InputGeometry& depth,
                    const nn::networks::InputGeometry& encoder, SequenceFrames& s) {
   std::vector<std::int8_t> scratch;
+  PairGeometry geometry;
+  if (options.geometric_pairs) UNO_TRY(geometry.configure(source.camera()));
   for (std::uint64_t i = 0;; ++i) {
     auto frame = source.next();
     if (!frame) return frame.error();
@@ -39,6 +41,7 @@ Status read_frames(FrameSource& source, const DataOptions& options, const nn::ne
     }
     append_input(image, depth, scratch, s.depth_images);
     append_input(image, encoder, scratch, s.encoder_images);
+    if (GeometricPair pair; options.geometric_pairs && geometry.add_frame(image, &pair)) s.pairs.push_back(pair);
     if (++s.frames == options.max_frames) return ok_status();
   }
 }
@@ -116,10 +119,16 @@ TripletBatch sample_batch(const std::vector<SequenceFrames>& sequences, std::uin
   b.depth_height = s.depth_height;
   b.encoder_width = s.encoder_width;
   b.encoder_height = s.encoder_height;
+  std::vector<int> centres;
   for (int i = 0; i < size; ++i) {
     const int centre = 1 + static_cast<int>(prng.uniform(static_cast<std::uint32_t>(triplet_centres(s))));
     copy_triplet(s.depth_images, s.depth_width * s.depth_height, centre, b.depth_frames);
     copy_triplet(s.encoder_images, s.encoder_width * s.encoder_height, centre, b.encoder_frames);
+    centres.push_back(centre);
+  }
+  if (!s.pairs.empty()) {
+    for (const int c : centres) b.geometric.push_back(s.pairs[static_cast<std::size_t>(c - 1)]);
+    for (const int c : centres) b.geometric.push_back(s.pairs[static_cast<std::size_t>(c)]);
   }
   return b;
 }

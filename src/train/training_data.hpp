@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "train/geometric_pairs.hpp"
 #include "train/trainer.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/result.hpp"
@@ -24,12 +25,16 @@ struct SequenceFrames {
   int frames = 0;
   std::vector<float> depth_images;    // frames x depth_height x depth_width
   std::vector<float> encoder_images;  // frames x encoder_height x encoder_width
+  // The geometric expert on frames (i, i + 1) at full resolution; empty
+  // unless DataOptions::geometric_pairs.
+  std::vector<GeometricPair> pairs;
 };
 
 struct DataOptions {
-  std::string calib_path;  // overrides every source's calibration
-  int frame_step = 1;      // keep every frame_step-th frame (larger motion per triplet)
-  int max_frames = 0;      // per source after frame_step; 0 = all
+  std::string calib_path;        // overrides every source's calibration
+  int frame_step = 1;            // keep every frame_step-th frame (larger motion per triplet)
+  int max_frames = 0;            // per source after frame_step; 0 = all
+  bool geometric_pairs = false;  // run the geometric expert on every consecutive pair (the MoE's slot 0)
 };
 
 // Errors: usage (a bad option, a live camera, a source too short for a
@@ -42,7 +47,8 @@ inline int triplet_centres(const SequenceFrames& s) { return s.frames - 2; }
 // The batch of `size` triplets for a step: a pure function of (seed, step),
 // so that a resumed run draws exactly the batches it would have drawn.
 // The sequence is drawn in proportion to its triplets, the centres
-// uniformly in it.
+// uniformly in it. With geometric pairs, the batch carries the pairs
+// (t-1, t) of every triplet, then (t, t+1) of every triplet.
 TripletBatch sample_batch(const std::vector<SequenceFrames>& sequences, std::uint64_t seed, std::int64_t step,
                           int size);
 
