@@ -147,9 +147,22 @@ SE3 handheld_pose(double t) {
   return SE3(R, p);
 }
 
+// ---- rotation --------------------------------------------------------------
+// Yaw sweeps +-40 deg, pitch and roll smaller, incommensurate periods; peak
+// rates ~45 deg/s. The position is the origin, bit for bit.
+constexpr std::array<Wave, 2> kRotationYaw = {{{40.0 * kDegToRad, 6.0, 0.0}, {6.0 * kDegToRad, 1.7, 0.9}}};
+constexpr std::array<Wave, 2> kRotationPitch = {{{12.0 * kDegToRad, 3.7, 0.4}, {3.0 * kDegToRad, 1.3, 2.2}}};
+constexpr std::array<Wave, 1> kRotationRoll = {{{8.0 * kDegToRad, 2.9, 1.5}}};
+
+SE3 rotation_pose(double t) {
+  return SE3(yaw_pitch_roll(sum_at(kRotationYaw, t), sum_at(kRotationPitch, t), sum_at(kRotationRoll, t)),
+             Vec3::Zero());
+}
+
 constexpr ProfileSpec kCarSpec = {10, 120, 600};
 constexpr ProfileSpec kDroneSpec = {20, 150, 6000};
 constexpr ProfileSpec kHandheldSpec = {30, 150, 9000};
+constexpr ProfileSpec kRotationSpec = {20, 150, 6000};
 
 }  // namespace
 
@@ -158,6 +171,7 @@ const ProfileSpec& profile_spec(MotionProfile profile) {
     case MotionProfile::kCar: return kCarSpec;
     case MotionProfile::kDrone: return kDroneSpec;
     case MotionProfile::kHandheld: return kHandheldSpec;
+    case MotionProfile::kRotation: return kRotationSpec;
   }
   return kCarSpec;
 }
@@ -167,6 +181,7 @@ SE3 profile_pose(MotionProfile profile, double t_s) {
     case MotionProfile::kCar: return car_pose(t_s);
     case MotionProfile::kDrone: return drone_pose(t_s);
     case MotionProfile::kHandheld: return handheld_pose(t_s);
+    case MotionProfile::kRotation: return rotation_pose(t_s);
   }
   return SE3();
 }

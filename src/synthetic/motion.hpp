@@ -8,6 +8,9 @@
 //             (~1 m/s, rotation rates up to ~60 deg/s about every axis).
 //   handheld: an office; slow walking legs between four waypoints with a
 //             pure-rotation pan (position bit-identical) at each waypoint.
+//   rotation: the drone's room; the camera turns on the spot about every
+//             axis (up to ~45 deg/s), its position exactly the room centre:
+//             the motion class geometry cannot triangulate.
 #pragma once
 
 #include <cstdint>

@@ -11,15 +11,17 @@ const char* to_string(MotionProfile profile) {
     case MotionProfile::kCar: return "car";
     case MotionProfile::kDrone: return "drone";
     case MotionProfile::kHandheld: return "handheld";
+    case MotionProfile::kRotation: return "rotation";
   }
   return "unknown";
 }
 
 Result<MotionProfile> parse_motion_profile(const std::string& name) {
-  for (MotionProfile p : {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld}) {
+  for (MotionProfile p :
+       {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld, MotionProfile::kRotation}) {
     if (name == to_string(p)) return p;
   }
-  return usage_error("unknown motion profile '" + name + "' (expected car, drone or handheld)");
+  return usage_error("unknown motion profile '" + name + "' (expected car, drone, handheld or rotation)");
 }
 
 int default_frame_count(MotionProfile profile) { return synthetic::profile_spec(profile).default_frames; }

@@ -21,7 +21,8 @@ Status build_profile_scene(MotionProfile profile, int frames, std::uint64_t seed
       for (const StampedPose& p : drive) last_z = std::max(last_z, p.T_world_cam.translation().z());
       return build_car_scene(seed, last_z + kStreetLookaheadM, scene);
     }
-    case MotionProfile::kDrone: return build_drone_scene(seed, scene);
+    case MotionProfile::kDrone:
+    case MotionProfile::kRotation: return build_drone_scene(seed, scene);
     case MotionProfile::kHandheld: return build_handheld_scene(seed, scene);
   }
   return usage_error("synthetic: unknown motion profile");

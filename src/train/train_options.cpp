@@ -51,7 +51,7 @@ const char* train_usage() {
          "Self-supervised training of UNO's depth prior and learned pose expert (src/nn/networks)\n"
          "from image sequences alone: ground truth is never read.\n"
          "  SOURCE               what `uno run` accepts: a dataset folder, a replay log (.unolog)\n"
-         "                       or synthetic:car|drone|handheld; several are mixed\n"
+         "                       or synthetic:car|drone|handheld|rotation; several are mixed\n"
          "  --out DIR            run directory: checkpoint.pt, loss.csv, loss.svg, timing.csv\n                       "
          "(default uno-train-run);\n"
          "                       a run directory with a checkpoint resumes from it\n"

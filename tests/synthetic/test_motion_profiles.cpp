@@ -47,12 +47,32 @@ TEST(MotionProfiles, DefaultLengthsRatesAndStamps) {
 }
 
 TEST(MotionProfiles, PosesAreProperRigidTransforms) {
-  for (MotionProfile p : {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld}) {
+  for (MotionProfile p :
+       {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld, MotionProfile::kRotation}) {
     for (const StampedPose& s : default_gt(p)) {
       const Mat3& R = s.T_world_cam.rotation();
       ASSERT_TRUE((R.transpose() * R).isIdentity(1e-12)) << to_string(p);
       ASSERT_NEAR(R.determinant(), 1.0, 1e-12);
     }
+  }
+}
+
+// The pure-rotation profile: the position is the origin bit for bit, the
+// camera turns about every axis at rates up to a few tens of deg/s.
+TEST(MotionProfiles, RotationTurnsOnTheSpot) {
+  const Trajectory gt = default_gt(MotionProfile::kRotation);
+  ASSERT_EQ(gt.size(), 150u);
+  EXPECT_EQ(frame_rate_hz(MotionProfile::kRotation), 20);
+  EXPECT_EQ(parse_motion_profile("rotation").value(), MotionProfile::kRotation);
+  Vec3 max_rate = Vec3::Zero();
+  for (std::size_t i = 0; i < gt.size(); ++i) {
+    ASSERT_EQ(gt[i].T_world_cam.translation(), Vec3::Zero()) << i;
+    if (i == 0) continue;
+    max_rate = max_rate.cwiseMax(body_rate_deg_s(gt[i - 1], gt[i], dt_s(MotionProfile::kRotation)).cwiseAbs());
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_GT(max_rate[axis], 10.0) << axis;
+    EXPECT_LT(max_rate[axis], 80.0) << axis;
   }
 }
 

@@ -48,7 +48,7 @@ DepthStats depth_stats(MotionProfile profile) {
 }
 
 TEST(SceneCoverage, RoomsAreClosedAndNeverTooClose) {
-  for (MotionProfile p : {MotionProfile::kDrone, MotionProfile::kHandheld}) {
+  for (MotionProfile p : {MotionProfile::kDrone, MotionProfile::kHandheld, MotionProfile::kRotation}) {
     const DepthStats s = depth_stats(p);
     EXPECT_EQ(s.min_hit_fraction, 1.0) << to_string(p) << ": a ray left the room";
     EXPECT_GT(s.min_depth, kMinDepthM) << to_string(p);

@@ -28,10 +28,11 @@ enum class MotionProfile {
   kCar,       // street canyon, 8-12 m/s forward, 10 Hz, 120 frames by default
   kDrone,     // room, aggressive 6-DoF, 20 Hz, 150 frames
   kHandheld,  // office, slow walk with pure-rotation pans, 30 Hz, 150 frames
+  kRotation,  // the drone's room, pure rotation on the spot (no translation at all), 20 Hz, 150 frames
 };
 
 const char* to_string(MotionProfile profile);
-// "car" | "drone" | "handheld"; anything else is a usage error.
+// "car" | "drone" | "handheld" | "rotation"; anything else is a usage error.
 Result<MotionProfile> parse_motion_profile(const std::string& name);
 
 // Frames rendered when SyntheticConfig::frames is 0, and the most a profile supports.
