@@ -36,7 +36,7 @@ struct MoeNetworks {
 
 struct MoeOutputs {
   RigidTransform T_older_newer;  // [P] the chosen candidates
-  torch::Tensor keep;            // [P] straight-through 0 / 1
+  torch::Tensor keep;            // [P] straight-through 0 / 1 (trained by the trainer's graph term)
   torch::Tensor balance;         // squared coefficient of variation of the learned experts' usage
   torch::Tensor chosen;          // [P] int64, 0 = geometric
   double tau = 0;

@@ -22,18 +22,11 @@ LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& ca
     const WarpedView view = inverse_warp(p.source_images[s], p.source_depths[s], p.target_depth, p.T_source_target[s],
                                          camera, rays);
     const auto error = photometric_error_map(view.image, p.target_image);
-    auto warped = torch::where(view.valid > 0, error, torch::full_like(error, kInvalidError));
+    reprojection.push_back(torch::where(view.valid > 0, error, torch::full_like(error, kInvalidError)));
     identity.push_back(photometric_error_map(p.source_images[s], p.target_image));
-    auto source_valid = view.valid;
-    if (p.source_keep[s].defined()) {
-      const auto keep = p.source_keep[s].view({-1, 1, 1, 1});
-      warped = keep * warped + (1.0 - keep) * identity.back();
-      source_valid = source_valid * keep.detach();
-    }
-    reprojection.push_back(warped);
     geometric.push_back(
         geometric_error_map(torch::clamp_min(view.projected_depth, kMinProjectedDepth), view.sampled_depth));
-    valid.push_back(source_valid);
+    valid.push_back(view.valid);
   }
   const auto min_reprojection = std::get<0>(torch::stack(reprojection, 0).min(0));
   const auto min_identity = std::get<0>(torch::stack(identity, 0).min(0));
@@ -52,6 +45,10 @@ LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& ca
   terms.smoothness = edge_aware_smoothness(p.target_disparity, p.target_image);
   terms.total = terms.photometric + weights.geometric * terms.geometric + weights.smoothness * terms.smoothness;
   terms.auto_masked_share = 1.0 - moving.mean();
+  for (int s = 0; s < kSourceFrames; ++s) {
+    const auto explained = torch::minimum(reprojection[s], identity[s]).detach();
+    terms.warp_gain[s] = (identity[s].detach() - explained).mean({1, 2, 3});
+  }
   return terms;
 }
 

@@ -41,10 +41,6 @@ struct TripletPrediction {
   std::array<torch::Tensor, kSourceFrames> source_images;
   std::array<torch::Tensor, kSourceFrames> source_depths;
   std::array<RigidTransform, kSourceFrames> T_source_target;
-  // The graph's straight-through keep (0 / 1) of each source pair, [B];
-  // undefined: every pair is kept. A dropped source explains its pixels no
-  // better than no motion (its unwarped error) and leaves the geometric term.
-  std::array<torch::Tensor, kSourceFrames> source_keep;
 };
 
 struct LossTerms {
@@ -54,6 +50,10 @@ struct LossTerms {
   torch::Tensor smoothness;
   torch::Tensor auto_masked_share;  // of the target's pixels (diagnostic, no gradient)
   torch::Tensor balance;            // MoE only (trainer.cpp): the load-balancing term, undefined otherwise
+  // Per source, [B] (no gradient): the mean over the target's pixels of how
+  // much the warped source explains better than the unwarped one,
+  // mean(identity - min(warped, identity)) >= 0. What the graph's keep earns.
+  std::array<torch::Tensor, kSourceFrames> warp_gain;
 };
 
 LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& camera, const CameraPoints& rays,

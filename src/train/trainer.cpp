@@ -229,7 +229,6 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b, MoeOutputs* moe_
   p.source_images = {image.select(1, 0), image.select(1, 2)};
   p.source_depths = {d.select(1, 0), d.select(1, 2)};
   p.T_source_target = {T_prev_t, T_t_next.inverse()};
-  if (moe_out != nullptr) p.source_keep = {moe_out->keep.index({Slice(0, n)}), moe_out->keep.index({Slice(n, 2 * n)})};
   return p;
 }
 
@@ -264,7 +263,15 @@ LossTerms Trainer::Impl::losses(const TripletBatch& b, MoeStats* stats) {
                                          LossWeights{config.geometric_weight, config.smoothness_weight});
   if (!with_moe) return terms;
   terms.balance = moe_out.balance;
-  terms.total = terms.total + config.moe.balance_weight * moe_out.balance + config.moe.edge_cost * moe_out.keep.mean();
+  // The graph learns from its own term: keep a pair when its warp explains
+  // more than no motion by at least the edge cost. The poses and depths see
+  // every pair: a graph that drops pairs must not starve them (a first run
+  // where the drops entered the photometric term dropped every pair).
+  const std::int64_t n = b.size;
+  const auto gain = torch::cat({terms.warp_gain[0], terms.warp_gain[1]}, 0);
+  const auto graph_term = (moe_out.keep * (config.moe.edge_cost - gain)).mean();
+  terms.total = terms.total + config.moe.balance_weight * moe_out.balance + graph_term;
+  TORCH_CHECK(gain.size(0) == 2 * n, "MoE: ", gain.size(0), " warp gains for ", 2 * n, " pairs");
   if (stats != nullptr) *stats = moe_stats(moe_out, p.target_depth);
   return terms;
 }

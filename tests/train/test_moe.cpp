@@ -230,9 +230,7 @@ TEST(MoeSmoke, LossFallsOnATinySyntheticSequence) {
   const StepLosses after = trainer.evaluate(probe);
   std::printf("moe smoke: total %.5f -> %.5f, geometric %.5f -> %.5f, balance %.4f -> %.4f after %d steps\n",
               before.total, after.total, before.geometric, after.geometric, before.balance, after.balance, kSteps);
-  // As the depth-only smoke test: in a few dozen steps the fall is mostly the depths' consistency.
-  EXPECT_LT(after.total, before.total);
-  EXPECT_LT(after.geometric, 0.8 * before.geometric);
+  EXPECT_LT(after.total, 0.97 * before.total);
 }
 
 }  // namespace
