@@ -45,6 +45,10 @@ LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& ca
   terms.smoothness = edge_aware_smoothness(p.target_disparity, p.target_image);
   terms.total = terms.photometric + weights.geometric * terms.geometric + weights.smoothness * terms.smoothness;
   terms.auto_masked_share = 1.0 - moving.mean();
+  for (int s = 0; s < kSourceFrames; ++s) {
+    const auto explained = torch::minimum(reprojection[s], identity[s]).detach();
+    terms.warp_gain[s] = (identity[s].detach() - explained).mean({1, 2, 3});
+  }
   return terms;
 }
 

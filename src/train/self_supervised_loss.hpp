@@ -49,6 +49,11 @@ struct LossTerms {
   torch::Tensor geometric;
   torch::Tensor smoothness;
   torch::Tensor auto_masked_share;  // of the target's pixels (diagnostic, no gradient)
+  torch::Tensor balance;            // MoE only (trainer.cpp): the load-balancing term, undefined otherwise
+  // Per source, [B] (no gradient): the mean over the target's pixels of how
+  // much the warped source explains better than the unwarped one,
+  // mean(identity - min(warped, identity)) >= 0. What the graph's keep earns.
+  std::array<torch::Tensor, kSourceFrames> warp_gain;
 };
 
 LossTerms self_supervised_loss(const TripletPrediction& p, const TorchCamera& camera, const CameraPoints& rays,
