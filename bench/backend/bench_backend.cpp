@@ -97,15 +97,18 @@ BENCHMARK(BM_MarginaliseOldestK7)->Unit(benchmark::kMicrosecond);
 // keyframe), 3 levels; keyframes 2.. start 2-3 cm and ~0.6 deg off, the
 // depths 5 % off. Each iteration restores the start and solves.
 void BM_PhotometricK7(benchmark::State& state) {
-  const test::PhotometricScene scene = test::make_photometric_scene(
-      {.keyframes = 7, .width = 640, .height = 480, .focal_px = 500.0, .step_m = 0.05,
-       .points_per_keyframe = kMaxPhotometricPoints / 7});
+  const test::PhotometricScene scene = test::make_photometric_scene({.keyframes = 7,
+                                                                     .width = 640,
+                                                                     .height = 480,
+                                                                     .focal_px = 500.0,
+                                                                     .step_m = 0.05,
+                                                                     .points_per_keyframe = kMaxPhotometricPoints / 7});
   auto start = std::make_unique<BundleProblem>();
   test::fill_photometric_problem(scene, 3, start.get());
   for (int k = 2; k < 7; ++k) {
-    start->keyframe(k).T_cam_world =
-        SE3::exp((Vec6() << 0.02, -0.01, 0.015, 0.006, -0.004, 0.005).finished() * (k % 2 ? 1.0 : -1.0)) *
-        start->keyframe(k).T_cam_world;
+    start->keyframe(k).T_cam_world = SE3::exp((Vec6() << 0.02, -0.01, 0.015, 0.006, -0.004, 0.005).finished() *
+                                              (k % 2 ? 1.0 : -1.0)) *
+                                     start->keyframe(k).T_cam_world;
   }
   for (int p = 0; p < start->num_photometric_points(); ++p) start->photometric_point(p).inv_depth_per_m *= 1.05;
   auto problem = std::make_unique<BundleProblem>(*start);

@@ -142,9 +142,11 @@ void write_json_run(const RunMetrics& m, std::FILE* f) {
     for (int s = 0; s < kVoStageCount; ++s) {
       const StageTiming& t = m.stages[static_cast<std::size_t>(s)];
       const double per_frame = m.frames > 0 ? t.total_ms / static_cast<double>(m.frames) : 0.0;
-      std::fprintf(f, "%s\"%s\": {\"runs\": %llu, \"ms_median\": %.4f, \"ms_p99\": %.4f, \"ms_max\": %.4f, "
-                   "\"ms_total\": %.3f, \"ms_per_frame\": %.4f}", s > 0 ? ", " : "", to_string(static_cast<VoStage>(s)),
-                   static_cast<unsigned long long>(t.runs), t.median_ms, t.p99_ms, t.max_ms, t.total_ms, per_frame);
+      std::fprintf(f,
+                   "%s\"%s\": {\"runs\": %llu, \"ms_median\": %.4f, \"ms_p99\": %.4f, \"ms_max\": %.4f, "
+                   "\"ms_total\": %.3f, \"ms_per_frame\": %.4f}",
+                   s > 0 ? ", " : "", to_string(static_cast<VoStage>(s)), static_cast<unsigned long long>(t.runs),
+                   t.median_ms, t.p99_ms, t.max_ms, t.total_ms, per_frame);
     }
     std::fputs("}, ", f);
   }

@@ -49,8 +49,7 @@ class Odometry {
   // experts as config.experts says. nullptr: the geometric pipeline.
   static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config,
                                                   DepthPrior* depth_prior = nullptr,
-                                                  StageThreadHook* thread_hook = nullptr,
-                                                  const Model* model = nullptr);
+                                                  StageThreadHook* thread_hook = nullptr, const Model* model = nullptr);
   ~Odometry();
   Odometry(const Odometry&) = delete;
   Odometry& operator=(const Odometry&) = delete;

@@ -30,7 +30,7 @@ constexpr int kVoStageCount = 10;
 const char* to_string(VoStage stage);
 
 struct StageTiming {
-  std::uint64_t runs = 0;  // frames (solves for kBundleSolve) it ran in
+  std::uint64_t runs = 0;                        // frames (solves for kBundleSolve) it ran in
   double median_ms = 0, p99_ms = 0, max_ms = 0;  // per run, within 1/32
   double total_ms = 0;                           // exact sum over runs
 };

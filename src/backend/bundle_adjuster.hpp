@@ -80,9 +80,9 @@ struct BundleAdjusterOptions {
   double scale_gauge_weight = 1e2;
   // Photometric term (see above); 0: off.
   double photometric_weight = 0.0;
-  double photometric_huber_delta = 8.0 / 255.0;  // intensity units
+  double photometric_huber_delta = 8.0 / 255.0;    // intensity units
   int photometric_levels = kMaxPhotometricLevels;  // 1 .. kMaxPhotometricLevels
-  int photometric_coarse_iterations = 3;         // LM iterations on each level above 0
+  int photometric_coarse_iterations = 3;           // LM iterations on each level above 0
   // A point's pairs reach at most this many keyframes from its host: the
   // patch deforms with the baseline, and the cost grows with the pairs.
   int photometric_max_keyframe_gap = 3;
@@ -112,7 +112,7 @@ struct BundleReport {
   bool converged = false;  // a tolerance fired (not just the iteration cap)
   int valid_observations = 0;    // in front of both cameras at the start (used)
   int inlier_observations = 0;   // of those, |r| <= huber_delta_norm at the end
-  int photometric_points = 0;     // points with a residual at level 0
+  int photometric_points = 0;    // points with a residual at level 0
   int photometric_residuals = 0;  // their (point, target) pairs at level 0
   BundleTermCosts final_terms;
 };

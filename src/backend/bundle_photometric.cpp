@@ -85,11 +85,12 @@ void BundleAdjuster::select_photometric(int level, bool reject_outliers) {
       const ImageView& target = p.image(t).level[at(level)];
       Vec2 uv_t;
       // In the image at the start (the border is slack for the iterations).
-      pair_used_[at(q * kMaxWindowKeyframes + t)] =
-          photometric_centre(relative_pose(t, h), point.xy_host, state_.point_inv_depth_per_m[at(q)], *p.camera(),
-                             level_scale_, target, &uv_t) &&
-          uv_t.x() >= kPatternReachPx && uv_t.y() >= kPatternReachPx &&
-          uv_t.x() <= target.width - 1 - kPatternReachPx && uv_t.y() <= target.height - 1 - kPatternReachPx;
+      pair_used_[at(q * kMaxWindowKeyframes + t)] = photometric_centre(relative_pose(t, h), point.xy_host,
+                                                                       state_.point_inv_depth_per_m[at(q)], *p.camera(),
+                                                                       level_scale_, target, &uv_t) &&
+                                                    uv_t.x() >= kPatternReachPx && uv_t.y() >= kPatternReachPx &&
+                                                    uv_t.x() <= target.width - 1 - kPatternReachPx &&
+                                                    uv_t.y() <= target.height - 1 - kPatternReachPx;
       const std::size_t pair = at(q * kMaxWindowKeyframes + t);
       if (!pair_used_[pair]) continue;
       PatternValues r;
@@ -125,8 +126,8 @@ double BundleAdjuster::point_cost(int q, double inv_depth_per_m) const {
     const Brightness target{state_.brightness_a[at(t)], state_.brightness_b[at(t)]};
     PatternValues r;
     PatternGradients grad;
-    if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], inv_depth_per_m, host_values_[at(q)], host, target,
-                              *p.camera(), level_scale_, p.image(t).level[at(level_)], &r, &grad))
+    if (!photometric_residual(relative_pose(t, h), pattern_xy_[at(q)], inv_depth_per_m, host_values_[at(q)], host,
+                              target, *p.camera(), level_scale_, p.image(t).level[at(level_)], &r, &grad))
       continue;
     for (int i = 0; i < kPatternPixels; ++i)
       cost += gradient_weight(grad[at(i)], level_scale_) * huber.cost(r[at(i)] * r[at(i)]);

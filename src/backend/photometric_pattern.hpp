@@ -20,7 +20,14 @@ struct PatternOffset {
 };
 
 inline constexpr std::array<PatternOffset, kPatternPixels> kPattern = {{
-    {0, -2}, {-1, -1}, {1, -1}, {-2, 0}, {0, 0}, {2, 0}, {-1, 1}, {0, 2},
+    {0, -2},
+    {-1, -1},
+    {1, -1},
+    {-2, 0},
+    {0, 0},
+    {2, 0},
+    {-1, 1},
+    {0, 2},
 }};
 
 }  // namespace uno

@@ -91,8 +91,7 @@ inline bool pattern_pixel_in_target(const SE3& T_target_host, const Vec2& xy, do
 }
 
 // Predicted target intensity of host pixel value I_h.
-inline double predicted_intensity(double host_value, const Brightness& host, const Brightness& target,
-                                  double gain) {
+inline double predicted_intensity(double host_value, const Brightness& host, const Brightness& target, double gain) {
   return gain * (host_value - host.b) + target.b;
 }
 
@@ -122,9 +121,9 @@ inline bool photometric_residual(const SE3& T_target_host, const PatternBearings
 
 // Residuals and Jacobians; false (out partly written) as photometric_residual.
 inline bool linearize_photometric(const SE3& T_target_host, const PatternBearings& xy, double inv_depth_per_m,
-                                  const PatternValues& host_values, const Brightness& host,
-                                  const Brightness& target, const Camera& camera, double level_scale,
-                                  const ImageView& image, PhotometricLinearization* out) {
+                                  const PatternValues& host_values, const Brightness& host, const Brightness& target,
+                                  const Camera& camera, double level_scale, const ImageView& image,
+                                  PhotometricLinearization* out) {
   const double gain = det_exp(target.a - host.a);
   for (int i = 0; i < kPatternPixels; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);

@@ -13,7 +13,8 @@ constexpr int kMargin = 40;
 constexpr int kBarWidth = 48;
 constexpr std::array<const char*, kMaxExperts> kColours = {"#4d4d4d", "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
                                                            "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-constexpr std::array<const char*, kMotionBins> kTranslationLabels = {"&lt;0.01", "&lt;0.03", "&lt;0.1", "&lt;0.3", "&gt;=0.3"};
+constexpr std::array<const char*, kMotionBins> kTranslationLabels = {"&lt;0.01", "&lt;0.03", "&lt;0.1", "&lt;0.3",
+                                                                     "&gt;=0.3"};
 constexpr std::array<const char*, kMotionBins> kRotationLabels = {"&lt;0.25", "&lt;0.5", "&lt;1", "&lt;2", "&gt;=2"};
 
 void append(std::string& svg, const char* format, auto... args) {

@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -22,8 +22,8 @@
 #include "realtime/linux_realtime.hpp"
 #endif
 #include "io/depth_folder_prior.hpp"
-#include "uno/model.hpp"
 #include "io/mcap_pose_sink.hpp"
+#include "uno/model.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
 #include "uno/tools/eval.hpp"
@@ -89,7 +89,6 @@ int fail(std::FILE* err, const Error& error) {
   std::fprintf(err, "uno run: %s\n", error.message.c_str());
   return static_cast<int>(error.code);
 }
-
 
 void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint64_t> total, const OdometryStats& s) {
   if (total) {

@@ -1,9 +1,10 @@
 #include "frontend/affine_patch_refiner.hpp"
 
-#include <Eigen/Cholesky>
 #include <array>
 #include <cmath>
 #include <cstdint>
+
+#include <Eigen/Cholesky>
 
 #include "frontend/kernels/frontend_kernels.hpp"
 

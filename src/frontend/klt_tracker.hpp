@@ -46,8 +46,8 @@
 
 #include "frontend/fixed_point_patch.hpp"
 #include "frontend/frontend_types.hpp"
-#include "frontend/kernels/frontend_kernels.hpp"
 #include "frontend/image_pyramid.hpp"
+#include "frontend/kernels/frontend_kernels.hpp"
 #include "uno/result.hpp"
 
 namespace uno {

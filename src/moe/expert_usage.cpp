@@ -71,8 +71,8 @@ std::string ExpertUsage::summary() const {
     text += " |";
     for (int b = 0; b < kMotionBins; ++b) append_count(text, by_rotation(k, b));
     if (diff_samples_[idx(k)] > 0) {
-      std::snprintf(line, sizeof line, " | vs chosen: rotation %.3f deg, direction %.2f deg",
-                    mean_rotation_diff_deg(k), mean_direction_diff_deg(k));
+      std::snprintf(line, sizeof line, " | vs chosen: rotation %.3f deg, direction %.2f deg", mean_rotation_diff_deg(k),
+                    mean_direction_diff_deg(k));
       text += line;
     }
     text += "\n";

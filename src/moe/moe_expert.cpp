@@ -134,8 +134,8 @@ void MoeExpert::compare_all() {
     Mat3 R;
     Vec3 t;
     learned_to_cur_ref(p, R, t);
-    decision_.rotation_diff_deg[static_cast<std::size_t>(k)] =
-        rotation_angle_rad(R * decision_.R_cur_ref.transpose()) * kRadToDeg;
+    decision_.rotation_diff_deg[static_cast<std::size_t>(k)] = rotation_angle_rad(R * decision_.R_cur_ref.transpose()) *
+                                                               kRadToDeg;
     decision_.direction_diff_deg[static_cast<std::size_t>(k)] = direction_angle_deg(t, decision_.t_cur_ref_unit);
   }
 }

@@ -24,10 +24,10 @@
 
 #include "experts/pose_expert.hpp"
 #include "geometry/geometric_expert.hpp"
-#include "uno/expert_usage.hpp"
 #include "moe/frame_encodings.hpp"
 #include "nn/networks/expert_runner.hpp"
 #include "nn/networks/gate_runner.hpp"
+#include "uno/expert_usage.hpp"
 #include "uno/odometry_config.hpp"
 
 namespace uno::moe {
@@ -40,10 +40,10 @@ struct PairEncodings {
 
 // The last pair's decision.
 struct MoeDecision {
-  bool gated = false;           // the gate ran (both encodings were there)
-  int chosen = 0;               // the gate's choice, 0 = geometric
-  bool fallback = false;        // a learned choice the tracks contradicted: the geometric answer stands
-  nn::LearnedPose learned;      // the chosen learned expert's output (chosen > 0)
+  bool gated = false;                 // the gate ran (both encodings were there)
+  int chosen = 0;                     // the gate's choice, 0 = geometric
+  bool fallback = false;              // a learned choice the tracks contradicted: the geometric answer stands
+  nn::LearnedPose learned;            // the chosen learned expert's output (chosen > 0)
   Mat3 R_cur_ref = Mat3::Identity();  // the same as a relative pose
   Vec3 t_cur_ref_unit = Vec3::Zero();
   // `all`: each learned expert's rotation and translation-direction angle to the chosen answer, deg.
@@ -77,7 +77,7 @@ class MoeExpert final : public PoseExpert {
   double focal_px_ = 1.0;
   ExpertConfig config_;
   MoeDecision decision_;
-  std::vector<double> scratch_;                // parallax angles
+  std::vector<double> scratch_;               // parallax angles
   std::vector<std::uint8_t> geometric_mask_;  // the geometric answer's inliers, while a learned one is tried
 };
 

@@ -103,14 +103,16 @@ std::string BackendScheduler::terms_summary() const {
   const double n = static_cast<double>(solves_);
   char line[256];
   if (terms_ == WindowTerms::kReprojection) {
-    std::snprintf(line, sizeof line, ", window terms: reprojection (mean final cost per solve: reprojection %.3g, depth prior %.3g)",
+    std::snprintf(line, sizeof line,
+                  ", window terms: reprojection (mean final cost per solve: reprojection %.3g, depth prior %.3g)",
                   reprojection_cost_sum_ / n, prior_cost_sum_ / n);
   } else {
-    std::snprintf(line, sizeof line,
-                  ", window terms: %s (mean final cost per solve: reprojection %.3g, depth prior %.3g, photometric %.3g "
-                  "over %.0f points)",
-                  to_string(terms_), reprojection_cost_sum_ / n, prior_cost_sum_ / n, photometric_cost_sum_ / n,
-                  static_cast<double>(photometric_points_sum_) / n);
+    std::snprintf(
+        line, sizeof line,
+        ", window terms: %s (mean final cost per solve: reprojection %.3g, depth prior %.3g, photometric %.3g "
+        "over %.0f points)",
+        to_string(terms_), reprojection_cost_sum_ / n, prior_cost_sum_ / n, photometric_cost_sum_ / n,
+        static_cast<double>(photometric_points_sum_) / n);
   }
   return line;
 }

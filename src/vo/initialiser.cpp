@@ -32,8 +32,7 @@ bool Initialiser::reference_fading(int tracks) const {
   return tracks < vo_params::kInitMinTracks || tracks < vo_params::kInitMinSurvival * ref_tracks_;
 }
 
-bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed,
-                          const void* features) {
+bool Initialiser::propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed, const void* features) {
   const int n = tracks.size();
   for (int i = 0; i < n; ++i) ref_xy_[i] = tracks.origin(i).xy_norm;
   ExpertInput edge;

@@ -41,8 +41,7 @@ class Initialiser {
   // Asks the expert for the current frame's pose against the reference.
   // True when it has baseline enough to initialise from. features: passed
   // to the expert as ExpertInput::features (the MoE expert's encodings).
-  bool propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed,
-               const void* features = nullptr);
+  bool propose(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed, const void* features = nullptr);
   // Builds the map from the last proposal (the expert's inliers that
   // triangulate well), and poses the frame: the motion model continues
   // from the reference to it, without a velocity yet. False (too few

@@ -76,8 +76,7 @@ const moe::MoeDecision* MoeFrontend::gate_frame_pair(const TrackSet& tracks, std
   return expert_.last().gated ? &expert_.last() : nullptr;
 }
 
-std::optional<SE3> MoeFrontend::learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev,
-                                             double step_m) {
+std::optional<SE3> MoeFrontend::learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m) {
   if (decision == nullptr || decision->chosen == 0) return std::nullopt;
   usage_.add_learned_seed();
   const SE3 T_cur_prev(decision->R_cur_ref, step_m * decision->t_cur_ref_unit);

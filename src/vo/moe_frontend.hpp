@@ -13,11 +13,11 @@
 
 #include "moe/frame_encodings.hpp"
 #include "moe/moe_expert.hpp"
+#include "nn/networks/graph_runner.hpp"
 #include "uno/expert_usage.hpp"
 #include "uno/frame.hpp"
 #include "uno/model.hpp"
 #include "uno/odometry_config.hpp"
-#include "nn/networks/graph_runner.hpp"
 #include "vo/frame_pair_tracks.hpp"
 #include "vo/graph_pair_scorer.hpp"
 #include "vo/track_set.hpp"
@@ -27,8 +27,8 @@ namespace uno {
 class MoeFrontend {
  public:
   // model: not owned, may be nullptr.
-  Status configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height,
-                   double focal_px, int max_points);
+  Status configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height, double focal_px,
+                   int max_points);
   bool active() const { return active_; }
   // With `graph: gumbel` and a model holding the graph network: its keep
   // logits on the keyframes kept by keep_keyframe(); nullptr otherwise.

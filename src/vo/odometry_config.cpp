@@ -30,9 +30,10 @@ constexpr IntKey kIntKeys[] = {
     {"graph_samples", &OdometryConfig::graph_samples, 1, kMaxGraphSamples},
 };
 
-constexpr std::pair<const char*, ExpertMode> kExpertModes[] = {
-    {"geometric", ExpertMode::kGeometric}, {"learned", ExpertMode::kLearned},
-    {"moe", ExpertMode::kMoe},             {"all", ExpertMode::kAll}};
+constexpr std::pair<const char*, ExpertMode> kExpertModes[] = {{"geometric", ExpertMode::kGeometric},
+                                                               {"learned", ExpertMode::kLearned},
+                                                               {"moe", ExpertMode::kMoe},
+                                                               {"all", ExpertMode::kAll}};
 
 // Beyond this the prior would drown the reprojection terms entirely.
 constexpr double kMaxDepthPriorWeight = 1000.0;

@@ -17,8 +17,8 @@
 #include "uno/camera/camera.hpp"
 #include "uno/image_view.hpp"
 #include "uno/odometry_config.hpp"
-#include "vo/track_pnp.hpp"
 #include "vo/stage_times.hpp"
+#include "vo/track_pnp.hpp"
 #include "vo/track_set.hpp"
 
 namespace uno {

@@ -52,8 +52,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   const double balance = px_to_norm(vo_params::kPhotometricPixelSigmaPx) / vo_params::kPhotometricSigma;
   bundle.adjuster.photometric_weight = config.photometric_weight * balance * balance;
   bundle.adjuster.brightness_prior_weight = bundle.adjuster.photometric_weight * vo_params::kBrightnessPriorPixels;
-  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook,
-                            &times_);
+  return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook, &times_);
 }
 
 std::uint64_t VisualOdometry::seed(std::uint64_t frame_index) const {

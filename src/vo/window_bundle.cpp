@@ -183,7 +183,8 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     landmark.xy_host = window.xy_norm(host)[static_cast<std::size_t>(seen_at[host])];
     landmark.inv_depth_per_m = 1.0 / depth_m;
     const auto samples = window.samples(host);
-    if (!samples.empty() && host_only < 0 && reprojection()) add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
+    if (!samples.empty() && host_only < 0 && reprojection())
+      add_prior(window.record(host), samples[static_cast<std::size_t>(seen_at[host])], &landmark);
     const Result<int> l = problem.add_landmark(landmark);
     if (!l.ok()) break;  // capacity: the remaining tracks stay as they are
     landmark_track_id_[static_cast<std::size_t>(*l)] = id;

@@ -105,10 +105,10 @@ struct WindowBundleReport {
   int landmarks = 0;
   int priors = 0;  // landmarks with a depth-prior residual
   int observations = 0;
-  int pairs = 0;             // pairs the graph kept
-  int edges = 0;             // of those, with a relative-pose edge
-  int pairs_no_answer = 0;   // the expert had no answer
-  int pairs_gated = 0;       // the answer disagreed with the window beyond the gate
+  int pairs = 0;              // pairs the graph kept
+  int edges = 0;              // of those, with a relative-pose edge
+  int pairs_no_answer = 0;    // the expert had no answer
+  int pairs_gated = 0;        // the answer disagreed with the window beyond the gate
   std::int64_t graph_ns = 0;  // wall time of the selection and the experts in prepare() (statistics only)
   int iterations = 0;
   double initial_cost = 0.0;

@@ -49,7 +49,8 @@ struct PhotometricScene {
   KeyframeImage image(int k, int levels) const {
     KeyframeImage im;
     im.num_levels = levels;
-    for (int l = 0; l < levels; ++l) im.level[static_cast<std::size_t>(l)] = pyramids[static_cast<std::size_t>(k)]->level(l);
+    for (int l = 0; l < levels; ++l)
+      im.level[static_cast<std::size_t>(l)] = pyramids[static_cast<std::size_t>(k)]->level(l);
     return im;
   }
 };
@@ -82,8 +83,7 @@ inline PhotometricScene make_photometric_scene(const PhotometricSceneSpec& spec 
       for (int u = 0; u < spec.width; ++u) {
         const Vec3 d = R_world_cam * Vec3((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
         const double t = (spec.plane_depth_m - c_world.z()) / d.z();
-        const double value =
-            plane_texture(c_world.x() + t * d.x(), c_world.y() + t * d.y(), spec.focal_px / 160.0);
+        const double value = plane_texture(c_world.x() + t * d.x(), c_world.y() + t * d.y(), spec.focal_px / 160.0);
         image.at(u, v) = static_cast<std::uint8_t>(std::lround(std::fmin(255.0, std::fmax(0.0, value))));
       }
     }

@@ -64,23 +64,25 @@ TEST(PhotometricResidual, JacobiansMatchNumeric) {
     ASSERT_TRUE(pattern_bearings(camera, uv0, scale, &xy));
     auto residual = [&](const SE3& T_tw, const SE3& T_hw, double d, const Brightness& bh, const Brightness& bt) {
       PatternValues r{};
-      EXPECT_TRUE(photometric_residual(T_tw * T_hw.inverse(), xy, d, host_values, bh, bt, camera, scale,
-                                       ramp.view, &r));
+      EXPECT_TRUE(
+          photometric_residual(T_tw * T_hw.inverse(), xy, d, host_values, bh, bt, camera, scale, ramp.view, &r));
       Eigen::Matrix<double, kPatternPixels, 1> out = Eigen::Matrix<double, kPatternPixels, 1>::Zero();
       for (int i = 0; i < kPatternPixels; ++i) out[i] = r[static_cast<std::size_t>(i)];
       return out;
     };
     PhotometricLinearization lin;
-    ASSERT_TRUE(linearize_photometric(T_target_world * T_host_world.inverse(), xy, inv_depth, host_values, host,
-                                      target, camera, scale, ramp.view, &lin));
+    ASSERT_TRUE(linearize_photometric(T_target_world * T_host_world.inverse(), xy, inv_depth, host_values, host, target,
+                                      camera, scale, ramp.view, &lin));
     const PatternVector r0 = residual(T_target_world, T_host_world, inv_depth, host, target);
     for (int i = 0; i < kPatternPixels; ++i) EXPECT_NEAR(lin.residual[static_cast<std::size_t>(i)], r0[i], 1e-12);
     for (int j = 0; j < 6; ++j) {
       const Vec6 e = kStep * Vec6::Unit(j);
       const PatternVector dt = (residual(SE3::exp(e) * T_target_world, T_host_world, inv_depth, host, target) -
-                       residual(SE3::exp(-e) * T_target_world, T_host_world, inv_depth, host, target)) / (2 * kStep);
+                                residual(SE3::exp(-e) * T_target_world, T_host_world, inv_depth, host, target)) /
+                               (2 * kStep);
       const PatternVector dh = (residual(T_target_world, SE3::exp(e) * T_host_world, inv_depth, host, target) -
-                       residual(T_target_world, SE3::exp(-e) * T_host_world, inv_depth, host, target)) / (2 * kStep);
+                                residual(T_target_world, SE3::exp(-e) * T_host_world, inv_depth, host, target)) /
+                               (2 * kStep);
       for (int i = 0; i < kPatternPixels; ++i) {
         const std::size_t k = static_cast<std::size_t>(i);
         const Vec2& g = lin.gradient[k];
@@ -89,7 +91,8 @@ TEST(PhotometricResidual, JacobiansMatchNumeric) {
       }
     }
     const PatternVector dd = (residual(T_target_world, T_host_world, inv_depth + kStep, host, target) -
-                     residual(T_target_world, T_host_world, inv_depth - kStep, host, target)) / (2 * kStep);
+                              residual(T_target_world, T_host_world, inv_depth - kStep, host, target)) /
+                             (2 * kStep);
     for (int i = 0; i < kPatternPixels; ++i)
       EXPECT_NEAR(lin.gradient[static_cast<std::size_t>(i)].dot(lin.J_uv_inv_depth[static_cast<std::size_t>(i)]), dd[i],
                   1e-6);
@@ -100,7 +103,8 @@ TEST(PhotometricResidual, JacobiansMatchNumeric) {
       *fields_p[j] += kStep;
       *fields_m[j] -= kStep;
       const PatternVector db = (residual(T_target_world, T_host_world, inv_depth, hp, tp) -
-                       residual(T_target_world, T_host_world, inv_depth, hm, tm)) / (2 * kStep);
+                                residual(T_target_world, T_host_world, inv_depth, hm, tm)) /
+                               (2 * kStep);
       for (int i = 0; i < kPatternPixels; ++i)
         EXPECT_NEAR(lin.J_brightness[static_cast<std::size_t>(i)][j], db[i], 1e-7) << "brightness " << j;
     }
@@ -129,8 +133,8 @@ void perturb(BundleProblem* problem) {
 double pose_error(const SE3& a, const SE3& b) { return se3_log(a * b.inverse()).norm(); }
 
 TEST(PhotometricBundle, PhotometricAloneRecoversPerturbedPoses) {
-  const test::PhotometricScene scene =
-      test::make_photometric_scene({.width = 320, .height = 240, .focal_px = 320.0, .points_per_keyframe = 48});
+  const test::PhotometricScene scene = test::make_photometric_scene(
+      {.width = 320, .height = 240, .focal_px = 320.0, .points_per_keyframe = 48});
   auto problem = std::make_unique<BundleProblem>();
   test::fill_photometric_problem(scene, 3, problem.get());
   ASSERT_GT(problem->num_photometric_points(), 60);
@@ -167,7 +171,8 @@ TEST(PhotometricBundle, SolveDoesNotAllocateAndRepeatsBitForBit) {
   const BundleReport second = other->solve(*problem);
   EXPECT_EQ(std::memcmp(&first.final_cost, &second.final_cost, sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(first_pose.translation().data(), problem->keyframe(3).T_cam_world.translation().data(),
-                        3 * sizeof(double)), 0);
+                        3 * sizeof(double)),
+            0);
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ TEST(Cli, UsageErrorsExitTwo) {
 TEST(Cli, GraphOptionsAreCheckedAtStart) {
   const auto bogus = run_uno("run --graph star --max-frames 1");
   EXPECT_EQ(bogus.exit_code, 2);
-  EXPECT_NE(bogus.output.find("'--graph' must be chain, dense or gumbel, got 'star'"), std::string::npos) << bogus.output;
+  EXPECT_NE(bogus.output.find("'--graph' must be chain, dense or gumbel, got 'star'"), std::string::npos)
+      << bogus.output;
   const auto zero = run_uno("run --graph-samples 0 --max-frames 1");
   EXPECT_EQ(zero.exit_code, 2);
   EXPECT_NE(zero.output.find("'graph_samples' = 0 is outside [1, 1001]"), std::string::npos) << zero.output;

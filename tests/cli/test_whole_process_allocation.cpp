@@ -70,8 +70,8 @@ TEST(WholeProcessAllocationWithModel, LongerReplayMakesNoMoreHeapCalls) {
   const std::string model = (dir / "constructed.unomodel").string();
   {
     const auto bytes = nn::test::ConstructedModel().bytes();
-    std::ofstream(model, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                 static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(model, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   }
   mallocs_of_run(short_log, (dir / "t000.txt").string(), 4, model);
   const std::uint64_t short_run = mallocs_of_run(short_log, (dir / "t030.txt").string(), 4, model);

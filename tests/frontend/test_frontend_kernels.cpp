@@ -32,8 +32,8 @@ std::vector<const fk::KernelSet*> twins() {
   return out;
 }
 
-#define UNO_REQUIRE_TWINS(var)                                                       \
-  const std::vector<const fk::KernelSet*> var = twins();                             \
+#define UNO_REQUIRE_TWINS(var)                           \
+  const std::vector<const fk::KernelSet*> var = twins(); \
   if (var.empty()) GTEST_SKIP() << "no SIMD kernel set in this build or on this CPU"
 
 Image random_image(int width, int height, std::uint64_t seed) {
@@ -81,8 +81,11 @@ TEST(FrontendKernels, SamplePatchMatchesTheReference) {
       // Reaching 40 px outside the image: the clamped path too; every
       // eighth position integral (the copy path).
       const int margin_q7 = 40 * kSubpixelOne;
-      FixedPointUv at{static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(image.width() * 128 + 2 * margin_q7))) - margin_q7,
-                      static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(image.height() * 128 + 2 * margin_q7))) - margin_q7};
+      FixedPointUv at{
+          static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(image.width() * 128 + 2 * margin_q7))) -
+              margin_q7,
+          static_cast<std::int32_t>(prng.uniform(static_cast<std::uint32_t>(image.height() * 128 + 2 * margin_q7))) -
+              margin_q7};
       if (trial % 8 == 0) at = {at.u_q7 & ~(kSubpixelOne - 1), at.v_q7 & ~(kSubpixelOne - 1)};
       const auto n = static_cast<std::size_t>(size[0] * size[1]);
       std::vector<std::int16_t> want(n), got(n);
@@ -205,9 +208,12 @@ TEST(FrontendKernels, AffineGradientMatchesTheReferenceBitForBit) {
         gy[static_cast<std::size_t>(k)] = static_cast<float>(prng.uniform_in(-128.0, 128.0));
       }
       // A warp near the identity whose patch stays inside the image.
-      const fk::AffineWarp warp{1.0 + prng.uniform_in(-0.3, 0.3), prng.uniform_in(-0.3, 0.3),
-                                prng.uniform_in(-0.3, 0.3),       1.0 + prng.uniform_in(-0.3, 0.3),
-                                prng.uniform_in(12.0, image.width() - 13.0), prng.uniform_in(12.0, image.height() - 13.0)};
+      const fk::AffineWarp warp{1.0 + prng.uniform_in(-0.3, 0.3),
+                                prng.uniform_in(-0.3, 0.3),
+                                prng.uniform_in(-0.3, 0.3),
+                                1.0 + prng.uniform_in(-0.3, 0.3),
+                                prng.uniform_in(12.0, image.width() - 13.0),
+                                prng.uniform_in(12.0, image.height() - 13.0)};
       const double offset = prng.uniform_in(-20.0, 20.0);
       const fk::AffineTemplateView t{value.data(), gx.data(), gy.data(), kHalf};
       double want[7], got[7];

@@ -5,8 +5,9 @@
 #include "frontend/kernels/frontend_kernels.hpp"
 
 #if UNO_FRONTEND_HAVE_NEON
-#include <asm/hwcap.h>
 #include <sys/auxv.h>
+
+#include <asm/hwcap.h>
 #endif
 
 namespace uno::frontend_kernels {
@@ -45,9 +46,7 @@ const KernelSet* choose() {
 
 }  // namespace
 
-std::span<const KernelSet* const> available() {
-  return {sets().set.data(), static_cast<std::size_t>(sets().count)};
-}
+std::span<const KernelSet* const> available() { return {sets().set.data(), static_cast<std::size_t>(sets().count)}; }
 
 const KernelSet& active() {
   static const KernelSet* const chosen = choose();

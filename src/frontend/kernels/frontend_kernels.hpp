@@ -71,9 +71,9 @@ struct KernelSet {
   void (*gradient_products_and_vertical)(const std::uint8_t* above, const std::uint8_t* row, const std::uint8_t* below,
                                          int begin, int end, std::int32_t* xx, std::int32_t* xy, std::int32_t* yy,
                                          const std::int32_t* xx0, const std::int32_t* xx1, const std::int32_t* xx2,
-                                    const std::int32_t* xx3, const std::int32_t* yy0, const std::int32_t* yy1,
-                                    const std::int32_t* yy2, const std::int32_t* yy3,
-                                         std::int32_t* col_xx, std::int32_t* col_yy);
+                                         const std::int32_t* xx3, const std::int32_t* yy0, const std::int32_t* yy1,
+                                         const std::int32_t* yy2, const std::int32_t* yy3, std::int32_t* col_xx,
+                                         std::int32_t* col_yy);
   // [1 4 6 4 1] along the row of cxx and cyy, and their minimum, [begin, end).
   void (*binomial_horizontal)(const std::int32_t* cxx, const std::int32_t* cyy, int begin, int end, std::int32_t* sxx,
                               std::int32_t* syy, std::int32_t* bound);

@@ -69,8 +69,7 @@ BundleStatus check_name(std::string_view name, std::int32_t learned_experts, con
   const char* canonical = bundle_slot_name(slot);
   if (bundle.has(slot)) return bundle_fail(ErrorKind::kBadParams, "network recorded twice", offset, canonical);
   if (!slot_allowed(slot, learned_experts)) {
-    return bundle_fail(ErrorKind::kBadParams, "expert index above the model's learned expert count", offset,
-                       canonical);
+    return bundle_fail(ErrorKind::kBadParams, "expert index above the model's learned expert count", offset, canonical);
   }
   return {};
 }

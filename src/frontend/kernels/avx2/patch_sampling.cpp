@@ -41,8 +41,8 @@ void sample_inside16(const ImageView& image, int x0, int y0, std::int32_t fx_q7,
   const __m256i gx = _mm256_set1_epi16(static_cast<std::int16_t>(kSubpixelOne - fx_q7));
   const __m256i fx = _mm256_set1_epi16(static_cast<std::int16_t>(fx_q7));
   // (top, diff) pairs times (2^7, fy).
-  const __m256i weights = _mm256_set1_epi32(static_cast<std::int32_t>((static_cast<std::uint32_t>(fy_q7) << kPairShift) |
-                                                                      static_cast<std::uint32_t>(kSubpixelOne)));
+  const __m256i weights = _mm256_set1_epi32(static_cast<std::int32_t>(
+      (static_cast<std::uint32_t>(fy_q7) << kPairShift) | static_cast<std::uint32_t>(kSubpixelOne)));
   const __m256i round = _mm256_set1_epi32(kToValueRound);
   const std::uint8_t* src = image.row(y0) + x0;
   __m256i top = blend_columns(src, gx, fx);

@@ -56,8 +56,7 @@ void gradient_products_and_vertical(const std::uint8_t* __restrict above, const 
 }
 
 void binomial_horizontal(const std::int32_t* __restrict cxx, const std::int32_t* __restrict cyy, int begin, int end,
-                         std::int32_t* __restrict sxx, std::int32_t* __restrict syy,
-                         std::int32_t* __restrict bound) {
+                         std::int32_t* __restrict sxx, std::int32_t* __restrict syy, std::int32_t* __restrict bound) {
   for (int x = begin; x < end; ++x) {
     const std::int32_t a = cxx[x - 2] + 4 * (cxx[x - 1] + cxx[x + 1]) + 6 * cxx[x] + cxx[x + 2];
     const std::int32_t c = cyy[x - 2] + 4 * (cyy[x - 1] + cyy[x + 1]) + 6 * cyy[x] + cyy[x + 2];

@@ -6,7 +6,14 @@
 
 namespace uno::frontend_kernels::UNO_KERNEL_SET {
 
-const KernelSet kSet = {UNO_KERNEL_STRINGIFY(UNO_KERNEL_SET), &sample_patch, &dot3, &template_rows, &downsample,
-                        &gradient_products, &gradient_products_and_vertical, &binomial_horizontal, &affine_gradient};
+const KernelSet kSet = {UNO_KERNEL_STRINGIFY(UNO_KERNEL_SET),
+                        &sample_patch,
+                        &dot3,
+                        &template_rows,
+                        &downsample,
+                        &gradient_products,
+                        &gradient_products_and_vertical,
+                        &binomial_horizontal,
+                        &affine_gradient};
 
 }  // namespace uno::frontend_kernels::UNO_KERNEL_SET

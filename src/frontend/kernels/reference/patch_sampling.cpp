@@ -47,8 +47,8 @@ void blend_columns(const std::uint8_t* __restrict src, const BilinearWeights& w,
 }
 
 template <int kVectorCols>
-void blend_two_rows(const std::int16_t* __restrict top, const std::int16_t* __restrict bottom,
-                    const BilinearWeights& w, int cols, std::int16_t* __restrict dst) {
+void blend_two_rows(const std::int16_t* __restrict top, const std::int16_t* __restrict bottom, const BilinearWeights& w,
+                    int cols, std::int16_t* __restrict dst) {
   for (int col = 0; col < kVectorCols; ++col) dst[col] = blend_rows(w, top[col], bottom[col]);
   for (int col = kVectorCols; col < cols; ++col) dst[col] = blend_rows(w, top[col], bottom[col]);
 }
