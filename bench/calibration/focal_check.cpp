@@ -30,6 +30,12 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf(
+        "usage: focal_check DATASET_DIR [--views N]\n"
+        "  the focal length the dataset's images and ground truth agree on, against its calibration\n");
+    return 0;
+  }
   if (argc != 2 && !(argc == 4 && std::string(argv[2]) == "--views")) {
     return fail(2, "usage: focal_check DATASET_DIR [--views N]");
   }

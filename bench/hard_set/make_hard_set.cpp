@@ -93,9 +93,13 @@ int write_set(const fs::path& in, const fs::path& out, int step) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--step")) {
-    std::fprintf(stderr, "usage: uno-hard-set SOURCE OUT_DIR [--step N]\n");
-    return 2;
+  const bool help = argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h");
+  if (help || (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--step"))) {
+    std::fprintf(help ? stdout : stderr,
+                 "usage: uno-hard-set SOURCE OUT_DIR [--step N]\n"
+                 "  writes SOURCE's every N-th frame (default 2) with blur, exposure jumps, black frames and a\n"
+                 "  low-texture stretch into OUT_DIR (bench/experiments/2026-12-24-hard-set-baseline.md)\n");
+    return help ? 0 : 2;
   }
   const int step = argc == 5 ? std::atoi(argv[4]) : 2;
   if (step < 1) return fail("--step must be >= 1");

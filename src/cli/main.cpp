@@ -68,6 +68,13 @@ int main(int argc, char** argv) {
     std::printf("uno %s\n", UNO_VERSION_STRING);
     return 0;
   }
+  // `uno COMMAND --help` (anywhere on the line): the usage, which documents every command's options.
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   if (std::strcmp(command, "run") == 0) return uno::cli::run_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "record") == 0) return uno::cli::record_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "cameras") == 0) return uno::cli::cameras_command(argc - 1, argv + 1, stdout, stderr);

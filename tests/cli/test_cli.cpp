@@ -24,6 +24,11 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("run [SOURCE]"), std::string::npos);
   EXPECT_NE(help.output.find("record [SOURCE] OUT.unolog"), std::string::npos);
+  for (const char* command : {"run --help", "record -h", "cameras --help", "eval --help", "run synthetic:car --help"}) {
+    const auto sub = run_uno(command);
+    EXPECT_EQ(sub.exit_code, 0) << command;
+    EXPECT_NE(sub.output.find("run [SOURCE]"), std::string::npos) << command;
+  }
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
