@@ -129,10 +129,10 @@ TEST(PairSelection, GraphSamplesAreSeededAndDeterministic) {
   ConstantScorer coin(0.0f);
   auto mask = [&](std::uint64_t seed) {
     const PairSelection s = select_pairs(*window, policy(GraphPolicy::kGumbel, &coin, 5, seed));
-    std::uint32_t bits = 0;
+    std::uint64_t bits = 0;  // one bit per (i, j): up to 7 x 7 of them
     for (int p = 0; p < s.count; ++p) {
       const WindowPair& pair = s.pairs[static_cast<std::size_t>(p)];
-      bits |= 1u << (pair.slot_i * kWindowKeyframes + pair.slot_j);
+      bits |= std::uint64_t{1} << (pair.slot_i * kWindowKeyframes + pair.slot_j);
     }
     return bits;
   };
