@@ -47,12 +47,14 @@ MoeOutputs moe_forward(MoeNetworks& nets, const torch::Tensor& volume, const tor
   const GeometricTensors geo = geometric_tensors(geometric);
 
   std::vector<torch::Tensor> rotations, translations, log_scales;
+  auto direction_norm = torch::zeros({});
   for (auto& expert : nets.experts) {
     const auto out = expert->forward({volume})[0].view({p, nn::networks::kPoseOutputs});
     const RigidTransform T = transform_from_expert_outputs(out);
     rotations.push_back(T.R);
     translations.push_back(T.t);
-    log_scales.push_back(out.index({Slice(), Slice(nn::networks::kPoseLogScale, nn::networks::kPoseLogScale + 1)}));
+    log_scales.push_back(expert_log_scale(out));
+    direction_norm = direction_norm + direction_norm_penalty(out) / static_cast<double>(nets.experts.size());
   }
   const auto geometric_scale = torch::exp(torch::cat(log_scales, 1).mean(1)).view({p, 1, 1});
   rotations.insert(rotations.begin(), geo.R);
@@ -72,6 +74,8 @@ MoeOutputs moe_forward(MoeNetworks& nets, const torch::Tensor& volume, const tor
   // Only the learned experts are balanced: preferring geometry where it is good is the gate's job.
   out.balance = usage_cv_squared(torch::softmax(logits, 1).index({Slice(), Slice(1)}));
   out.chosen = choice.hard.detach().argmax(1);
+  out.learned_share = torch::softmax(logits, 1).index({Slice(), Slice(1)}).sum(1).mean();
+  out.direction_norm = direction_norm;
   out.tau = tau;
   return out;
 }

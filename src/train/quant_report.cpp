@@ -86,17 +86,17 @@ Eigen::Vector3d translation(const nn::LearnedPose& p) {
   return std::exp(p.log_scale) * Eigen::Vector3d(p.translation_unit[0], p.translation_unit[1], p.translation_unit[2]);
 }
 
-// The float expert's 7 outputs as the runtime reads them (translation normalised).
+// The float expert's 7 outputs as the runtime reads them (expert_runner.cpp's decode_pose).
 nn::LearnedPose float_pose(const torch::Tensor& row) {
   const auto r = row.to(torch::kFloat64).contiguous();
   const double* v = r.data_ptr<double>();
   nn::LearnedPose p;
   const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
   for (std::size_t i = 0; i < 3; ++i) {
-    p.rotation_rad[i] = v[i];
-    p.translation_unit[i] = norm > 0.0 ? v[3 + i] / norm : 0.0;
+    p.rotation_rad[i] = nn::networks::pose_rotation_rad(v[nn::networks::kPoseRotation + i]);
+    p.translation_unit[i] = norm > 0.0 ? v[nn::networks::kPoseTranslation + i] / norm : 0.0;
   }
-  p.log_scale = v[nn::networks::kPoseLogScale];
+  p.log_scale = nn::networks::pose_log_scale(v[nn::networks::kPoseLogScale]);
   return p;
 }
 

@@ -41,6 +41,7 @@ struct TripletPrediction {
   std::array<torch::Tensor, kSourceFrames> source_images;
   std::array<torch::Tensor, kSourceFrames> source_depths;
   std::array<RigidTransform, kSourceFrames> T_source_target;
+  torch::Tensor direction_norm;  // the pose experts' direction_norm_penalty (the trainer adds it, weighted)
 };
 
 struct LossTerms {

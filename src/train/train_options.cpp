@@ -1,5 +1,6 @@
 #include "train/train_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <string_view>
@@ -21,6 +22,22 @@ Status parse_number(std::string_view flag, std::string_view text, T min, T* out)
   return ok_status();
 }
 
+// "N" or "N,M,...", each >= 1, no repeats.
+Status parse_steps(std::string_view flag, std::string_view text, std::vector<int>& out) {
+  out.clear();
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    int step = 0;
+    UNO_TRY(parse_number<int>(flag, text.substr(start, comma - start), 1, &step));
+    if (std::find(out.begin(), out.end(), step) != out.end()) {
+      return usage_error(std::string(flag) + " lists " + std::to_string(step) + " twice");
+    }
+    out.push_back(step);
+    start = comma + 1;
+  }
+  return ok_status();
+}
+
 Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o) {
   if (flag == "--out" || flag == "--calib" || flag == "--export") {
     (flag == "--out" ? o.out_dir : flag == "--calib" ? o.data.calib_path : o.export_path) = value;
@@ -36,7 +53,7 @@ Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o
   if (flag == "--batch") return parse_number<int>(flag, value, 1, &o.batch);
   if (flag == "--lr") return parse_number<double>(flag, value, 0.0, &o.learning_rate);
   if (flag == "--seed") return parse_number<std::uint64_t>(flag, value, 0, &o.seed);
-  if (flag == "--frame-step") return parse_number<int>(flag, value, 1, &o.data.frame_step);
+  if (flag == "--frame-step") return parse_steps(flag, value, o.data.frame_steps);
   if (flag == "--max-frames") return parse_number<int>(flag, value, 0, &o.data.max_frames);
   if (flag == "--checkpoint-every") return parse_number<std::int64_t>(flag, value, 1, &o.checkpoint_every);
   if (flag == "--log-every") return parse_number<std::int64_t>(flag, value, 1, &o.log_every);
@@ -47,6 +64,7 @@ Status parse_flag(std::string_view flag, std::string_view value, TrainOptions& o
   if (flag == "--tau-anneal-steps") return parse_number<std::int64_t>(flag, value, 0, &o.moe.tau.anneal_steps);
   if (flag == "--balance-weight") return parse_number<double>(flag, value, 0.0, &o.moe.balance_weight);
   if (flag == "--edge-cost") return parse_number<double>(flag, value, 0.0, &o.moe.edge_cost);
+  if (flag == "--learned-cost") return parse_number<double>(flag, value, 0.0, &o.moe.learned_cost);
   return usage_error("unknown option '" + std::string(flag) + "' (see --help)");
 }
 
@@ -67,8 +85,9 @@ const char* train_usage() {
          "  --lr X               Adam learning rate (default 1e-4)\n"
          "  --seed N             initialisation and batch order (default 1); same seed, same bits\n"
          "  --calib FILE         calibration for every source (default: each source's own)\n"
-         "  --frame-step N       use every N-th frame (default 1)\n"
-         "  --max-frames N       frames per source after --frame-step, 0 = all (default 0)\n"
+         "  --frame-step N[,M..] use every N-th frame (default 1); a list loads each source once per\n"
+         "                       step (frame gaps: 1,2,3 trains on every frame, every 2nd and every 3rd)\n"
+         "  --max-frames N       frames per source and step, 0 = all (default 0)\n"
          "  --checkpoint-every N steps between checkpoints (default 100; one is also written at the end\n"
          "                       and on Ctrl-C)\n"
          "  --log-every N        steps between loss.csv/loss.svg rows (default 10)\n"
@@ -89,6 +108,8 @@ const char* train_usage() {
          "  --tau-anneal-steps N exponential annealing length, 0 = --steps (default 0)\n"
          "  --balance-weight X   weight of the experts' usage CV^2 (default 0.01)\n"
          "  --edge-cost X        loss per kept pair, drops pairs that explain less (default 0.001)\n"
+         "  --learned-cost X     loss per pair on the gate's probability of a learned expert: the\n"
+         "                       photometric gain a learned answer must have over geometry (default 0.002)\n"
          "  --help               this text\n"
          "Exit codes: 0 done, 2 usage, 3 input, 4 runtime, 130 interrupted (checkpoint written).\n";
 }

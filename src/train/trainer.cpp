@@ -37,7 +37,8 @@ torch::Tensor config_tensor(const TrainerConfig& c) {
   if (c.moe.enabled) {
     const MoeConfig& m = c.moe;
     values.insert(values.end(), {static_cast<double>(m.learned_experts), m.tau.start, m.tau.end,
-                                 static_cast<double>(m.tau.anneal_steps), m.balance_weight, m.edge_cost});
+                                 static_cast<double>(m.tau.anneal_steps), m.balance_weight, m.edge_cost,
+                                 m.learned_cost});
   }
   return torch::tensor(values, torch::kFloat64);
 }
@@ -70,23 +71,22 @@ std::vector<HistoryRow> history_rows(const torch::Tensor& t) {
   return rows;
 }
 
-// A first pose of almost no motion: rotation rows scaled down and the log
-// scale's bias at log(0.01) (monodepth2 scales its pose outputs by 0.01),
-// so the first warps are near identity instead of far outside the image.
-constexpr double kInitialRotationGain = 0.01;
-constexpr double kInitialLogScale = -4.6;  // log(0.01)
-
+// A first pose of almost no motion: no rotation bias, and log s at the
+// output convention's offset, log(0.01) (monodepth2 scales its pose outputs
+// by 0.01; nn/networks/pose_expert.hpp), so the first warps are near
+// identity instead of far outside the image.
 void init_small_motion(SpecModule& expert) {
   torch::NoGradGuard no_grad;
   auto params = expert->named_parameters();
-  auto* weight = params.find("pose_weight");
   auto* bias = params.find("pose_bias");
-  TORCH_CHECK(weight != nullptr && bias != nullptr, "the pose expert has no 'pose' layer with a bias");
+  TORCH_CHECK(bias != nullptr, "the pose expert has no 'pose' layer with a bias");
   using namespace nn::networks;
-  weight->index({Slice(kPoseRotation, kPoseRotation + 3)}).mul_(kInitialRotationGain);
   bias->index({Slice(kPoseRotation, kPoseRotation + 3)}).zero_();
-  bias->index({kPoseLogScale}).fill_(kInitialLogScale);
+  bias->index({kPoseLogScale}).zero_();
 }
+
+// The raw direction's norm matters only to int8 rounding: a light pull.
+constexpr double kDirectionNormWeight = 0.01;
 
 // Adam's per-parameter state by parameter position. libtorch's own
 // optimiser archive keys the state by tensor addresses, which differ from
@@ -216,7 +216,8 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b, MoeOutputs* moe_
   const auto depth_m = 1.0 / (kMinDisparity + (kMaxDisparity - kMinDisparity) * disparity);
   const auto state = torch::zeros({n * kTripletFrames, nn::networks::kGruUnits, 1, 1});
   const auto encoded = encoder->forward({encoder_in, state});
-  const RigidTransform T_older_newer = pair_poses(encoded, n, b, moe_out);
+  torch::Tensor direction_norm;
+  const RigidTransform T_older_newer = pair_poses(encoded, n, b, moe_out, direction_norm);
   const RigidTransform T_prev_t = {T_older_newer.R.index({Slice(0, n)}), T_older_newer.t.index({Slice(0, n)})};
   const RigidTransform T_t_next = {T_older_newer.R.index({Slice(n, 2 * n)}), T_older_newer.t.index({Slice(n, 2 * n)})};
 
@@ -229,11 +230,12 @@ TripletPrediction Trainer::Impl::predict(const TripletBatch& b, MoeOutputs* moe_
   p.source_images = {image.select(1, 0), image.select(1, 2)};
   p.source_depths = {d.select(1, 0), d.select(1, 2)};
   p.T_source_target = {T_prev_t, T_t_next.inverse()};
+  p.direction_norm = direction_norm;
   return p;
 }
 
 RigidTransform Trainer::Impl::pair_poses(const std::vector<torch::Tensor>& encoded, int n, const TripletBatch& b,
-                                         MoeOutputs* moe_out) {
+                                         MoeOutputs* moe_out, torch::Tensor& direction_norm) {
   const auto& features = encoded[nn::networks::kEncoderFeatureOutput];
   const auto f = features.view({n, kTripletFrames, features.size(1), features.size(2), features.size(3)});
   // Pairs (t-1, t) and (t, t+1), older first, in one batch.
@@ -241,7 +243,9 @@ RigidTransform Trainer::Impl::pair_poses(const std::vector<torch::Tensor>& encod
   const auto newer = torch::cat({f.select(1, 1), f.select(1, 2)}, 0);
   const auto volume = pair->forward({older, newer})[0];
   if (!config.moe.enabled || moe_out == nullptr) {
-    return transform_from_expert_outputs(expert->forward({volume})[0].view({2 * n, nn::networks::kPoseOutputs}));
+    const auto out = expert->forward({volume})[0].view({2 * n, nn::networks::kPoseOutputs});
+    direction_norm = direction_norm_penalty(out);
+    return transform_from_expert_outputs(out);
   }
   const auto& descriptors = encoded[nn::networks::kEncoderDescriptorOutput];
   const auto d = descriptors.view({n, kTripletFrames, descriptors.size(1), descriptors.size(2), descriptors.size(3)});
@@ -250,6 +254,7 @@ RigidTransform Trainer::Impl::pair_poses(const std::vector<torch::Tensor>& encod
   const std::int64_t step = steps + 1;
   *moe_out = moe_forward(moe, volume, d_older, d_newer, b.geometric, temperature(config.moe.tau, step),
                          Prng::mix(config.seed ^ kGumbelSeedSalt, static_cast<std::uint64_t>(step)));
+  direction_norm = moe_out->direction_norm;
   return moe_out->T_older_newer;
 }
 
@@ -261,6 +266,7 @@ LossTerms Trainer::Impl::losses(const TripletBatch& b, MoeStats* stats) {
   const TripletPrediction p = predict(b, with_moe ? &moe_out : nullptr);
   LossTerms terms = self_supervised_loss(p, it->second.camera, it->second.rays,
                                          LossWeights{config.geometric_weight, config.smoothness_weight});
+  terms.total = terms.total + kDirectionNormWeight * p.direction_norm;
   if (!with_moe) return terms;
   terms.balance = moe_out.balance;
   // The graph learns from its own term: keep a pair when its warp explains
@@ -270,7 +276,8 @@ LossTerms Trainer::Impl::losses(const TripletBatch& b, MoeStats* stats) {
   const std::int64_t n = b.size;
   const auto gain = torch::cat({terms.warp_gain[0], terms.warp_gain[1]}, 0);
   const auto graph_term = (moe_out.keep * (config.moe.edge_cost - gain)).mean();
-  terms.total = terms.total + config.moe.balance_weight * moe_out.balance + graph_term;
+  terms.total = terms.total + config.moe.balance_weight * moe_out.balance + graph_term +
+                config.moe.learned_cost * moe_out.learned_share;
   TORCH_CHECK(gain.size(0) == 2 * n, "MoE: ", gain.size(0), " warp gains for ", 2 * n, " pairs");
   if (stats != nullptr) *stats = moe_stats(moe_out, p.target_depth);
   return terms;

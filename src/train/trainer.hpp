@@ -33,6 +33,10 @@ struct MoeConfig {
   TemperatureSchedule tau;
   double balance_weight = 0.01;  // squared coefficient of variation of the learned experts' usage
   double edge_cost = 1e-3;       // per kept pair, in photometric-error units: keep a pair only if it pays
+  // Per pair, in photometric-error units, on the gate's probability of a
+  // learned expert: the geometric expert is exact where it has inliers, so a
+  // learned answer must explain the pair better by this much to be chosen.
+  double learned_cost = 2e-3;
 };
 
 struct TrainerConfig {

@@ -43,9 +43,10 @@ struct Trainer::Impl {
 
   TripletPrediction predict(const TripletBatch& b, MoeOutputs* moe = nullptr);
   LossTerms losses(const TripletBatch& b, MoeStats* stats = nullptr);
-  // The pairs' poses: learned expert 1 alone, or the MoE (moe_out filled).
+  // The pairs' poses: learned expert 1 alone, or the MoE (moe_out filled);
+  // direction_norm: the experts' direction_norm_penalty (view_synthesis.hpp).
   RigidTransform pair_poses(const std::vector<torch::Tensor>& encoded, int n, const TripletBatch& b,
-                            MoeOutputs* moe_out);
+                            MoeOutputs* moe_out, torch::Tensor& direction_norm);
   static StepLosses to_step_losses(const LossTerms& t);
 
   template <typename Fn>

@@ -23,8 +23,9 @@ void append_input(const ImageView& image, const nn::networks::InputGeometry& g, 
   for (const std::int8_t q : scratch) out.push_back(static_cast<float>(q + kPixelOffset) * kPixelScale);
 }
 
-Status read_frames(FrameSource& source, const DataOptions& options, const nn::networks::InputGeometry& depth,
-                   const nn::networks::InputGeometry& encoder, SequenceFrames& s) {
+Status read_frames(FrameSource& source, const DataOptions& options, int frame_step,
+                   const nn::networks::InputGeometry& depth, const nn::networks::InputGeometry& encoder,
+                   SequenceFrames& s) {
   std::vector<std::int8_t> scratch;
   PairGeometry geometry;
   if (options.geometric_pairs) UNO_TRY(geometry.configure(source.camera()));
@@ -32,7 +33,7 @@ Status read_frames(FrameSource& source, const DataOptions& options, const nn::ne
     auto frame = source.next();
     if (!frame) return frame.error();
     if (!frame->has_value()) return ok_status();
-    if (i % static_cast<std::uint64_t>(options.frame_step) != 0) continue;
+    if (i % static_cast<std::uint64_t>(frame_step) != 0) continue;
     const ImageView& image = (*frame)->image;
     if (image.width != source.camera().width() || image.height != source.camera().height()) {
       return input_error("source '" + s.name + "': frame " + std::to_string(i) + " is " + std::to_string(image.width) +
@@ -46,7 +47,7 @@ Status read_frames(FrameSource& source, const DataOptions& options, const nn::ne
   }
 }
 
-Result<SequenceFrames> load_sequence(const std::string& spec, const DataOptions& options) {
+Result<SequenceFrames> load_sequence(const std::string& spec, const DataOptions& options, int frame_step) {
   cli::SourceOptions source_options;
   source_options.calib_path = options.calib_path;
   auto opened = cli::open_source(spec, source_options);
@@ -66,16 +67,16 @@ Result<SequenceFrames> load_sequence(const std::string& spec, const DataOptions&
                        std::to_string(camera.height()) + " are too small for the networks");
   }
   SequenceFrames s;
-  s.name = spec;
+  s.name = frame_step == 1 ? spec : spec + "@every" + std::to_string(frame_step);
   s.depth_camera = network_input_intrinsics(camera.intrinsics(), depth);
   s.depth_width = depth.width;
   s.depth_height = depth.height;
   s.encoder_width = encoder.width;
   s.encoder_height = encoder.height;
-  UNO_TRY(read_frames(source, options, depth, encoder, s));
+  UNO_TRY(read_frames(source, options, frame_step, depth, encoder, s));
   if (s.frames < kTripletFrames) {
     return usage_error("source '" + spec + "' has " + std::to_string(s.frames) + " frames (after --frame-step " +
-                       std::to_string(options.frame_step) + "): a triplet needs 3");
+                       std::to_string(frame_step) + "): a triplet needs 3");
   }
   return s;
 }
@@ -90,15 +91,19 @@ void copy_triplet(const std::vector<float>& images, int pixels, int centre, std:
 Result<std::vector<SequenceFrames>> load_sequences(const std::vector<std::string>& sources,
                                                    const DataOptions& options) {
   if (sources.empty()) return usage_error("no SOURCE given (a dataset folder, a replay log or synthetic:PROFILE)");
-  if (options.frame_step < 1) return usage_error("--frame-step must be at least 1");
+  if (options.frame_steps.empty() || *std::ranges::min_element(options.frame_steps) < 1) {
+    return usage_error("--frame-step must list steps of at least 1");
+  }
   if (options.max_frames != 0 && options.max_frames < kTripletFrames) {
     return usage_error("--max-frames must be 0 (all) or at least 3");
   }
   std::vector<SequenceFrames> sequences;
   for (const std::string& spec : sources) {
-    auto s = load_sequence(spec, options);
-    if (!s) return s.error();
-    sequences.push_back(std::move(*s));
+    for (const int step : options.frame_steps) {
+      auto s = load_sequence(spec, options, step);
+      if (!s) return s.error();
+      sequences.push_back(std::move(*s));
+    }
   }
   return sequences;
 }

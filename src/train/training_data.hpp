@@ -32,8 +32,10 @@ struct SequenceFrames {
 
 struct DataOptions {
   std::string calib_path;        // overrides every source's calibration
-  int frame_step = 1;            // keep every frame_step-th frame (larger motion per triplet)
-  int max_frames = 0;            // per source after frame_step; 0 = all
+  // Each source is loaded once per step, keeping every step-th frame: the
+  // larger motions and the frame gaps the hard set has (every 2nd / 3rd frame).
+  std::vector<int> frame_steps{1};
+  int max_frames = 0;  // per source and step; 0 = all
   bool geometric_pairs = false;  // run the geometric expert on every consecutive pair (the MoE's slot 0)
 };
 

@@ -49,11 +49,22 @@ torch::Tensor rotation_from_axis_angle(const torch::Tensor& axis_angle) {
 
 RigidTransform transform_from_expert_outputs(const torch::Tensor& outputs) {
   using namespace nn::networks;
-  const auto w = outputs.index({Slice(), Slice(kPoseRotation, kPoseRotation + 3)});
+  const auto w = kPoseRotationUnitRad * outputs.index({Slice(), Slice(kPoseRotation, kPoseRotation + 3)});
   const auto dir = outputs.index({Slice(), Slice(kPoseTranslation, kPoseTranslation + 3)});
-  const auto log_s = outputs.index({Slice(), Slice(kPoseLogScale, kPoseLogScale + 1)});
   const auto unit = dir / torch::sqrt((dir * dir).sum(1, true) + kTinyNorm2);
-  return {rotation_from_axis_angle(w), (torch::exp(log_s) * unit).unsqueeze(2)};
+  return {rotation_from_axis_angle(w), (torch::exp(expert_log_scale(outputs)) * unit).unsqueeze(2)};
+}
+
+torch::Tensor expert_log_scale(const torch::Tensor& outputs) {
+  using namespace nn::networks;
+  return outputs.index({Slice(), Slice(kPoseLogScale, kPoseLogScale + 1)}) + kPoseLogScaleOffset;
+}
+
+torch::Tensor direction_norm_penalty(const torch::Tensor& outputs) {
+  using namespace nn::networks;
+  const auto dir = outputs.index({Slice(), Slice(kPoseTranslation, kPoseTranslation + 3)});
+  const auto norm = torch::sqrt((dir * dir).sum(1) + kTinyNorm2);
+  return ((norm - kPoseDirectionNorm) / kPoseDirectionNorm).square().mean();
 }
 
 WarpedView inverse_warp(const torch::Tensor& source_image, const torch::Tensor& source_depth,

@@ -29,6 +29,11 @@ torch::Tensor rotation_from_axis_angle(const torch::Tensor& axis_angle);
 // axis-angle, translation direction, log scale) as T_older_newer: the newer
 // frame's pose in the older frame's camera, t = exp(log s) * t_dir / |t_dir|.
 RigidTransform transform_from_expert_outputs(const torch::Tensor& outputs);
+// log s of each row ([N, 1]) under the output convention (nn/networks/pose_expert.hpp).
+torch::Tensor expert_log_scale(const torch::Tensor& outputs);
+// Holds the raw direction's norm near kPoseDirectionNorm: the warp sees only
+// the direction, and a norm that drifts small would lose it to int8 rounding.
+torch::Tensor direction_norm_penalty(const torch::Tensor& outputs);
 
 struct WarpedView {
   torch::Tensor image;            // [B, 1, H, W] the source sampled where the target's pixels project

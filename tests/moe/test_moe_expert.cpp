@@ -54,7 +54,7 @@ struct Fixture {
 // Expert k's pose as the constructed weights give it (float dequantisation).
 void constructed_pose(int k, Mat3& R_cur_ref, Vec3& t_cur_ref) {
   nn::LearnedPose p;
-  p.rotation_rad = {0.0, static_cast<double>(10 * k * 0.001f), 0.0};
+  p.rotation_rad = {0.0, nn::networks::pose_rotation_rad(static_cast<double>(10 * k * 0.1f)), 0.0};
   p.translation_unit = {0.0, 0.0, 1.0};
   learned_to_cur_ref(p, R_cur_ref, t_cur_ref);
 }
@@ -99,7 +99,7 @@ TEST(MoeExpert, GateForcedToALearnedExpertGivesItsPoseWhereTheTracksAgree) {
   EXPECT_STREQ(h.reason, "learned expert");
   EXPECT_LT((h.R_cur_ref - R).norm(), 1e-12);
   EXPECT_LT((h.t_cur_ref - t).norm(), 1e-12);
-  EXPECT_NEAR(*h.scale, std::exp(static_cast<double>(20 * 0.001f)), 1e-12);
+  EXPECT_NEAR(*h.scale, std::exp(nn::networks::pose_log_scale(static_cast<double>(0.1f))), 1e-12);
   EXPECT_EQ(h.inliers, 150);
 }
 

@@ -200,7 +200,7 @@ TEST(MoeOdometry, LearnedExpertSeedsTheFrameWhereTrackingIsLost) {
   const SE3 prev = pose_of(*learned, kBlackout - 1);
   const SE3 lost = pose_of(*learned, kBlackout);
   const Mat3 R_prev_lost = prev.rotation().transpose() * lost.rotation();
-  EXPECT_NEAR(rotation_angle_rad(R_prev_lost), static_cast<double>(10 * 0.001f), 1e-9);
+  EXPECT_NEAR(rotation_angle_rad(R_prev_lost), nn::networks::pose_rotation_rad(static_cast<double>(10 * 0.1f)), 1e-9);
   EXPECT_GT((lost.translation() - pose_of(*geometric, kBlackout).translation()).norm(), 0.0);
   EXPECT_NE(learned->summary.find("1 lost frame(s) seeded by a learned expert"), std::string::npos) << learned->summary;
 }

@@ -70,7 +70,7 @@ TEST(ModelBundle, FlippedByteIsABadChecksum) {
   EXPECT_EQ(load_model_bundle(bytes, bundle).status.kind, ErrorKind::kBadChecksum);
 }
 
-TEST(ModelBundle, VersionOneFileIsRejectedAndSaysWhy) {
+TEST(ModelBundle, VersionOneAndTwoFilesAreRejectedAndSayWhy) {
   test::ConstantNetwork graph(networks::graph_scorer_spec(), test::kConstructedQuant);
   Graph g;
   ASSERT_TRUE(build_graph(graph.spec(), graph.values(), g).ok());
@@ -79,7 +79,11 @@ TEST(ModelBundle, VersionOneFileIsRejectedAndSaysWhy) {
   EXPECT_EQ(s.status.kind, ErrorKind::kBadVersion);
   EXPECT_NE(std::string_view(s.status.what).find("version 1"), std::string_view::npos);
   auto bytes = test::ConstructedModel().bytes();
-  bytes[4] = 3;
+  bytes[4] = 2;  // the pose experts' outputs were in radians then: the weights would be read wrongly
+  const BundleStatus v2 = load_model_bundle(bytes, bundle);
+  EXPECT_EQ(v2.status.kind, ErrorKind::kBadVersion);
+  EXPECT_NE(std::string_view(v2.status.what).find("output convention"), std::string_view::npos);
+  bytes[4] = 4;
   EXPECT_EQ(load_model_bundle(bytes, bundle).status.kind, ErrorKind::kBadVersion);
 }
 

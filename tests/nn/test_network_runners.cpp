@@ -45,8 +45,8 @@ struct Encoder {
   test::ConstantNetwork net;
 };
 
-// Pair, experts 1..3 (expert k outputs rotation (0.1 k, -0.2, 0.05), t
-// (0.3, 0, 0.4), log s 0.5), a gate and a graph scorer.
+// Pair, experts 1..3 (expert k's raw outputs: rotation (0.1 k, -0.2, 0.05),
+// t (0.3, 0, 0.4), log s 0.5), a gate and a graph scorer.
 struct PairNets {
   PairNets()
       : pair(networks::pair_correlation_spec(12, 16), kQ),
@@ -119,13 +119,14 @@ TEST(LearnedExperts, EachExpertGivesItsConstructedPose) {
   for (std::int32_t k = 1; k <= 3; ++k) {
     LearnedPose p;
     ASSERT_TRUE(runner.run(k, p).ok());
-    EXPECT_NEAR(p.rotation_rad[0], 0.1 * k, 1e-6);
-    EXPECT_NEAR(p.rotation_rad[1], -0.2, 1e-6);
-    EXPECT_NEAR(p.rotation_rad[2], 0.05, 1e-6);
+    // The output convention (pose_expert.hpp): rotation in 0.01 rad, log s from log 0.01.
+    EXPECT_NEAR(p.rotation_rad[0], 0.001 * k, 1e-8);
+    EXPECT_NEAR(p.rotation_rad[1], -0.002, 1e-8);
+    EXPECT_NEAR(p.rotation_rad[2], 0.0005, 1e-8);
     EXPECT_NEAR(p.translation_unit[0], 0.6, 1e-6);
     EXPECT_NEAR(p.translation_unit[1], 0.0, 1e-12);
     EXPECT_NEAR(p.translation_unit[2], 0.8, 1e-6);
-    EXPECT_NEAR(p.log_scale, 0.5, 1e-6);
+    EXPECT_NEAR(p.log_scale, 0.5 - 4.6, 1e-6);
   }
   LearnedPose p;
   EXPECT_FALSE(runner.run(4, p).ok());

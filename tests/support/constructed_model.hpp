@@ -22,9 +22,10 @@
 namespace uno::nn::test {
 
 inline constexpr QuantParams kConstructedQuant{0.05f, 0};
-inline constexpr QuantParams kConstructedPoseQuant{0.001f, 0};  // the pose layer's input and output: 1 mrad steps
-inline constexpr double kRotationStepRad = 0.01;
-inline constexpr double kLogScale = 0.02;
+inline constexpr QuantParams kConstructedFc1Quant{0.001f, 0};   // the pose layer's input
+inline constexpr QuantParams kConstructedPoseQuant{0.1f, 0};    // its raw output (pose_expert.hpp's convention)
+inline constexpr double kRotationStepRad = 0.01;                // 1.0 raw
+inline constexpr double kLogScale = networks::pose_log_scale(0.1);
 inline constexpr std::int32_t kConstructedFeatureH = 12;  // the encoder trained at 128 x 96
 inline constexpr std::int32_t kConstructedFeatureW = 16;
 
@@ -50,9 +51,9 @@ class ConstructedModel {
     for (std::int32_t k = 1; k <= o.learned_experts; ++k) {
       auto& e = experts_.emplace_back(
           std::make_unique<ConstantNetwork>(networks::pose_expert_spec(k, fh, fw), kConstructedQuant));
-      e->set_output_quant("fc1", kConstructedPoseQuant);
+      e->set_output_quant("fc1", kConstructedFc1Quant);
       e->set_output_quant("pose", kConstructedPoseQuant);
-      const std::int32_t bias[] = {0, 10 * k, 0, 0, 0, 100, 20};  // x 0.001
+      const std::int32_t bias[] = {0, 1000 * k, 0, 0, 0, 4000, 100};  // x 0.001: raw (0, k, 0), (0, 0, 4), 0.1
       for (std::int32_t i = 0; i < networks::kPoseOutputs; ++i) e->set_bias("pose", i, bias[i]);
     }
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "nn/networks/pose_expert.hpp"
 #include "train/torch_losses.hpp"
 #include "train/view_synthesis.hpp"
 #include "uno/se3.hpp"
@@ -105,10 +106,16 @@ TEST(ViewSynthesis, RodriguesAndExpertOutputsMatchUnoSE3) {
   auto zero = torch::zeros({1, 3}, torch::TensorOptions().dtype(torch::kFloat64).requires_grad(true));
   rotation_from_axis_angle(zero).sum().backward();
   EXPECT_TRUE(torch::isfinite(zero.grad()).all().item<bool>());
-  // 7 outputs: axis-angle, a direction of any length, log scale.
-  const auto T = transform_from_expert_outputs(torch::tensor({{0.0, 0.0, 0.0, 3.0, 0.0, 4.0, std::log(2.0)}}));
+  // 7 raw outputs under the convention (nn/networks/pose_expert.hpp): axis-angle in 0.01 rad, a
+  // direction of any length, log s relative to log 0.01; the same decode as the runtime's.
+  const double raw_log_s = std::log(2.0) - nn::networks::kPoseLogScaleOffset;
+  const auto T = transform_from_expert_outputs(torch::tensor({{0.0, 50.0, 0.0, 3.0, 0.0, 4.0, raw_log_s}}));
   EXPECT_NEAR(T.t[0][0][0].item<double>(), 2.0 * 0.6, 1e-6);
   EXPECT_NEAR(T.t[0][2][0].item<double>(), 2.0 * 0.8, 1e-6);
+  const Mat3 R_half = so3_exp(Vec3(0.0, 0.5, 0.0));
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(T.R[0][r][c].item<double>(), R_half(r, c), 1e-6);
+  }
 }
 
 }  // namespace

@@ -11,14 +11,14 @@ LearnedPose decode_pose(std::span<const std::int8_t> out, const QuantParams& qua
   LearnedPose p;
   double norm2 = 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
-    p.rotation_rad[i] = dequantize_value(out[networks::kPoseRotation + i], quant);
+    p.rotation_rad[i] = networks::pose_rotation_rad(dequantize_value(out[networks::kPoseRotation + i], quant));
     p.translation_unit[i] = dequantize_value(out[networks::kPoseTranslation + i], quant);
     norm2 += p.translation_unit[i] * p.translation_unit[i];
   }
   // sqrt is correctly rounded (IEEE): the same bits everywhere.
   const double norm = std::sqrt(norm2);
   for (double& t : p.translation_unit) t = norm > 0.0 ? t / norm : 0.0;
-  p.log_scale = dequantize_value(out[networks::kPoseLogScale], quant);
+  p.log_scale = networks::pose_log_scale(dequantize_value(out[networks::kPoseLogScale], quant));
   return p;
 }
 

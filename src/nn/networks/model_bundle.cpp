@@ -89,7 +89,11 @@ BundleStatus load_model_bundle(std::span<const std::uint8_t> bytes, ModelBundle&
   bundle = ModelBundle{};
   if (bytes.size() >= 6 && bytes[4] == 1 && bytes[5] == 0) {
     return bundle_fail(ErrorKind::kBadVersion,
-                       "format version 1 holds one unnamed network; a UNO model is version 2 (write_model_bundle)", 4);
+                       "format version 1 holds one unnamed network; a UNO model is version 3 (write_model_bundle)", 4);
+  }
+  if (bytes.size() >= 6 && bytes[4] == 2 && bytes[5] == 0) {
+    return bundle_fail(ErrorKind::kBadVersion,
+                       "format version 2 predates the pose experts' output convention; retrain with this uno-train", 4);
   }
   std::span<const std::uint8_t> payload;
   if (Status s = check_model_envelope(bytes, kModelBundleVersion, payload); !s.ok()) return {s};

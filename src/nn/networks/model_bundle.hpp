@@ -1,5 +1,5 @@
 // ModelBundle: one UNO model file holding every network (encoder, pair,
-// expert1..N, gate, graph, depth; any subset), format version 2
+// expert1..N, gate, graph, depth; any subset), format version 3
 // (src/nn/README.md). The reader checks the envelope and the CRC, then each
 // network's records (as a version-1 body) and that its graph is exactly its
 // NetworkSpec at the recorded input size; the writer builds each graph from
@@ -19,7 +19,8 @@
 
 namespace uno::nn {
 
-inline constexpr std::uint16_t kModelBundleVersion = 2;
+// 3: the pose experts' output convention (pose_expert.hpp); 2 read rotations in radians.
+inline constexpr std::uint16_t kModelBundleVersion = 3;
 inline constexpr std::size_t kMaxNetworkNameBytes = 15;
 
 // The networks a bundle may hold, one slot each.
