@@ -42,8 +42,10 @@ class BackendScheduler {
   Status configure(const OdometryConfig& config, const WindowBundleOptions& options, int max_tracks, bool with_samples,
                    const Camera& camera, StageThreadHook* thread_hook, StageTimes* times = nullptr);
 
-  // The window pair graph's expert and scorer (WindowBundle::set_graph).
-  void set_graph(PoseExpert* expert, PairScorer* scorer) { bundle_.set_graph(expert, scorer); }
+  // The window pair graph's expert, scorer and features (WindowBundle::set_graph).
+  void set_graph(PoseExpert* expert, PairScorer* scorer, PairFeatures* features = nullptr) {
+    bundle_.set_graph(expert, scorer, features);
+  }
 
   const KeyframeWindow& window() const { return window_; }
   // Empties the window (a new reference frame).

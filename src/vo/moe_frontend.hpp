@@ -20,12 +20,17 @@
 #include "uno/odometry_config.hpp"
 #include "vo/frame_pair_tracks.hpp"
 #include "vo/graph_pair_scorer.hpp"
+#include "vo/pair_features.hpp"
 #include "vo/track_set.hpp"
 
 namespace uno {
 
 class MoeFrontend {
  public:
+  MoeFrontend() = default;
+  MoeFrontend(const MoeFrontend&) = delete;  // keyframe_pairs_ refers to encodings_
+  MoeFrontend& operator=(const MoeFrontend&) = delete;
+
   // model: not owned, may be nullptr.
   Status configure(const Model* model, const OdometryConfig& config, int frame_width, int frame_height, double focal_px,
                    int max_points);
@@ -36,6 +41,8 @@ class MoeFrontend {
   // The expert the initialiser asks (nullptr when inactive), and what its edges' `features` point to.
   PoseExpert* expert() { return active_ ? &expert_ : nullptr; }
   const void* reference_pair();
+  // The keyframes' encodings for the window pairs' expert; nullptr when inactive.
+  PairFeatures* pair_features() { return active_ ? &keyframe_pairs_ : nullptr; }
 
   Status encode(const Frame& frame) { return active_ ? encodings_.encode(frame.index, frame.image) : ok_status(); }
   // A new map: the reference's encoding is kept; the graph forgets the old
@@ -83,6 +90,21 @@ class MoeFrontend {
   ExpertUsage usage_;
   nn::GraphScorer graph_network_;
   std::optional<GraphPairScorer> graph_scorer_;  // refers to graph_network_
+
+  // The window pairs' encodings: the copies FrameEncodings kept per keyframe.
+  class KeyframePairs final : public PairFeatures {
+   public:
+    explicit KeyframePairs(const moe::FrameEncodings& encodings) : encodings_(encodings) {}
+    const void* pair_features(std::uint64_t frame_i, std::uint64_t frame_j) override {
+      pair_ = {encodings_.keyframe(frame_i), encodings_.keyframe(frame_j)};
+      return pair_.ref != nullptr && pair_.cur != nullptr ? &pair_ : nullptr;
+    }
+
+   private:
+    const moe::FrameEncodings& encodings_;
+    moe::PairEncodings pair_;
+  };
+  KeyframePairs keyframe_pairs_{encodings_};
 };
 
 }  // namespace uno

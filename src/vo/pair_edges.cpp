@@ -55,14 +55,15 @@ int PairEdges::shared_correspondences(const KeyframeWindow& window, const Window
 }
 
 PairEdgeOutcome PairEdges::build(const KeyframeWindow& window, const BundleProblem& problem, const WindowPair& pair,
-                                 PoseExpert& expert, std::uint64_t seed, RelativePoseEdge* edge) {
+                                 PoseExpert& expert, const ExpertExtras& extras, RelativePoseEdge* edge) {
   const auto n = static_cast<std::size_t>(shared_correspondences(window, pair));
   ExpertInput input;
   input.ref_frame_index = pair.frame_i;
   input.cur_frame_index = pair.frame_j;
   input.xy_ref = std::span<const Vec2>(xy_i_.get(), n);
   input.xy_cur = std::span<const Vec2>(xy_j_.get(), n);
-  input.seed = seed;
+  input.seed = extras.seed;
+  input.features = extras.features;
   const PoseHypothesis hypothesis = expert.propose(input, std::span<std::uint8_t>(inlier_mask_.get(), n));
   if (!hypothesis.answered()) return PairEdgeOutcome::kNoAnswer;
 

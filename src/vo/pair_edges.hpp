@@ -61,10 +61,15 @@ class PairEdges {
   // max_tracks: most tracks one keyframe of the window holds.
   void configure(const PairEdgeOptions& options, int max_tracks);
 
+  // What the expert gets beside the tracks (ExpertInput's seed and features).
+  struct ExpertExtras {
+    std::uint64_t seed = 0;
+    const void* features = nullptr;
+  };
   // The edge of `pair` against the problem's current keyframe poses (the
-  // window's, in slot order), or why there is none. seed: the expert's.
+  // window's, in slot order), or why there is none.
   PairEdgeOutcome build(const KeyframeWindow& window, const BundleProblem& problem, const WindowPair& pair,
-                        PoseExpert& expert, std::uint64_t seed, RelativePoseEdge* edge);
+                        PoseExpert& expert, const ExpertExtras& extras, RelativePoseEdge* edge);
 
  private:
   // The tracks both keyframes observed, into xy_i_ / xy_j_; their count.

@@ -45,7 +45,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.graph_seed = config.ransac_seed;
   bundle.edges.pixel_sigma_norm = px_to_norm(vo_params::kPriorPixelSigmaPx);
   bundle.edges.weight = vo_params::kPairEdgeWeight;
-  backend_.set_graph(expert_, pair_scorer_);
+  backend_.set_graph(expert_, pair_scorer_, moe_.pair_features());
   bundle.terms = config.backend;
   // alpha times the weight that balances an intensity error of
   // kPhotometricSigma against a reprojection error of 1 px.

@@ -95,7 +95,8 @@ void WindowBundle::add_pair_edges(const KeyframeWindow& window) {
     const WindowPair& pair = selection.pairs[static_cast<std::size_t>(p)];
     RelativePoseEdge edge;
     const std::uint64_t seed = Prng::mix(Prng::mix(options_.graph_seed, pair.frame_i), pair.frame_j);
-    const PairEdgeOutcome outcome = pair_edges_.build(window, *problem_, pair, *expert_, seed, &edge);
+    const void* features = features_ != nullptr ? features_->pair_features(pair.frame_i, pair.frame_j) : nullptr;
+    const PairEdgeOutcome outcome = pair_edges_.build(window, *problem_, pair, *expert_, {seed, features}, &edge);
     if (outcome == PairEdgeOutcome::kNoAnswer) ++report_.pairs_no_answer;
     if (outcome == PairEdgeOutcome::kGated) ++report_.pairs_gated;
     if (outcome == PairEdgeOutcome::kEdge && problem_->add_relative_pose_edge(edge).ok()) ++report_.edges;

@@ -68,6 +68,7 @@
 #include "vo/keyframe_images.hpp"
 #include "vo/keyframe_window.hpp"
 #include "vo/pair_edges.hpp"
+#include "vo/pair_features.hpp"
 #include "vo/pair_scorer.hpp"
 #include "vo/track_set.hpp"
 
@@ -126,12 +127,14 @@ class WindowBundle final : public pipeline::StageJob {
   // max_tracks: the most tracks a window keyframe holds (the pair edges'
   // correspondence buffers).
   void configure(const WindowBundleOptions& options, int max_tracks = kMaxWindowLandmarks);
-  // The pair graph's expert and scorer (not owned; must outlive this
-  // object). Without an expert no pair gets an edge; the gumbel policy
-  // keeps nothing without a scorer.
-  void set_graph(PoseExpert* expert, PairScorer* scorer) {
+  // The pair graph's expert, scorer and the expert's features (not owned;
+  // must outlive this object). Without an expert no pair gets an edge; the
+  // gumbel policy keeps nothing without a scorer; without features the
+  // expert sees the tracks alone.
+  void set_graph(PoseExpert* expert, PairScorer* scorer, PairFeatures* features = nullptr) {
     expert_ = expert;
     scorer_ = scorer;
+    features_ = features;
   }
   // The keyframes' images and the camera of the photometric term (not
   // owned; nullptr: no photometric term).
@@ -183,6 +186,7 @@ class WindowBundle final : public pipeline::StageJob {
   PairEdges pair_edges_;
   PoseExpert* expert_ = nullptr;
   PairScorer* scorer_ = nullptr;
+  PairFeatures* features_ = nullptr;
   const KeyframeImages* images_ = nullptr;
   const Camera* camera_ = nullptr;
   struct DepthSeed {

@@ -221,7 +221,7 @@ TEST(PairEdges, TwoDirectionEdgesPullTheWindowOntoTheTruth) {
     FixedExpert expert(answer_of(T_j_i, 200, 5.0));
     const WindowPair pair{i, 2, window->record(i).frame_index, window->record(2).frame_index};
     RelativePoseEdge edge;
-    ASSERT_EQ(edges.build(*window, *problem, pair, expert, 1, &edge), PairEdgeOutcome::kEdge);
+    ASSERT_EQ(edges.build(*window, *problem, pair, expert, {1, nullptr}, &edge), PairEdgeOutcome::kEdge);
     EXPECT_EQ(expert.asked_points, kTracks);  // every shared track, as i's and 2's bearings
     EXPECT_EQ(expert.first_ref, window->xy_norm(i)[0]);
     EXPECT_EQ(expert.first_cur, window->xy_norm(2)[0]);
@@ -249,16 +249,16 @@ TEST(PairEdges, AnAnswerFarFromTheWindowIsGatedAndAFailureGivesNoEdge) {
   const WindowPair pair{0, 1, 10, 20};
   RelativePoseEdge edge;
   FixedExpert agreeing(answer_of(T_1_0, 200, 3.0));
-  EXPECT_EQ(edges.build(*window, *problem, pair, agreeing, 1, &edge), PairEdgeOutcome::kEdge);
+  EXPECT_EQ(edges.build(*window, *problem, pair, agreeing, {1, nullptr}, &edge), PairEdgeOutcome::kEdge);
   EXPECT_NEAR(edge.information(5, 5), PairEdgeOptions{}.weight * 200.0, 1e-9);
   // 0.5 deg is ~25 sigma of a rotation from 200 inliers at 1 px / 500 px.
   const SE3 turned(Mat3(Eigen::AngleAxisd(0.5 * kRadPerDeg, Vec3::UnitX())), Vec3::Zero());
   FixedExpert off(answer_of(turned * T_1_0, 200, 3.0));
-  EXPECT_EQ(edges.build(*window, *problem, pair, off, 1, &edge), PairEdgeOutcome::kGated);
+  EXPECT_EQ(edges.build(*window, *problem, pair, off, {1, nullptr}, &edge), PairEdgeOutcome::kGated);
   PoseHypothesis failed;
   failed.status = ExpertStatus::kTooFewInliers;
   FixedExpert failing(failed);
-  EXPECT_EQ(edges.build(*window, *problem, pair, failing, 1, &edge), PairEdgeOutcome::kNoAnswer);
+  EXPECT_EQ(edges.build(*window, *problem, pair, failing, {1, nullptr}, &edge), PairEdgeOutcome::kNoAnswer);
 }
 
 // ---- the odometry with the graph on ----
