@@ -3,6 +3,7 @@
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(realtime)
   add_subdirectory(mavlink_link)
+  add_subdirectory(foxglove_ws)
   if(UNO_WITH_V4L2 OR UNO_WITH_LIBCAMERA)
     add_subdirectory(capture)
   endif()

@@ -2,7 +2,7 @@
 # record` in-process (the golden replay test runs under qemu-user, where a
 # child process of another architecture could not be started).
 add_library(uno_cli_commands STATIC args.cpp expert_plot.cpp run_command.cpp record_command.cpp source_factory.cpp
-            camera_source.cpp cameras_command.cpp camera_height_scale.cpp mavlink_output.cpp run_options.cpp)
+            camera_source.cpp cameras_command.cpp camera_height_scale.cpp mavlink_output.cpp foxglove_output.cpp run_options.cpp)
 target_include_directories(uno_cli_commands PUBLIC ${UNO_INCLUDE_ROOTS}/cli)
 target_link_libraries(uno_cli_commands PUBLIC uno_tools)
 # --realtime (platform/realtime) where the platform has it.
@@ -15,6 +15,12 @@ endif()
 if(TARGET uno_platform_mavlink)
   target_link_libraries(uno_cli_commands PRIVATE uno_platform_mavlink)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_MAVLINK=1)
+endif()
+
+# --foxglove (platform/foxglove_ws: a WebSocket server) where built.
+if(TARGET uno_platform_foxglove)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_foxglove)
+  target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_FOXGLOVE=1)
 endif()
 
 # Cameras (platform/v4l2) where built: its headers the CLI includes are

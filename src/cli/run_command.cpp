@@ -14,6 +14,7 @@
 #include "cli/camera_height_scale.hpp"
 #include "cli/camera_source.hpp"
 #include "cli/expert_plot.hpp"
+#include "cli/foxglove_output.hpp"
 #include "cli/mavlink_output.hpp"
 #include "cli/run_options.hpp"
 #include "cli/source_factory.hpp"
@@ -48,15 +49,18 @@ class RunSink final : public PoseSink {
   }
   void set_scale(double camera_height_m) { scale_.emplace(camera_height_m); }
   void set_mavlink(PoseSink* mavlink) { mavlink_ = mavlink; }
+  void set_live_view(PoseSink* live_view) { live_view_ = live_view; }
   Status write(const PoseEstimate& raw) override {
     const PoseEstimate estimate = scale_ ? scale_->apply(raw) : raw;
     if (mavlink_ != nullptr) UNO_TRY(mavlink_->write(estimate));
+    if (live_view_ != nullptr) UNO_TRY(live_view_->write(estimate));
     if (file_) UNO_TRY(file_->write(estimate));
     if (estimate.has_pose()) trajectory_.push_back({estimate.t_ns, estimate.T_world_cam});
     return ok_status();
   }
   Status flush() override {
     if (mavlink_ != nullptr) UNO_TRY(mavlink_->flush());
+    if (live_view_ != nullptr) UNO_TRY(live_view_->flush());
     return file_ ? file_->flush() : ok_status();
   }
   const Trajectory& trajectory() const { return trajectory_; }
@@ -65,7 +69,8 @@ class RunSink final : public PoseSink {
  private:
   std::unique_ptr<PoseSink> file_;
   std::optional<CameraHeightScale> scale_;
-  PoseSink* mavlink_ = nullptr;  // not owned (RunSession::mavlink)
+  PoseSink* mavlink_ = nullptr;    // not owned (RunSession::mavlink)
+  PoseSink* live_view_ = nullptr;  // not owned (RunSession::foxglove)
   Trajectory trajectory_;
 };
 
@@ -153,7 +158,8 @@ struct RunSession {
   std::unique_ptr<StageThreadHook> realtime;
   std::unique_ptr<Model> model;  // --model or the embedded default; outlives the Odometry
   std::unique_ptr<Odometry> odometry;
-  std::unique_ptr<MavlinkOutput> mavlink;  // --mavlink; declared before the sink that writes to it
+  std::unique_ptr<MavlinkOutput> mavlink;    // --mavlink; declared before the sink that writes to it
+  std::unique_ptr<FoxgloveOutput> foxglove;  // --foxglove; likewise
   std::unique_ptr<RunSink> sink;
 };
 
@@ -203,6 +209,12 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
     if (!mavlink) return mavlink.error();
     session.mavlink = std::move(*mavlink);
     session.sink->set_mavlink(&session.mavlink->sink());
+  }
+  if (!options.foxglove.listen.empty()) {
+    auto foxglove = open_foxglove_output(options.foxglove);
+    if (!foxglove) return foxglove.error();
+    session.foxglove = std::move(*foxglove);
+    session.sink->set_live_view(&session.foxglove->sink());
   }
   return session;
 }
@@ -263,6 +275,7 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   if (usage.pairs() > 0 && !options.quiet) std::fputs(usage.summary().c_str(), out);
   if (const auto& scale = session.sink->scale()) print_scale(out, *scale);
   if (session.mavlink) std::fprintf(out, "mavlink: %s\n", session.mavlink->summary().c_str());
+  if (session.foxglove) std::fprintf(out, "foxglove: %s\n", session.foxglove->summary().c_str());
   const Trajectory& estimate = session.sink->trajectory();
   if (session.opened.groundtruth && !estimate.empty()) {
     print_evaluation(out, estimate, *session.opened.groundtruth, session.sink->scale().has_value());
@@ -279,6 +292,12 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   const FrameSource& source = *session->opened.source;
   if (!session->opened.warning.empty()) std::fprintf(err, "uno run: warning: %s\n", session->opened.warning.c_str());
   if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
+  if (session->foxglove) {
+    std::fprintf(err, "uno run: Foxglove live view on %s%s\n", session->foxglove->url().c_str(),
+                 options->foxglove.wait_client ? " (waiting for a client to subscribe to /uno/pose)" : "");
+    std::fflush(err);
+    if (options->foxglove.wait_client) session->foxglove->wait_for_client();
+  }
   auto timed = run_session(*session, *options, err);
   if (!timed) return fail(err, timed.error());
   print_summary(out, *session, *options, *timed);

@@ -27,6 +27,8 @@ const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--mavlink-system", true},
     {"--mavlink-component", true},
     {"--camera-height", true},
+    {"--foxglove", true},
+    {"--foxglove-wait", false},
     {"--model", true},
     {"--experts", true},
     {"--learned-experts", true},
@@ -59,6 +61,15 @@ Status parse_mavlink_options(const ParsedArgs& parsed, RunOptions& options) {
         "unknown scale, and a flight controller fusing such poses as metres would fly on wrong distances and "
         "speeds. Give the scale source: --camera-height M (the camera's height above the ground in metres, for a "
         "camera on a ground vehicle)");
+  }
+  return ok_status();
+}
+
+Status parse_foxglove_options(const ParsedArgs& parsed, RunOptions& options) {
+  options.foxglove.listen = parsed.get("--foxglove").value_or("");
+  options.foxglove.wait_client = parsed.has("--foxglove-wait");
+  if (options.foxglove.wait_client && options.foxglove.listen.empty()) {
+    return usage_error("option '--foxglove-wait' needs --foxglove");
   }
   return ok_status();
 }
@@ -106,6 +117,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.model_path = parsed->get("--model").value_or("");
   options.expert_plot_path = parsed->get("--expert-plot").value_or("");
   UNO_TRY(parse_mavlink_options(*parsed, options));
+  UNO_TRY(parse_foxglove_options(*parsed, options));
   if (auto f = parsed->get("--format")) {
     auto format = parse_trajectory_format(*f);
     if (!format) return format.error();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/camera_source.hpp"
+#include "cli/foxglove_output.hpp"
 #include "cli/mavlink_output.hpp"
 #include "uno/odometry_config.hpp"
 #include "uno/result.hpp"
@@ -29,6 +30,7 @@ struct RunOptions {
   bool realtime = false;                  // SCHED_FIFO, affinity, mlockall (platform/realtime), soft-failing
   MavlinkOptions mavlink;                 // link empty: no --mavlink
   std::optional<double> camera_height_m;  // --camera-height: the scale source
+  FoxgloveOptions foxglove;               // listen empty: no --foxglove
 };
 
 Result<RunOptions> parse_run_options(int argc, const char* const* argv);

@@ -26,5 +26,6 @@ target_sources(uno_io PRIVATE
   depth_folder_prior.cpp
   odometry_config_yaml.cpp
   mcap_writer.cpp
-  mcap_pose_sink.cpp)
+  mcap_pose_sink.cpp
+  foxglove_json.cpp)
 target_link_libraries(uno_io PUBLIC uno_core PRIVATE uno_camera PNG::PNG JPEG::JPEG uno_opencv_core)

@@ -1,0 +1,98 @@
+// FoxgloveServer: `uno run --foxglove [HOST:]PORT`, the live view. A
+// PoseSink whose write() (on the pipeline's output stage, or the VO thread
+// inline) copies the estimate into a preallocated slot, hands the slot to
+// the sender thread through a lock-free SPSC ring and wakes it (one
+// eventfd write); it never waits, locks or allocates. With every slot
+// queued (the sender starved of CPU) the estimate is dropped and counted.
+//
+// The sender thread owns everything else: the listening socket, up to
+// kMaxLiveClients connections (live_client.hpp: each a bounded ring that
+// drops its oldest frame for a slow client), the path so far
+// (path_store.hpp, sent at most once per kPathPeriod). It serves the
+// Foxglove WebSocket protocol (foxglove.websocket.v1): serverInfo, an
+// advertise of /uno/pose, /uno/path and /uno/state (JSON, JSON Schema),
+// subscribe and unsubscribe, and Message Data for each subscription.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "foxglove_ws/listen_spec.hpp"
+#include "foxglove_ws/live_client.hpp"
+#include "foxglove_ws/path_store.hpp"
+#include "pipeline/spsc_ring.hpp"
+#include "uno/pose_sink.hpp"
+
+namespace uno::platform {
+
+inline constexpr std::size_t kFoxgloveQueueSlots = 64;
+inline constexpr std::size_t kMaxLiveClients = 4;
+inline constexpr std::chrono::milliseconds kPathPeriod{1000};
+// flush() waits at most this long for the clients to take what is queued.
+inline constexpr std::chrono::milliseconds kLiveFlushTimeout{2000};
+
+struct FoxgloveCounters {
+  std::uint64_t estimates = 0;        // taken by write()
+  std::uint64_t queue_dropped = 0;    // write() found every slot queued
+  std::uint64_t clients = 0;          // connections accepted
+  std::uint64_t clients_refused = 0;  // over kMaxLiveClients
+  std::uint64_t frames_sent = 0;      // to every client, closed ones included
+  std::uint64_t frames_dropped = 0;   // oldest frames dropped for slow clients
+};
+
+class FoxgloveServer final : public PoseSink {
+ public:
+  static Result<std::unique_ptr<FoxgloveServer>> open(const ListenSpec& spec);
+  ~FoxgloveServer() override;
+  FoxgloveServer(const FoxgloveServer&) = delete;
+  FoxgloveServer& operator=(const FoxgloveServer&) = delete;
+
+  Status write(const PoseEstimate& estimate) override;
+  // Sends the final path and waits (bounded by kLiveFlushTimeout) until
+  // every client has taken what is queued for it.
+  Status flush() override;
+
+  // The port listened on (the kernel's choice for port 0).
+  int port() const { return port_; }
+  // Blocks until some client subscribes to /uno/pose or the timeout passes; true if one did.
+  bool wait_for_subscriber(std::chrono::milliseconds timeout) const;
+  FoxgloveCounters counters() const;
+  // "ws://HOST:PORT: N clients, ..." with the counters.
+  std::string summary() const;
+
+ private:
+  FoxgloveServer(int listen_fd, int wake_fd, const ListenSpec& spec, int port);
+  void run();
+  void drain_estimates();
+  void accept_clients();
+  void serve_flush(std::chrono::steady_clock::time_point now);
+  void update_counters();
+
+  int listen_fd_, wake_fd_;
+  ListenSpec spec_;
+  int port_;
+  // Sender thread only.
+  PathStore path_;
+  std::vector<std::unique_ptr<LiveClient>> clients_;
+  std::size_t path_version_sent_ = 0;
+  std::chrono::steady_clock::time_point next_path_{};
+  std::uint64_t flush_served_ = 0;
+  // free_: slots write() may fill (sender -> writer); queued_: filled slots (writer -> sender).
+  std::array<PoseEstimate, kFoxgloveQueueSlots> slots_{};
+  pipeline::SpscRing<kFoxgloveQueueSlots> free_;
+  pipeline::SpscRing<kFoxgloveQueueSlots> queued_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> flush_requested_{0}, flush_done_{0};
+  std::atomic<int> pose_subscribers_{0};
+  std::atomic<std::uint64_t> estimates_{0}, queue_dropped_{0}, clients_accepted_{0}, clients_refused_{0};
+  std::atomic<std::uint64_t> frames_sent_{0}, frames_dropped_{0};
+  std::thread thread_;
+};
+
+}  // namespace uno::platform
