@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "ID]]\n"
     "      [--graph chain|dense|gumbel] [--graph-samples N] [--foxglove [HOST:]PORT [--foxglove-wait]]\n"
     "      SOURCE: a dataset folder (shared, TUM RGB-D, EuRoC, KITTI layouts), a replay log (FILE.unolog),\n"
+    "      a ROS 1 bag (FILE.bag [--image-topic T], with --calib; sensor_msgs/Image or CompressedImage),\n"
     "      synthetic:car|drone|handheld|rotation or a camera: /dev/videoN (V4L2), libcamera:INDEX or\n"
     "      libcamera:ID;\n"
     "      none: the built-in synthetic sequence.\n"

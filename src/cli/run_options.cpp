@@ -29,6 +29,7 @@ const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--camera-height", true},
     {"--foxglove", true},
     {"--foxglove-wait", false},
+    {"--image-topic", true},
     {"--model", true},
     {"--experts", true},
     {"--learned-experts", true},
@@ -108,6 +109,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
     return usage_error("run takes at most one SOURCE, got " + std::to_string(parsed->positional.size()));
   if (!parsed->positional.empty()) options.source = parsed->positional[0];
   options.source_options.calib_path = parsed->get("--calib").value_or("");
+  options.source_options.image_topic = parsed->get("--image-topic").value_or("");
   read_camera_options(*parsed, options.source_options);
   options.out_path = parsed->get("--out").value_or("");
   options.quiet = parsed->has("--quiet");

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/camera_source.hpp"
+#include "dataset/rosbag_source.hpp"
 #include "io/unolog_format.hpp"
 #include "io/unolog_reader.hpp"
 #include "uno/tools/calibration_io.hpp"
@@ -48,6 +49,23 @@ Result<OpenedSource> open_replay_log(const std::string& path, const SourceOption
   return opened;
 }
 
+// A bag carries no calibration uno reads (a CameraInfo topic is not used):
+// --calib is required, and must be for the images' size.
+Result<OpenedSource> open_rosbag(const std::string& path, const SourceOptions& options) {
+  auto bag = dataset::RosbagSource::open(path, options.image_topic);
+  if (!bag) return bag.error();
+  if (options.calib_path.empty()) {
+    return usage_error(path + ": a ROS bag needs --calib FILE (calib.txt, Kalibr or OpenCV YAML, ...) for its " +
+                       std::to_string((*bag)->first_width()) + "x" + std::to_string((*bag)->first_height()) + " images");
+  }
+  auto camera = load_calibration(options.calib_path, ImageSize{(*bag)->first_width(), (*bag)->first_height()});
+  if (!camera) return camera.error();
+  UNO_TRY((*bag)->use_calibration(*camera));
+  OpenedSource opened;
+  opened.source = std::move(*bag);
+  return opened;
+}
+
 }  // namespace
 
 Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& options) {
@@ -73,8 +91,10 @@ Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& o
   // By extension, so that a damaged log says what is wrong with it, or by
   // magic, so that a log renamed on its way still replays.
   if (has_unolog_extension(spec) || io::looks_like_unolog(spec)) return open_replay_log(spec, options);
+  if (!options.image_topic.empty() && !dataset::looks_like_rosbag(spec)) return usage_error("--image-topic is for ROS bags (FILE.bag) only");
+  if (dataset::looks_like_rosbag(spec)) return open_rosbag(spec, options);
   return input_error("source '" + spec +
-                     "' is neither a dataset folder, a replay log (.unolog) nor synthetic:PROFILE nor a camera (/dev/videoN, libcamera:ID)");
+                     "' is neither a dataset folder, a replay log (.unolog), a ROS bag (.bag) nor synthetic:PROFILE nor a camera (/dev/videoN, libcamera:ID)");
 }
 
 }  // namespace uno::cli

@@ -4,6 +4,7 @@
 //   DIR                   a dataset folder (shared, TUM, EuRoC or KITTI layout)
 //   FILE                  a replay log (.unolog), told by its extension or its
 //                         magic bytes
+//   FILE.bag              a ROS 1 bag's image topic, with --calib
 //   /dev/videoN           a V4L2 camera (camera_source.hpp), where built
 //   libcamera:ID          a libcamera camera (camera_source.hpp), where built
 #pragma once
@@ -29,6 +30,7 @@ struct CameraOptions {
 
 struct SourceOptions {
   std::string calib_path;  // overrides the dataset's or the replay log's calibration
+  std::string image_topic;  // a ROS bag's topic (--image-topic); empty: its one image topic
   CameraOptions camera;
 };
 

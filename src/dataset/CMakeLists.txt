@@ -3,6 +3,9 @@ target_sources(uno_dataset PRIVATE
   dataset.cpp
   dataset_parts.cpp
   decimal_time.cpp
+  rosbag_records.cpp
+  ros_image.cpp
+  rosbag_source.cpp
   euroc_layout.cpp
   image_folder.cpp
   image_list_source.cpp
