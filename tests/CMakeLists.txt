@@ -55,7 +55,7 @@ function(uno_add_test name)
   uno_label_test_program(${name} ${ARG_LABELS})
 endfunction()
 
-foreach(area core camera io dataset eval frontend geometry pose loss backend synthetic vo pipeline train nn moe cli mavlink mcap foxglove golden deploy capture v4l2 libcamera vm)
+foreach(area core camera io dataset eval frontend geometry pose loss backend synthetic vo pipeline train nn moe cli mavlink mcap foxglove rosbag golden deploy capture v4l2 libcamera vm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -82,9 +82,10 @@ TEST(WholeProcessAllocationWithModel, LongerReplayMakesNoMoreHeapCalls) {
 
 INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));
 
-// The same with `--mavlink` on and an MCAP output (issue #29): the scale
-// stage, the queue to the sender thread, the ODOMETRY encoding, the UDP
-// sends and the MCAP chunks add no heap call per frame. A socket of the test's own receives (and is never read:
+// The same with `--mavlink`, `--foxglove` (no client connects: the queue to
+// its sender thread, the texts and the path) and an MCAP output on (issue
+// #29): the scale stage, the queue to the sender thread, the ODOMETRY
+// encoding, the UDP sends and the MCAP chunks add no heap call per frame. A socket of the test's own receives (and is never read:
 // its buffer holds the whole run), so that no frame is dropped and both
 // runs print summaries of the same shape.
 TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHeapCalls) {
@@ -108,7 +109,7 @@ TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHea
     const std::uint64_t before = support::malloc_count();
     support::set_malloc_counting(true);
     const int rc = run_cli(cli::run_command, {"run", log, "--out", trajectory, "--threads", "3", "--quiet",
-                                              "--camera-height", "1.6", "--mavlink", link});
+                                              "--camera-height", "1.6", "--mavlink", link, "--foxglove", "127.0.0.1:0"});
     support::set_malloc_counting(false);
     EXPECT_EQ(rc, 0);
     return support::malloc_count() - before;
