@@ -15,7 +15,10 @@ namespace uno::platform {
 namespace {
 
 constexpr int kListenBacklog = 8;
-constexpr int kIdlePollMs = 100;
+// The sender takes the queued estimates on this beat: no wake-up (a
+// syscall, and on a busy board a switch to the sender) per frame on the
+// VO's path, for at most this much more latency in the viewer.
+constexpr int kSenderPeriodMs = 20;
 constexpr std::size_t kTextBytes = 512;  // a pose or state text (~300 characters)
 
 // A non-blocking listening TCP socket, or the error naming the address.
@@ -96,8 +99,6 @@ Status FoxgloveServer::write(const PoseEstimate& estimate) {
   }
   slots_[*slot] = estimate;
   queued_.try_push(*slot);  // cannot fail: there are as many entries as slots
-  const std::uint64_t one = 1;
-  [[maybe_unused]] const ssize_t n = ::write(wake_fd_, &one, sizeof one);  // EAGAIN only at 2^64 - 1 wakes
   return ok_status();
 }
 
@@ -131,7 +132,7 @@ void FoxgloveServer::run() {
       fds[2 + i] = {-1, 0, 0};
       if (c.connected()) fds[2 + i] = {c.fd(), static_cast<short>(POLLIN | (c.wants_write() ? POLLOUT : 0)), 0};
     }
-    ::poll(fds.data(), fds.size(), kIdlePollMs);
+    ::poll(fds.data(), fds.size(), kSenderPeriodMs);
     if (fds[0].revents & POLLIN) {
       std::uint64_t wakes = 0;
       [[maybe_unused]] const ssize_t n = ::read(wake_fd_, &wakes, sizeof wakes);

@@ -1,8 +1,9 @@
 // FoxgloveServer: `uno run --foxglove [HOST:]PORT`, the live view. A
 // PoseSink whose write() (on the pipeline's output stage, or the VO thread
-// inline) copies the estimate into a preallocated slot, hands the slot to
-// the sender thread through a lock-free SPSC ring and wakes it (one
-// eventfd write); it never waits, locks or allocates. With every slot
+// inline) copies the estimate into a preallocated slot and hands the slot
+// to the sender thread through a lock-free SPSC ring; it never waits,
+// locks, allocates or makes a syscall. The sender takes the ring's
+// estimates every 20 ms (sooner when a socket wakes it). With every slot
 // queued (the sender starved of CPU) the estimate is dropped and counted.
 //
 // The sender thread owns everything else: the listening socket, up to
