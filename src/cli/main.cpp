@@ -19,7 +19,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  run [SOURCE] [--calib FILE] [--out TRAJ.txt] [--format tum|kitti] [--max-frames N]\n"
-    "      [--threads N] [--config FILE] [--depth-prior FOLDER] [--quiet] [--stats] [--realtime]\n"
+    "      [--threads N] [--config FILE] [--depth-prior none|learned|FOLDER] [--quiet] [--stats] [--realtime]\n"
     "      [--pixel-format GREY|YUYV|NV12|MJPG] [--size WxH] [--fps N]\n"
     "      [--camera-height M] [--mavlink udp:HOST:PORT|serial:DEVICE:BAUD [--mavlink-system ID] [--mavlink-component "
     "ID]]\n"

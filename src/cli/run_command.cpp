@@ -23,6 +23,7 @@
 #endif
 #include "io/depth_folder_prior.hpp"
 #include "io/mcap_pose_sink.hpp"
+#include "uno/learned_depth_prior.hpp"
 #include "uno/model.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
@@ -157,6 +158,32 @@ struct RunSession {
   std::unique_ptr<RunSink> sink;
 };
 
+constexpr const char* kNoPrior = "none";
+constexpr const char* kLearnedPrior = "learned";
+
+bool has_depth_prior(const RunOptions& options) {
+  return !options.depth_prior_dir.empty() && options.depth_prior_dir != kNoPrior;
+}
+
+// --depth-prior: none (the default), learned (the model's depth network) or a folder of depth maps.
+Status open_depth_prior(const RunOptions& options, RunSession& session) {
+  session.depth_prior = std::make_unique<NoDepthPrior>();
+  if (!has_depth_prior(options)) return ok_status();
+  const FrameSource& source = *session.opened.source;
+  if (options.depth_prior_dir == kLearnedPrior) {
+    if (!session.model) return usage_error("--depth-prior learned needs a model with a depth network (--model FILE)");
+    auto learned = LearnedDepthPrior::create(*session.model, source.camera().width(), source.camera().height());
+    if (!learned) return learned.error();
+    session.depth_prior = std::move(*learned);
+    return ok_status();
+  }
+  auto folder = io::DepthFolderPrior::open(options.depth_prior_dir, source.camera().width(), source.camera().height(),
+                                           session.total);
+  if (!folder) return folder.error();
+  session.depth_prior = std::move(*folder);
+  return ok_status();
+}
+
 Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   RunSession session;
 #ifdef UNO_HAVE_REALTIME
@@ -173,13 +200,7 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   const FrameSource& source = *session.opened.source;
   session.total = options.max_frames ? std::min(*options.max_frames, source.frame_count().value_or(*options.max_frames))
                                      : source.frame_count();
-  session.depth_prior = std::make_unique<NoDepthPrior>();
-  if (!options.depth_prior_dir.empty()) {
-    auto folder = io::DepthFolderPrior::open(options.depth_prior_dir, source.camera().width(), source.camera().height(),
-                                             session.total);
-    if (!folder) return folder.error();
-    session.depth_prior = std::move(*folder);
-  }
+  UNO_TRY(open_depth_prior(options, session));
   std::unique_ptr<PoseSink> file;
   if (io::is_mcap_path(options.out_path)) {
     auto sink = io::McapPoseSink::open(options.out_path);
@@ -190,9 +211,9 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
     if (!sink) return sink.error();
     file = std::move(*sink);
   }
-  // No folder: a null prior, so the odometry runs exactly as without the option.
+  // No prior: a null one, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
-                                   options.depth_prior_dir.empty() ? nullptr : session.depth_prior.get(),
+                                   has_depth_prior(options) ? session.depth_prior.get() : nullptr,
                                    session.realtime.get(), session.model.get());
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);

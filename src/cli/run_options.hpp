@@ -21,7 +21,7 @@ struct RunOptions {
   TrajectoryFormat format = TrajectoryFormat::kTum;
   std::optional<std::uint64_t> max_frames;
   OdometryConfig config;
-  std::string depth_prior_dir;   // empty: no prior
+  std::string depth_prior_dir;   // empty or "none": no prior; "learned": the model's depth network; else a folder
   std::string model_path;        // empty: the embedded default model, if the build has one
   std::string expert_plot_path;  // empty: no plot
   bool quiet = false;

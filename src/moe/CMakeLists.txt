@@ -13,4 +13,4 @@ target_sources(uno_moe PRIVATE
   ${CMAKE_CURRENT_BINARY_DIR}/default_model.cpp
   model.cpp)
 target_link_libraries(uno_moe PUBLIC uno_core uno_experts uno_geometry uno_nn_networks)
-target_sources(uno_moe PRIVATE expert_usage.cpp frame_encodings.cpp moe_expert.cpp)
+target_sources(uno_moe PRIVATE expert_usage.cpp frame_encodings.cpp learned_depth_prior.cpp moe_expert.cpp)

@@ -5,7 +5,7 @@ add_library(uno_train STATIC torch_losses.cpp spec_module.cpp torch_camera.cpp v
             self_supervised_loss.cpp trainer.cpp gumbel.cpp moe_forward.cpp
             calibration.cpp quantise_network.cpp quant_report.cpp export_model.cpp
             training_data.cpp geometric_pairs.cpp train_options.cpp train_run.cpp progress_bar.cpp loss_log.cpp
-            moe_log.cpp)
+            moe_log.cpp depth_supervision.cpp depth_trainer.cpp)
 uno_include_root(train train ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(uno_train PUBLIC ${UNO_INCLUDE_ROOTS}/train)
 target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_tools uno_cli_commands uno_build_flags)
@@ -13,3 +13,8 @@ target_link_libraries(uno_train PUBLIC ${TORCH_LIBRARIES} uno uno_tools uno_cli_
 add_executable(uno_train_cli train_main.cpp)
 set_target_properties(uno_train_cli PROPERTIES OUTPUT_NAME uno-train)
 target_link_libraries(uno_train_cli PRIVATE uno_train)
+
+# The depth prior supervised by the renderer's exact depth (depth_trainer.hpp).
+add_executable(uno_train_depth_cli depth_train_main.cpp)
+set_target_properties(uno_train_depth_cli PROPERTIES OUTPUT_NAME uno-train-depth)
+target_link_libraries(uno_train_depth_cli PRIVATE uno_train)

@@ -24,8 +24,8 @@ namespace uno::train {
 // sigmoid(network output): monodepth2's range (0.1 to 100 scene units). The
 // map is affine in the sigmoid, so the runtime's affine fit applies to
 // sigmoid(output) directly.
-inline constexpr double kMinDisparity = 1.0 / 100.0;
-inline constexpr double kMaxDisparity = 1.0 / 0.1;
+inline constexpr double kMinDisparity = nn::networks::kDepthPriorMinDisparity;
+inline constexpr double kMaxDisparity = nn::networks::kDepthPriorMaxDisparity;
 
 // The modules' nominal input sizes: their parameters do not depend on the
 // input size (fully convolutional up to the grid pool), so any size the

@@ -51,8 +51,9 @@ TEST(InputGeometry, FactorAndCropForTheShippedCameras) {
   EXPECT_EQ(euroc.factor, 5);
   EXPECT_EQ(euroc.width, 144);
   const auto depth = choose_input_geometry(640, 480, networks::kDepthTargetPixels, 8);
-  EXPECT_EQ(depth.factor, 2);
-  EXPECT_EQ(depth.width, 320);
+  EXPECT_EQ(depth.factor, 4);
+  EXPECT_EQ(depth.width, 160);
+  EXPECT_EQ(depth.height, 120);
 }
 
 TEST(InputGeometry, IntrinsicsMapFramePointsOntoTheirInputPixels) {
