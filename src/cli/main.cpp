@@ -41,6 +41,8 @@ constexpr const char* kUsage =
     "      --model: the learned networks (default: the model built in, if any); --experts: which pose experts\n"
     "      (moe: the gate picks one per pair; all: run every one, report how they differ); --learned-experts:\n"
     "      only the first N; --expert-plot: how often each expert was chosen, by motion (SVG).\n"
+    "      --depth-prior: none (the default), learned (the model's int8 depth network on keyframes; a model\n"
+    "      holding only a depth network leaves the experts geometric) or a folder of depth maps.\n"
     "      --camera-height M: poses in metres from the ground plane under a camera M metres above it.\n"
     "      --mavlink: ODOMETRY to a flight controller (needs a scale source: --camera-height; ids default 1, 197).\n"
     "  record [SOURCE] OUT.unolog [--max-frames N] [--calib FILE] [--quiet] [--pixel-format F] [--size WxH] [--fps N]\n"

@@ -158,6 +158,13 @@ struct RunSession {
   std::unique_ptr<RunSink> sink;
 };
 
+// A model with the pose networks drives the odometry's experts; one with
+// only a depth network (uno-train-depth's) serves --depth-prior learned and
+// leaves the odometry geometric, as without a model.
+const Model* pose_model(const RunSession& session) {
+  return session.model && session.model->has("encoder") ? session.model.get() : nullptr;
+}
+
 constexpr const char* kNoPrior = "none";
 constexpr const char* kLearnedPrior = "learned";
 
@@ -214,7 +221,7 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   // No prior: a null one, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
                                    has_depth_prior(options) ? session.depth_prior.get() : nullptr,
-                                   session.realtime.get(), session.model.get());
+                                   session.realtime.get(), pose_model(session));
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);
   session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
@@ -278,7 +285,8 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   }
   if (!options.quiet) std::fprintf(out, "depth prior: %s\n", session.depth_prior->describe().c_str());
   if (session.model && !options.quiet) {
-    std::fprintf(out, "model: %s, experts: %s\n", session.model->describe().c_str(), to_string(options.config.experts));
+    const ExpertMode experts = pose_model(session) != nullptr ? options.config.experts : ExpertMode::kGeometric;
+    std::fprintf(out, "model: %s, experts: %s\n", session.model->describe().c_str(), to_string(experts));
   }
   const ExpertUsage& usage = session.odometry->expert_usage();
   if (usage.pairs() > 0 && !options.quiet) std::fputs(usage.summary().c_str(), out);
