@@ -77,6 +77,11 @@ struct OdometryConfig {
   // Use only the model's first N learned experts (0: all it has): the
   // paper's ablation over the number of decoders (Table 7).
   int learned_experts = 0;
+  // A learned expert's answer replaces the geometric one only if it
+  // explains at least this share of the geometric answer's inlier tracks
+  // (the tracks verify what the gate proposed; a geometric failure always
+  // lets it through). YAML key `learned_inlier_share`, in [0, 2].
+  double learned_inlier_share = 0.5;
   // The window's pair graph (GraphPolicy). chain is the default: dense
   // edges from the geometric expert were measured not to help
   // (bench/experiments/2026-12-24-dense-graph.md).

@@ -12,10 +12,6 @@ namespace uno::moe {
 namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
-// A learned answer must explain at least this share of the geometric
-// answer's inliers: by chance a wrong pose's epipolar lines pass near a few
-// tens of points, a right one explains about as many as the geometry.
-constexpr double kMinInlierShare = 0.5;
 
 Vec3 to_vec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
@@ -33,9 +29,10 @@ void learned_to_cur_ref(const nn::LearnedPose& pose, Mat3& R_cur_ref, Vec3& t_cu
   t_cur_ref_unit = -(R_cur_ref * to_vec(pose.translation_unit));
 }
 
-Status MoeExpert::configure_model(const nn::ModelBundle& model, const nn::TensorDesc& features, ExpertMode mode,
-                                  int learned_experts, double focal_px) {
+Status MoeExpert::configure_model(const nn::ModelBundle& model, const nn::TensorDesc& features,
+                                  const MoeOptions& options) {
   const int n = model.learned_experts();
+  const int learned_experts = options.learned_experts;
   if (learned_experts > n) {
     return usage_error("learned_experts = " + std::to_string(learned_experts) + " but the model has " +
                        std::to_string(n));
@@ -58,8 +55,7 @@ Status MoeExpert::configure_model(const nn::ModelBundle& model, const nn::Tensor
                                     std::span(pointers.data(), static_cast<std::size_t>(learned_used_)), features);
   if (s.ok()) s = gate_.configure(model.values(gate), n, experts_.volume_desc());
   if (!s.ok()) return usage_error(std::string("model experts or gate: ") + s.what);
-  mode_ = mode;
-  focal_px_ = focal_px;
+  options_ = options;
   return ok_status();
 }
 
@@ -75,12 +71,12 @@ int MoeExpert::choose(const PairEncodings& pair, const PoseHypothesis& geometric
   nn::GeometricConfidence c;
   c.inlier_count = geometric.inliers;
   c.inlier_ratio = geometric.inlier_ratio();
-  c.parallax_px = det_tan(geometric.median_parallax_deg / kRadToDeg) * focal_px_;
+  c.parallax_px = det_tan(geometric.median_parallax_deg / kRadToDeg) * options_.focal_px;
   c.essential = geometric.model == RelativePoseModel::kEssential;
   if (gate_.choose(experts_.volume(), pair.cur->state, c) < 0) return -1;
   // The hard argmax over the experts this run may use: 0 .. N (`learned`: 1 .. N).
   const auto logits = gate_.logits();
-  const int first = mode_ == ExpertMode::kLearned ? 1 : 0;
+  const int first = options_.mode == ExpertMode::kLearned ? 1 : 0;
   int best = first;
   for (int k = first + 1; k <= learned_used_; ++k) {
     if (logits[static_cast<std::size_t>(k)] > logits[static_cast<std::size_t>(best)]) best = k;
@@ -156,12 +152,14 @@ PoseHypothesis MoeExpert::propose(const ExpertInput& edge, std::span<std::uint8_
   if (chosen > 0 && experts_.run(chosen, decision_.learned).ok()) {
     learned_to_cur_ref(decision_.learned, decision_.R_cur_ref, decision_.t_cur_ref_unit);
   }
-  if (mode_ == ExpertMode::kAll) compare_all();
+  if (options_.mode == ExpertMode::kAll) compare_all();
   if (chosen == 0) return geometric;
   // The learned answer replaces the geometric one only where it explains the tracks.
   std::copy(inlier_mask.begin(), inlier_mask.end(), geometric_mask_.begin());
   const PoseHypothesis learned = learned_hypothesis(edge, inlier_mask);
-  const bool vetoed = geometric.answered() && learned.inliers < kMinInlierShare * geometric.inliers;
+  // By chance a wrong pose's epipolar lines pass near a few tens of points;
+  // a right one explains about as many as the geometry.
+  const bool vetoed = geometric.answered() && learned.inliers < options_.learned_inlier_share * geometric.inliers;
   if (learned.answered() && !vetoed) return learned;
   decision_.fallback = true;
   std::copy(geometric_mask_.begin(), geometric_mask_.begin() + static_cast<std::ptrdiff_t>(inlier_mask.size()),

@@ -51,13 +51,19 @@ struct MoeDecision {
   std::array<double, kMaxExperts> direction_diff_deg{};
 };
 
+struct MoeOptions {
+  ExpertMode mode = ExpertMode::kMoe;
+  int learned_experts = 0;  // the first N the gate may pick (0 = all the model has)
+  double focal_px = 0.0;    // converts the geometric expert's parallax to the gate's pixels
+  // OdometryConfig::learned_inlier_share: the share of the geometric
+  // answer's inliers a learned answer must explain to replace it.
+  double learned_inlier_share = 0.5;
+};
+
 class MoeExpert final : public PoseExpert {
  public:
-  // model: borrowed, must outlive the expert. learned_experts: the first N
-  // the gate may pick (0 = all the model has). focal_px: converts the
-  // geometric expert's parallax to the gate's pixels.
-  Status configure_model(const nn::ModelBundle& model, const nn::TensorDesc& features, ExpertMode mode,
-                         int learned_experts, double focal_px);
+  // model: borrowed, must outlive the expert.
+  Status configure_model(const nn::ModelBundle& model, const nn::TensorDesc& features, const MoeOptions& options);
   Status configure(const ExpertConfig& config) override;
   PoseHypothesis propose(const ExpertInput& edge, std::span<std::uint8_t> inlier_mask) override;
 
@@ -72,9 +78,8 @@ class MoeExpert final : public PoseExpert {
   GeometricExpert geometric_;
   nn::LearnedExpertRunner experts_;
   nn::GateRunner gate_;
-  ExpertMode mode_ = ExpertMode::kMoe;
+  MoeOptions options_;
   int learned_used_ = 0;
-  double focal_px_ = 1.0;
   ExpertConfig config_;
   MoeDecision decision_;
   std::vector<double> scratch_;               // parallax angles

@@ -29,9 +29,8 @@ Status MoeFrontend::configure(const Model* model, const OdometryConfig& config, 
   if (Status s = encodings_.configure(bundle, frame_width, frame_height); !s) {
     return usage_error(where + s.error().message);
   }
-  if (Status s = expert_.configure_model(bundle, encodings_.features_desc(), config.experts, config.learned_experts,
-                                         focal_px);
-      !s) {
+  const moe::MoeOptions options{config.experts, config.learned_experts, focal_px, config.learned_inlier_share};
+  if (Status s = expert_.configure_model(bundle, encodings_.features_desc(), options); !s) {
     return usage_error(where + s.error().message);
   }
   UNO_TRY(configure_graph(bundle, config, where));

@@ -79,6 +79,8 @@ Status read_graph(const OdometryConfigValue& value, OdometryConfig* config) {
 
 // Beyond this the photometric term drowns every other.
 constexpr double kMaxPhotometricWeight = 1000.0;
+// 2: a learned answer must explain twice the geometric one's tracks (about never).
+constexpr double kMaxLearnedInlierShare = 2.0;
 
 Status read_weight(const std::string& key, const OdometryConfigValue& value, double max_weight, double* out) {
   if (!is_number(value)) return usage_error("'" + key + "' must be a number");
@@ -168,6 +170,9 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
   }
   if (key == "backend") return read_window_terms(value, &config->backend);
   if (key == "photometric_weight") return read_weight(key, value, kMaxPhotometricWeight, &config->photometric_weight);
+  if (key == "learned_inlier_share") {
+    return read_weight(key, value, kMaxLearnedInlierShare, &config->learned_inlier_share);
+  }
   for (const IntKey& k : kIntKeys) {
     if (key == k.name) return read_int_key(k, value, config);
   }

@@ -38,7 +38,7 @@ struct Fixture {
     EXPECT_TRUE(encodings.encode(0, frame).ok());
     EXPECT_TRUE(encodings.encode(1, frame).ok());
     pair = {&encodings.previous(), &encodings.current()};
-    EXPECT_TRUE(expert.configure_model(bundle, encodings.features_desc(), mode, learned, kFocalPx).ok());
+    EXPECT_TRUE(expert.configure_model(bundle, encodings.features_desc(), {mode, learned, kFocalPx}).ok());
     ExpertConfig c;
     c.max_points = 200;
     c.inlier_threshold_norm = 1.0 / kFocalPx;
@@ -152,7 +152,7 @@ TEST(MoeExpert, LearnedExpertsNKeepsTheGateToTheFirstN) {
   (void)learned.expert.propose(input_of(e, &learned.pair), e.mask);
   EXPECT_EQ(learned.expert.last().chosen, 1);
   MoeExpert too_many;
-  EXPECT_FALSE(too_many.configure_model(moe.bundle, moe.encodings.features_desc(), ExpertMode::kMoe, 4, kFocalPx).ok());
+  EXPECT_FALSE(too_many.configure_model(moe.bundle, moe.encodings.features_desc(), {ExpertMode::kMoe, 4, kFocalPx}).ok());
 }
 
 TEST(MoeExpert, AllModeMeasuresEveryExpertAgainstTheChosenOne) {
