@@ -1,60 +1,19 @@
 #include "degrade.hpp"
 
 #include <algorithm>
-#include <vector>
+
+#include "cli/perturbation.hpp"
 
 namespace uno::hard_set {
 namespace {
 
-constexpr int kReferenceWidth = 640;
 constexpr int kMotionBlurPx = 15;      // horizontal box length at 640 px: a fast pan in a 1/30 s exposure
 constexpr int kLowTextureBlurPx = 21;  // box side at 640 px
 constexpr int kLowTextureContrastPercent = 20;
-constexpr int kDarkGainPercent = 35;     // an auto-exposure overshoot
-constexpr int kBrightGainPercent = 220;  // saturates the highlights
-constexpr int kBlurEvery = 4;            // every 4th frame after the clean start is blurred
+constexpr int kDarkGainPermille = 350;    // an auto-exposure overshoot
+constexpr int kBrightGainPermille = 2200;  // saturates the highlights
+constexpr int kBlurEvery = 4;              // every 4th frame after the clean start is blurred
 constexpr int kCleanStartFifths = 1;
-
-int scaled(int px_at_640, int width) { return std::max(3, (px_at_640 * width / kReferenceWidth) | 1); }
-
-// Running box sums along rows (horizontal == true) or columns.
-void box_pass(Image& image, int length, bool horizontal) {
-  const int w = image.width(), h = image.height();
-  const int lines = horizontal ? h : w, size = horizontal ? w : h, r = length / 2;
-  std::vector<std::uint8_t> line(static_cast<std::size_t>(size));
-  for (int l = 0; l < lines; ++l) {
-    auto at = [&](int i) -> std::uint8_t& { return horizontal ? image.at(i, l) : image.at(l, i); };
-    for (int i = 0; i < size; ++i) line[static_cast<std::size_t>(i)] = at(i);
-    for (int i = 0; i < size; ++i) {
-      int sum = 0;
-      for (int k = -r; k <= r; ++k) sum += line[static_cast<std::size_t>(std::clamp(i + k, 0, size - 1))];
-      at(i) = static_cast<std::uint8_t>((sum + r) / length);
-    }
-  }
-}
-
-void gain(Image& image, int percent) {
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x)
-      image.at(x, y) = static_cast<std::uint8_t>(std::min(255, image.at(x, y) * percent / 100));
-  }
-}
-
-void low_texture(Image& image) {
-  const int side = scaled(kLowTextureBlurPx, image.width());
-  box_pass(image, side, true);
-  box_pass(image, side, false);
-  std::int64_t sum = 0;
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) sum += image.at(x, y);
-  }
-  const int mean = static_cast<int>(sum / (static_cast<std::int64_t>(image.width()) * image.height()));
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
-      image.at(x, y) = static_cast<std::uint8_t>(mean + (image.at(x, y) - mean) * kLowTextureContrastPercent / 100);
-    }
-  }
-}
 
 }  // namespace
 
@@ -85,15 +44,16 @@ Degradation degradation_of(int index, int count) {
 }
 
 void apply(Degradation d, Image& image) {
+  const int w = image.width();
   switch (d) {
     case Degradation::kNone: return;
-    case Degradation::kMotionBlur: box_pass(image, scaled(kMotionBlurPx, image.width()), true); return;
-    case Degradation::kDark: gain(image, kDarkGainPercent); return;
-    case Degradation::kBright: gain(image, kBrightGainPercent); return;
-    case Degradation::kBlack:
-      for (int y = 0; y < image.height(); ++y) std::fill(image.row(y), image.row(y) + image.width(), 0);
+    case Degradation::kMotionBlur: perturb::box_blur(image, perturb::scaled_to_width(kMotionBlurPx, w), true); return;
+    case Degradation::kDark: perturb::apply_gain(image, kDarkGainPermille); return;
+    case Degradation::kBright: perturb::apply_gain(image, kBrightGainPermille); return;
+    case Degradation::kBlack: perturb::fill_black(image); return;
+    case Degradation::kLowTexture:
+      perturb::flatten(image, perturb::scaled_to_width(kLowTextureBlurPx, w), kLowTextureContrastPercent);
       return;
-    case Degradation::kLowTexture: low_texture(image); return;
   }
 }
 

@@ -3,11 +3,13 @@
 //   uno record [SOURCE] OUT.unolog [options]   a source into a replay log
 //   uno cameras                  the attached cameras and their formats
 //   uno eval EST GT [options]    trajectory accuracy (ATE, RPE, KITTI)
+//   uno perturb SOURCE OUT [options]   a perturbed copy of a sequence
 //   uno --version | --help
 #include <cstdio>
 #include <cstring>
 
 #include "cli/cameras_command.hpp"
+#include "cli/perturb_command.hpp"
 #include "cli/record_command.hpp"
 #include "cli/run_command.hpp"
 #include "eval/eval_command.hpp"
@@ -48,6 +50,14 @@ constexpr const char* kUsage =
     "  cameras\n"
     "      lists the attached cameras (V4L2, then libcamera) with their pixel formats and sizes.\n"
     "  eval EST GT [--format tum|kitti] [--no-scale] [--rpe-delta N] [--max-dt S] [--plot FILE.svg]\n"
+    "  perturb SOURCE OUT [--every N] [--blur SIGMA:PERIOD] [--noise SIGMA] [--gain G:FROM:COUNT]\n"
+    "      [--black FROM:COUNT] [--uniform FROM:COUNT] [--seed S] [--force]\n"
+    "      writes a perturbed copy of SOURCE (a folder in the shared layout or synthetic:PROFILE) with its\n"
+    "      calibration and ground truth into the new folder OUT (--force: replace OUT). Frame numbers count\n"
+    "      the kept frames (after --every N). --blur: Gaussian blur of SIGMA px on every PERIOD-th frame;\n"
+    "      --noise: Gaussian noise of SIGMA grey levels on every frame (--seed S); --gain: brightness x G on\n"
+    "      COUNT frames from FROM; --black, --uniform: black or near-uniform frames. OUT/perturbations.txt\n"
+    "      says what each frame got.\n"
     "\n"
     "exit codes: 0 success, 2 usage/configuration error, 3 input error, 4 runtime failure (camera busy, lost "
     "mid-stream, ...)\n";
@@ -78,6 +88,7 @@ int main(int argc, char** argv) {
   if (std::strcmp(command, "run") == 0) return uno::cli::run_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "record") == 0) return uno::cli::record_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "cameras") == 0) return uno::cli::cameras_command(argc - 1, argv + 1, stdout, stderr);
+  if (std::strcmp(command, "perturb") == 0) return uno::cli::perturb_command(argc - 1, argv + 1, stdout, stderr);
   if (std::strcmp(command, "eval") == 0) return uno::eval_command(argc - 1, argv + 1, stdout, stderr);
   std::fprintf(stderr, "uno: unknown command '%s'\n\n%s", command, kUsage);
   return 2;
