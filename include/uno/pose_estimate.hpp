@@ -14,6 +14,7 @@ enum class TrackingState {
   kInitialising,  // pose filled in once the two-view initialisation succeeded
   kTracking,      // tracked against the local map
   kRecovered,     // first frame after a re-initialisation; continuity kept as far as possible
+  kPredicted,     // not tracked (unusable image, or lost for a moment): the motion model's pose
 };
 
 const char* to_string(TrackingState state);

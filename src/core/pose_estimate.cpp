@@ -8,6 +8,7 @@ const char* to_string(TrackingState state) {
     case TrackingState::kInitialising: return "initialising";
     case TrackingState::kTracking: return "tracking";
     case TrackingState::kRecovered: return "recovered";
+    case TrackingState::kPredicted: return "predicted";
   }
   return "?";
 }

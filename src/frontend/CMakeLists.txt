@@ -3,6 +3,7 @@ target_sources(uno_frontend PRIVATE
   corner_detector.cpp
   fixed_point_patch.cpp
   gradient.cpp
+  frame_quality.cpp
   image_pyramid.cpp
   klt_tracker.cpp
   affine_patch_refiner.cpp

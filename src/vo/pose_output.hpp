@@ -30,6 +30,7 @@ class PoseOutput {
       ++stats_.without_pose;
     }
     if (keyframe) ++stats_.keyframes;
+    if (state == TrackingState::kPredicted) ++stats_.predicted;
     return sink_.write(estimate);
   }
 

@@ -1,5 +1,7 @@
 #include "vo/track_set.hpp"
 
+#include <algorithm>
+
 namespace uno {
 
 void TrackSet::configure(int capacity) {
@@ -13,6 +15,19 @@ void TrackSet::configure(int capacity) {
   p_world_.resize(capacity);
   parallax_deg_.resize(capacity);
   patch_.resize(capacity);
+}
+
+void TrackSet::copy_from(const TrackSet& other) {
+  size_ = other.size_;
+  const auto n = static_cast<std::ptrdiff_t>(other.size_);
+  std::copy_n(other.id_.begin(), n, id_.begin());
+  std::copy_n(other.uv_px_.begin(), n, uv_px_.begin());
+  std::copy_n(other.xy_norm_.begin(), n, xy_norm_.begin());
+  std::copy_n(other.origin_.begin(), n, origin_.begin());
+  std::copy_n(other.has_point_.begin(), n, has_point_.begin());
+  std::copy_n(other.p_world_.begin(), n, p_world_.begin());
+  std::copy_n(other.parallax_deg_.begin(), n, parallax_deg_.begin());
+  std::copy_n(other.patch_.begin(), n, patch_.begin());
 }
 
 void TrackSet::add(std::uint32_t id, const Vec2f& uv_px, const Vec2& xy_norm, const TrackOrigin& origin) {

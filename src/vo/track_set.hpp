@@ -33,6 +33,9 @@ class TrackSet {
   int capacity() const { return capacity_; }
   bool full() const { return size_ >= capacity_; }
   void clear() { size_ = 0; }
+  // Copies other's tracks (its size, not its capacity, so the cost follows
+  // the tracks); both configured with the same capacity: no allocation.
+  void copy_from(const TrackSet& other);
 
   void add(std::uint32_t id, const Vec2f& uv_px, const Vec2& xy_norm, const TrackOrigin& origin);
 

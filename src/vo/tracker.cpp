@@ -20,33 +20,55 @@ Status Tracker::configure(const OdometryConfig& config, const PnpParams& pnp, St
   // A detector returns at most one corner per grid cell.
   corners_.resize(detector_.cells_x() * detector_.cells_y());
   existing_uv_.resize(n);
+  compensated_.resize(w, h);
+  gate_.reset();
   return ok_status();
 }
 
 void Tracker::next_frame(const ImageView& image, TrackSet& tracks, const SE3* T_cam_world_pred) {
-  current_pyramid_ ^= 1;
-  {
-    const ScopedStageTimer timer(times_, VoStage::kPyramid);
-    pyramids_[current_pyramid_].build(image);
+  (void)build(image);
+  track(tracks, T_cam_world_pred);
+  commit();
+}
+
+FrameVerdict Tracker::build(const ImageView& image) {
+  const ScopedStageTimer timer(times_, VoStage::kPyramid);
+  spare().build(image);
+  quality_ = measure_frame_quality(spare());
+  verdict_ = gate_.judge(quality_);
+  if (verdict_ == FrameVerdict::kExposureJump) compensate_exposure(image);
+  return verdict_;
+}
+
+// One gain and bias for the whole frame, through a table: an exposure
+// change is global, and the pyramid is rebuilt from the mapped frame.
+void Tracker::compensate_exposure(const ImageView& image) {
+  std::int32_t gain_q8 = 256, bias = 0;
+  gate_.exposure_map(quality_, &gain_q8, &bias);
+  std::uint8_t table[256];
+  for (int v = 0; v < 256; ++v) table[v] = static_cast<std::uint8_t>(std::clamp((gain_q8 * v) / 256 + bias, 0, 255));
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* in = image.row(y);
+    std::uint8_t* out = compensated_.row(y);
+    for (int x = 0; x < image.width; ++x) out[x] = table[in[x]];
   }
-  if (have_previous_) track_features(tracks, T_cam_world_pred);
+  spare().build(compensated_.view());
+  ++exposure_compensations_;
+}
+
+void Tracker::commit() {
+  if (verdict_ == FrameVerdict::kUsable) gate_.accept(quality_);
+  current_pyramid_ ^= 1;
   have_previous_ = true;
 }
 
-void Tracker::track_features(TrackSet& tracks, const SE3* T_cam_world_pred) {
+void Tracker::track(TrackSet& tracks, const SE3* T_cam_world_pred, int skipped_frames) {
   const int n = tracks.size();
-  if (n == 0) return;
+  if (!have_previous_ || n == 0) return;
+  guess_positions(tracks, T_cam_world_pred, skipped_frames);
   const std::span<Vec2f> uv = tracks.uv_px();
-  for (int i = 0; i < n; ++i) {
-    guess_uv_[i] = uv[i];
-    if (T_cam_world_pred == nullptr || !tracks.has_point(i)) continue;
-    Vec2 predicted;
-    if (camera_.project(*T_cam_world_pred * tracks.p_world(i), &predicted) && camera_.in_image(predicted)) {
-      guess_uv_[i] = predicted.cast<float>();
-    }
-  }
-  const ImagePyramid& prev = pyramids_[current_pyramid_ ^ 1];
-  const ImagePyramid& cur = pyramids_[current_pyramid_];
+  const ImagePyramid& prev = pyramids_[current_pyramid_];
+  const ImagePyramid& cur = pyramids_[current_pyramid_ ^ 1];
   {
     const ScopedStageTimer timer(times_, VoStage::kKlt);
     klt_.track(prev, cur, uv, std::span<Vec2f>(guess_uv_.data(), n), std::span<TrackStatus>(klt_status_.data(), n));
@@ -66,10 +88,38 @@ void Tracker::track_features(TrackSet& tracks, const SE3* T_cam_world_pred) {
   tracks.compact(std::span<const std::uint8_t>(keep_.data(), n));
 }
 
+// Tracks with a landmark start where it projects at the prediction. After
+// dropped frames the others start shifted by those starts' mean motion
+// (the image motion of the whole gap), where the last position would be
+// as many frames' motion away.
+void Tracker::guess_positions(const TrackSet& tracks, const SE3* T_cam_world_pred, int skipped_frames) {
+  const int n = tracks.size();
+  const std::span<const Vec2f> uv = tracks.uv_px();
+  Vec2f shift_sum(0.0f, 0.0f);
+  int shifted = 0;
+  for (int i = 0; i < n; ++i) {
+    guess_uv_[i] = uv[i];
+    if (T_cam_world_pred == nullptr || !tracks.has_point(i)) continue;
+    Vec2 predicted;
+    if (camera_.project(*T_cam_world_pred * tracks.p_world(i), &predicted) && camera_.in_image(predicted)) {
+      guess_uv_[i] = predicted.cast<float>();
+      shift_sum += guess_uv_[i] - uv[i];
+      ++shifted;
+    }
+  }
+  if (skipped_frames == 0 || shifted == 0) return;
+  const Vec2f shift = shift_sum / static_cast<float>(shifted);
+  for (int i = 0; i < n; ++i) {
+    if (tracks.has_point(i)) continue;
+    const Vec2f guess = uv[i] + shift;
+    if (camera_.in_image(guess.cast<double>())) guess_uv_[i] = guess;
+  }
+}
+
 // A refinement that fails leaves the KLT position (see the refiner).
 void Tracker::refine_tracked(TrackSet& tracks, int n) {
   const ScopedStageTimer timer(times_, VoStage::kAffineRefinement);
-  const ImageView image = pyramids_[current_pyramid_].level(0);
+  const ImageView image = pyramids_[current_pyramid_ ^ 1].level(0);
   for (int i = 0; i < n; ++i) {
     if (klt_status_[i] == TrackStatus::kTracked) (void)refiner_.refine(image, &tracks.patch(i), &guess_uv_[i]);
   }

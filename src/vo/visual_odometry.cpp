@@ -29,6 +29,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   UNO_TRY(pending_.configure(n, pnp, config.ransac_seed));
 
   tracks_.configure(n);
+  kept_tracks_.configure(n);
   ground_.configure(n);
   keyframes_.configure(n);
   fitter_.configure(depth_prior_, n, config.depth_prior_one_map);
@@ -69,14 +70,24 @@ Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
   UNO_TRY(moe_.encode(frame));
   PoseOutput out(sink, stats_);
   const SE3 T_cam_world_pred = motion_.predict().inverse();
-  tracker_.next_frame(frame.image, tracks_, phase_ == Phase::kTracking ? &T_cam_world_pred : nullptr);
+  const bool tracking = phase_ == Phase::kTracking;
+  const bool skip = skips(tracker_.build(frame.image));
+  if (!skip) {
+    // While tracking, the frame is kept only once its pose is found.
+    if (tracking) kept_tracks_.copy_from(tracks_);
+    tracker_.track(tracks_, tracking ? &T_cam_world_pred : nullptr, predicted_run_);
+    if (!tracking) {
+      tracker_.commit();
+      predicted_run_ = 0;
+    }
+  }
   UNO_TRY(collect_bundle(out));
 
   Status s = ok_status();
   switch (phase_) {
     case Phase::kWaitingForReference: s = start_reference(frame, SE3::identity(), out); break;
-    case Phase::kInitialising: s = initialise(frame, out); break;
-    case Phase::kTracking: s = track(frame, out); break;
+    case Phase::kInitialising: s = skip ? wait_for_parallax(frame, out) : initialise(frame, out); break;
+    case Phase::kTracking: s = skip ? predict_frame(frame, out) : track(frame, out); break;
   }
   moe_.end_frame(tracks_, frame.index);
   return s;
@@ -101,6 +112,16 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   phase_ = Phase::kInitialising;
   return out.emit(frame.index, frame.t_ns, recovered ? TrackingState::kRecovered : TrackingState::kInitialising,
                   T_world_cam, false);
+}
+
+// An unusable frame while the initialisation waits: the tracks stay at the
+// last frame, and so will its pose (by PnP on them once the map exists),
+// rather than the blur or the blackout ending the reference's tracks.
+Status VisualOdometry::wait_for_parallax(const Frame& frame, PoseOutput& out) {
+  ++predicted_run_;
+  if (pending_.full()) UNO_TRY(pending_.flush(kMaxPendingFrames - 1, initialiser_, out));
+  pending_.push(frame, initialiser_.R_ref_cam(), tracks_);
+  return ok_status();
 }
 
 Status VisualOdometry::initialise(const Frame& frame, PoseOutput& out) {
@@ -141,11 +162,30 @@ Status VisualOdometry::start_tracking(const Frame& frame, PoseOutput& out) {
   return emit_frame(frame, state, motion_.last(), true, out);
 }
 
+// Not for a reference (it has no tracks to wait), and only for so many frames in a row.
+bool VisualOdometry::skips(FrameVerdict verdict) const {
+  return phase_ != Phase::kWaitingForReference && verdict == FrameVerdict::kUnusable &&
+         predicted_run_ < vo_params::kMaxPredictedFrames;
+}
+
+// The frame is not tracked: the motion model's pose, and its velocity
+// carries on to the next frame.
+Status VisualOdometry::predict_frame(const Frame& frame, PoseOutput& out) {
+  const SE3 T_world_pred = motion_.predict();
+  motion_.advance(T_world_pred, frame.index);
+  ++predicted_run_;
+  predicted_ranges_.add(frame.index);
+  return emit_frame(frame, TrackingState::kPredicted, T_world_pred, false, out);
+}
+
 Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   const SE3 T_world_pred = motion_.predict();
   const std::optional<SE3> located = tracker_.locate(tracks_, T_world_pred, seed(frame.index));
   const moe::MoeDecision* decision = moe_.gate_frame_pair(tracks_, frame.index, seed(frame.index));
-  if (!located) return track_lost(frame, T_world_pred, decision, out);
+  if (!located) return track_failed(frame, T_world_pred, decision, out);
+  tracker_.commit();
+  if (failed_run_ > 0) ++stats_.relocalisations;
+  predicted_run_ = failed_run_ = 0;
   const SE3 T_world_cam = *located;
   moe_.record(decision, motion_.last().inverse() * T_world_cam);
   motion_.advance(T_world_cam, frame.index);
@@ -165,6 +205,23 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
     keyframes_.mark(frame.index, tracks_.points());
   }
   return emit_frame(frame, TrackingState::kTracking, T_world_cam, keyframe, out);
+}
+
+// Right after a gap the tracks go back to the last tracked frame and wait
+// there for the next frame, unless the gap is already long: then, and
+// when the frame before was tracked (the map itself is lost), the odometry
+// re-initialises.
+Status VisualOdometry::track_failed(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision,
+                                    PoseOutput& out) {
+  if (predicted_run_ > 0 && failed_run_ < vo_params::kMaxFailedFrames &&
+      predicted_run_ < vo_params::kMaxPredictedFrames) {
+    tracks_.copy_from(kept_tracks_);
+    ++failed_run_;
+    return predict_frame(frame, out);
+  }
+  tracker_.commit();
+  predicted_run_ = failed_run_ = 0;
+  return track_lost(frame, T_world_pred, decision, out);
 }
 
 // The frame starts the new reference at the constant-velocity prediction,
@@ -234,6 +291,22 @@ Status VisualOdometry::finish(PoseSink& sink) {
   return pending_.flush(0, initialiser_, out);
 }
 
+// ", F frame(s) tracked, P frame(s) predicted only (frames ...), R re-localisation(s), X exposure jump(s)
+// compensated".
+std::string VisualOdometry::gap_summary() const {
+  char line[160];
+  std::snprintf(line, sizeof line, ", %llu frame(s) tracked, %llu frame(s) predicted only",
+                static_cast<unsigned long long>(stats_.with_pose - stats_.predicted),
+                static_cast<unsigned long long>(stats_.predicted));
+  std::string text = line;
+  if (stats_.predicted > 0) {
+    text.append(" (frames ").append(predicted_ranges_.describe()).append(")");
+  }
+  std::snprintf(line, sizeof line, ", %llu re-localisation(s), %d exposure jump(s) compensated",
+                static_cast<unsigned long long>(stats_.relocalisations), tracker_.exposure_compensations());
+  return text + line;
+}
+
 std::string VisualOdometry::summary() const {
   char line[256];
   std::snprintf(line, sizeof line,
@@ -241,7 +314,8 @@ std::string VisualOdometry::summary() const {
                 "(homography) initialisation(s), %d window bundle adjustment(s)",
                 static_cast<unsigned long long>(stats_.reinitialisations), initialiser_.rotation_only_frames(),
                 initialiser_.homography_inits(), backend_.solves());
-  std::string text = line + backend_.timing_summary() + backend_.graph_summary() + backend_.terms_summary();
+  std::string text = line + gap_summary() + backend_.timing_summary() + backend_.graph_summary() +
+                     backend_.terms_summary();
   if (moe_.active()) {
     std::snprintf(line, sizeof line, ", %llu lost frame(s) seeded by a learned expert",
                   static_cast<unsigned long long>(moe_.usage().learned_seeds()));

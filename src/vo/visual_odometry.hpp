@@ -4,6 +4,15 @@
 //   initialising --(two views with parallax: pose expert + triangulation)--> tracking
 //   tracking --(PnP on the tracked landmarks fails)--> initialising (recovery)
 //
+// Bad frames do not end the tracks (issue 30): a frame the quality gate
+// judges unusable (blurred, black, without texture) is not tracked but
+// gets the motion model's pose as TrackingState::kPredicted, and so does a
+// usable frame whose PnP fails, while the tracks wait at the last tracked
+// frame; the next frame is tracked from there, its search started from the
+// prediction across the gap, so pose and scale continue (a re-localisation
+// when PnP had failed). Only after vo_params::kMaxPredictedFrames frames
+// in a row, or kMaxFailedFrames failed PnPs, does the odometry re-initialise.
+//
 // Tracking is PnP against the landmarks the tracks carry, refined from a
 // constant-velocity prediction (RANSAC only when that refinement fails),
 // rather than chaining relative poses: PnP keeps one scale for the whole
@@ -48,6 +57,7 @@
 #include "vo/pair_scorer.hpp"
 #include "vo/pending_frame_poser.hpp"
 #include "vo/pose_output.hpp"
+#include "vo/predicted_ranges.hpp"
 #include "vo/stage_times.hpp"
 #include "vo/track_set.hpp"
 #include "vo/tracker.hpp"
@@ -80,6 +90,8 @@ class VisualOdometry {
   const OdometryStats& stats() const { return stats_; }
   StageProfile stage_profile() const { return times_.profile(); }
   std::string summary() const;
+  // The summary's part on bad frames: tracked, predicted only (which), re-localisations.
+  std::string gap_summary() const;
   const ExpertUsage& expert_usage() const { return moe_.usage(); }
   // The encoder's outputs: the current frame's, the previous one's and a
   // copy per keyframe (FrameEncodings::keyframe(index)); nullptr without a
@@ -91,8 +103,12 @@ class VisualOdometry {
 
   Status start_reference(const Frame& frame, const SE3& T_world_cam, PoseOutput& out);
   Status initialise(const Frame& frame, PoseOutput& out);
+  Status wait_for_parallax(const Frame& frame, PoseOutput& out);
   Status start_tracking(const Frame& frame, PoseOutput& out);
+  bool skips(FrameVerdict verdict) const;
   Status track(const Frame& frame, PoseOutput& out);
+  Status predict_frame(const Frame& frame, PoseOutput& out);
+  Status track_failed(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision, PoseOutput& out);
   void lose_tracking(const Vec3& step_m);
   Status track_lost(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision, PoseOutput& out);
   void detect(std::uint64_t frame_index, const SE3& T_world_cam);
@@ -115,6 +131,10 @@ class VisualOdometry {
   StageTimes times_;
 
   TrackSet tracks_;
+  TrackSet kept_tracks_;  // the tracks at the last tracked frame, while a frame is tried
+  int predicted_run_ = 0;  // frames since the last tracked one
+  int failed_run_ = 0;     // of those, usable frames whose PnP failed
+  PredictedRanges predicted_ranges_;
   Tracker tracker_;
   Initialiser initialiser_;
   PendingFramePoser pending_;

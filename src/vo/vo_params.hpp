@@ -81,4 +81,13 @@ constexpr double kBrightnessPriorPixels = 1.0;
 // Top up with new corners when tracks fall below this fraction of the capacity.
 constexpr double kRedetectRatio = 0.8;
 
+// Tracking through bad frames (issue 30): at most this many frames in a
+// row get a motion-model pose while the tracks wait at the last tracked
+// frame (10 black or fogged frames at 30 Hz is a third of a second of
+// constant velocity); then the odometry re-initialises.
+constexpr int kMaxPredictedFrames = 12;
+// Usable frames in a row whose PnP fails before the odometry gives up on
+// the tracks and re-initialises (one is a glitch, more is a lost map).
+constexpr int kMaxFailedFrames = 2;
+
 }  // namespace uno::vo_params

@@ -1,4 +1,5 @@
-uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp LABELS cli)
+uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp test_perturb_cli.cpp
+             LABELS cli)
 target_link_libraries(test_cli PRIVATE uno_tools)
 add_dependencies(test_cli uno_cli)
 # Cross builds: the CLI tests start the target's uno through the emulator

@@ -12,6 +12,7 @@
 #include "uno/model.hpp"
 #include "uno/odometry.hpp"
 #include "uno/tools/synthetic.hpp"
+#include "vo/vo_params.hpp"
 
 namespace uno {
 namespace {
@@ -181,11 +182,12 @@ TEST(MoeOdometry, ForcedGateCountsEveryTrackedPairForItsExpertAtAnyThreadCount) 
   EXPECT_EQ(count("fill=\"#ff7f0e\""), 1u);
 }
 
-// Tracking is lost at the blackout: without a model the frame goes on at
-// constant velocity, with the gate on learned expert 1 it is posed by that
-// expert's rotation (0.01 rad about y) from the previous frame.
+// Tracking is lost in the blackout once the odometry stops bridging it
+// (vo_params::kMaxPredictedFrames predicted frames): without a model that
+// frame goes on at constant velocity, with the gate on learned expert 1 it
+// is posed by that expert's rotation (0.01 rad about y) from the previous frame.
 TEST(MoeOdometry, LearnedExpertSeedsTheFrameWhereTrackingIsLost) {
-  constexpr int kBlackout = 16;
+  constexpr int kBlackout = kFrames - vo_params::kMaxPredictedFrames - 1;
   const auto model = constructed(1);
   auto learned = run(model.get(), OdometryConfig{}, kBlackout);
   auto geometric = run(nullptr, OdometryConfig{}, kBlackout);
@@ -197,11 +199,12 @@ TEST(MoeOdometry, LearnedExpertSeedsTheFrameWhereTrackingIsLost) {
     }
     return SE3();
   };
-  const SE3 prev = pose_of(*learned, kBlackout - 1);
-  const SE3 lost = pose_of(*learned, kBlackout);
+  constexpr int kLost = kBlackout + vo_params::kMaxPredictedFrames;
+  const SE3 prev = pose_of(*learned, kLost - 1);
+  const SE3 lost = pose_of(*learned, kLost);
   const Mat3 R_prev_lost = prev.rotation().transpose() * lost.rotation();
   EXPECT_NEAR(rotation_angle_rad(R_prev_lost), static_cast<double>(10 * 0.001f), 1e-9);
-  EXPECT_GT((lost.translation() - pose_of(*geometric, kBlackout).translation()).norm(), 0.0);
+  EXPECT_GT((lost.translation() - pose_of(*geometric, kLost).translation()).norm(), 0.0);
   EXPECT_NE(learned->summary.find("1 lost frame(s) seeded by a learned expert"), std::string::npos) << learned->summary;
 }
 

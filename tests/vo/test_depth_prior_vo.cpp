@@ -15,6 +15,7 @@
 #include "support/test_data.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/tools/dataset.hpp"
+#include "vo/vo_params.hpp"
 #include "vo_harness.hpp"
 
 namespace uno::test {
@@ -146,13 +147,14 @@ double local_scale(const std::vector<PoseEstimate>& estimates, const BlackoutSou
   return est_m / gt_m;
 }
 
-// Tracking is lost on a blank stretch and the camera comes back at twice
+// Tracking is lost on a blank stretch (longer than the odometry bridges)
+// and the camera comes back at twice
 // its speed. Without a prior the new map's scale is set from the old speed
 // and comes out about half the old one; the prior, read through the last
 // keyframe's affine map, must carry the old scale across.
 TEST(VoDepthPrior, CarriesTheScaleAcrossAReinitialisation) {
   constexpr std::uint64_t kFirstBlank = 30;
-  constexpr std::uint64_t kBlankFrames = 3;
+  constexpr std::uint64_t kBlankFrames = vo_params::kMaxPredictedFrames + 1;
   constexpr int kStrideAfter = 2;
   constexpr std::uint64_t kSettleFrames = 8;  // the re-initialisation and the first keyframes after it
   constexpr std::uint64_t kSpanFrames = 10;

@@ -11,10 +11,12 @@
 #include "blackout_source.hpp"
 #include "hold_source.hpp"
 #include "prefix_source.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/short_run.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/dataset.hpp"
 #include "uno/tools/synthetic.hpp"
+#include "vo/vo_params.hpp"
 #include "vo_harness.hpp"
 
 namespace uno::test {
@@ -233,11 +235,11 @@ TEST(VoSynthetic, PhotometricBackEndGivesTheSameBitsOnEveryThreadCount) {
   }
 }
 
-// Tracking lost on a blank stretch: the frames until the re-initialisation
-// know only their rotation, and they move on at the speed the camera had
-// rather than stopping dead (which would offset every later pose by the
-// distance covered meanwhile).
-TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
+// A blank stretch (a lens cap) shorter than vo_params::kMaxPredictedFrames
+// does not end the tracks: its frames get the motion model's pose, marked
+// kPredicted, moving on at the speed the camera had, and the first frame
+// after it is tracked from the last one before it, in the same map.
+TEST(VoSynthetic, ABlankStretchIsBridgedWithoutReinitialisation) {
   constexpr std::uint64_t kFirstBlank = 30;
   constexpr std::uint64_t kBlankFrames = 4;
   constexpr int kFrames = 70;
@@ -246,7 +248,45 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   BlackoutSource source(**sequence, kFirstBlank, kBlankFrames);
   auto run = run_vo(source);
   ASSERT_TRUE(run.ok()) << run.error().message;
+  EXPECT_EQ(run->stats.reinitialisations, 0u) << run->summary;
+  EXPECT_EQ(run->stats.predicted, kBlankFrames) << run->summary;
+  EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
+  const std::vector<PoseEstimate>& e = run->sink.estimates;
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(kFrames));
+  auto position = [&](std::uint64_t i) { return e[i].T_world_cam.translation(); };
+  const double step_before_m = (position(kFirstBlank - 1) - position(kFirstBlank - 2)).norm();
+  ASSERT_GT(step_before_m, 0.0);
+  for (std::uint64_t i = kFirstBlank; i < kFirstBlank + kBlankFrames; ++i) {
+    EXPECT_EQ(e[i].state, TrackingState::kPredicted) << "frame " << i;
+    EXPECT_NEAR((position(i) - position(i - 1)).norm(), step_before_m, 0.1 * step_before_m) << "frame " << i;
+  }
+  EXPECT_EQ(e[kFirstBlank + kBlankFrames].state, TrackingState::kTracking);
+  EXPECT_NE(run->summary.find("predicted only (frames 30-33)"), std::string::npos) << run->summary;
+  auto ate = ate_sim3(run->sink.trajectory(), (*sequence)->groundtruth());
+  ASSERT_TRUE(ate.ok()) << ate.error().message;
+  const double path = path_length_m((*sequence)->groundtruth());
+  std::printf("[ synthetic car, frames %llu-%llu blank ] ATE %.4f m  path %.2f m  %s\n",
+              static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
+              ate->rmse_m, path, run->summary.c_str());
+  EXPECT_LE(ate->rmse_m, 0.01 * path);
+}
+
+// Tracking lost on a blank stretch too long to bridge: after
+// kMaxPredictedFrames predicted frames the odometry re-initialises, and the
+// frames until then move on at the speed the camera had rather than
+// stopping dead (which would offset every later pose by the distance
+// covered meanwhile).
+TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
+  constexpr std::uint64_t kFirstBlank = 30;
+  constexpr std::uint64_t kBlankFrames = vo_params::kMaxPredictedFrames + 2;
+  constexpr int kFrames = 80;
+  auto sequence = synthetic_sequence(MotionProfile::kCar, kFrames);
+  ASSERT_TRUE(sequence.ok());
+  BlackoutSource source(**sequence, kFirstBlank, kBlankFrames);
+  auto run = run_vo(source);
+  ASSERT_TRUE(run.ok()) << run.error().message;
   EXPECT_EQ(run->stats.reinitialisations, 1u) << run->summary;
+  EXPECT_EQ(run->stats.predicted, static_cast<std::uint64_t>(vo_params::kMaxPredictedFrames)) << run->summary;
   EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
   const std::vector<PoseEstimate>& e = run->sink.estimates;
   ASSERT_EQ(e.size(), static_cast<std::size_t>(kFrames));
@@ -262,7 +302,59 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   std::printf("[ synthetic car, frames %llu-%llu blank ] ATE %.4f m  path %.2f m  %s\n",
               static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
               ate->rmse_m, path, run->summary.c_str());
-  EXPECT_LE(ate->rmse_m, 0.01 * path);
+  EXPECT_LE(ate->rmse_m, 0.02 * path);
+}
+
+// Bad frames cost no allocation: the quality gate, the exposure
+// compensation, the predicted frames and the tracks' restore all use
+// buffers sized in configure().
+TEST(VoSynthetic, BadFramesAllocateNothing) {
+  constexpr int kFrames = 80;
+  constexpr int kWarmUpFrames = 40;
+  constexpr std::uint64_t kFirstBlack = 45, kBlackFrames = 3;
+  constexpr std::uint64_t kFirstDark = 55, kDarkFrames = 5;
+  auto sequence = synthetic_sequence(MotionProfile::kDrone, kFrames);
+  ASSERT_TRUE(sequence.ok());
+  auto odometry = Odometry::create((*sequence)->camera(), OdometryConfig{});
+  ASSERT_TRUE(odometry.ok());
+  struct Sink final : PoseSink {
+    Status write(const PoseEstimate& e) override {
+      predicted += e.state == TrackingState::kPredicted ? 1 : 0;
+      return ok_status();
+    }
+    Status flush() override { return ok_status(); }
+    int predicted = 0;
+  } sink;
+  const Camera& camera = (*sequence)->camera();
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(camera.width()) * static_cast<std::size_t>(camera.height()));
+  const std::size_t probe = allocation_count();
+  const std::vector<int> probe_buffer(64, 1);
+  ASSERT_GT(allocation_count(), probe) << "the allocation counter is not linked (" << probe_buffer[7] << ")";
+  std::size_t before = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    if (i == kWarmUpFrames) before = allocation_count();
+    auto frame = (*sequence)->next();
+    ASSERT_TRUE(frame.ok() && frame->has_value());
+    Frame f = **frame;
+    const auto k = static_cast<std::uint64_t>(i);
+    const bool black = k >= kFirstBlack && k < kFirstBlack + kBlackFrames;
+    const bool dark = k >= kFirstDark && k < kFirstDark + kDarkFrames;
+    for (int y = 0; y < f.image.height; ++y) {
+      for (int x = 0; x < f.image.width; ++x) {
+        const std::uint8_t v = f.image.row(y)[x];
+        pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(f.image.width) + static_cast<std::size_t>(x)] =
+            black ? 0 : static_cast<std::uint8_t>(dark ? v / 2 : v);
+      }
+    }
+    f.image = ImageView{pixels.data(), f.image.width, f.image.height, f.image.width};
+    ASSERT_TRUE((*odometry)->process(f, sink).ok());
+  }
+  const std::size_t allocations = allocation_count() - before;
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(sink.predicted, static_cast<int>(kBlackFrames));
+  EXPECT_EQ((*odometry)->stats().reinitialisations, 0u);
+  const std::string summary = (*odometry)->summary();
+  EXPECT_NE(summary.find(", 5 exposure jump(s) compensated"), std::string::npos) << summary;
 }
 
 // A camera that stops (the drone hovers for 40 frames) adds at most the
