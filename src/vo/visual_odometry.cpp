@@ -180,11 +180,12 @@ Status VisualOdometry::predict_frame(const Frame& frame, PoseOutput& out) {
 
 Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   const SE3 T_world_pred = motion_.predict();
-  const std::optional<SE3> located = tracker_.locate(tracks_, T_world_pred, seed(frame.index));
+  std::optional<SE3> located = tracker_.locate(tracks_, T_world_pred, seed(frame.index));
+  const bool relocalised = !located && predicted_run_ > 0 && (located = relocalise(T_world_pred, frame.index));
   const moe::MoeDecision* decision = moe_.gate_frame_pair(tracks_, frame.index, seed(frame.index));
   if (!located) return track_failed(frame, T_world_pred, decision, out);
   tracker_.commit();
-  if (failed_run_ > 0) ++stats_.relocalisations;
+  if (relocalised || failed_run_ > 0) ++stats_.relocalisations;
   predicted_run_ = failed_run_ = 0;
   const SE3 T_world_cam = *located;
   moe_.record(decision, motion_.last().inverse() * T_world_cam);
@@ -205,6 +206,16 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
     keyframes_.mark(frame.index, tracks_.points());
   }
   return emit_frame(frame, TrackingState::kTracking, T_world_cam, keyframe, out);
+}
+
+// After a gap the prediction may be what failed (a constant velocity held
+// over many frames): the tracks from the last tracked frame are searched
+// again from where they were there, the pyramid's coarse levels covering
+// the motion, and the pose found by RANSAC PnP against their landmarks.
+std::optional<SE3> VisualOdometry::relocalise(const SE3& T_world_pred, std::uint64_t frame_index) {
+  tracks_.copy_from(kept_tracks_);
+  tracker_.track(tracks_, nullptr);
+  return tracker_.locate(tracks_, T_world_pred, seed(frame_index) + 2);
 }
 
 // Right after a gap the tracks go back to the last tracked frame and wait
