@@ -19,18 +19,8 @@ constexpr int kLanes = 4;
 constexpr std::int32_t kByte = 0xff;
 constexpr int kBitsPerByte = 8;
 
-// The reference's bilinear_inside, for the columns the vectors leave.
-double bilinear_inside(const ImageView& image, double x, double y) {
-  const int ix = static_cast<int>(x);
-  const int iy = static_cast<int>(y);
-  const double ax = x - ix;
-  const double ay = y - iy;
-  const std::uint8_t* r0 = image.row(iy) + ix;
-  const std::uint8_t* r1 = r0 + image.stride_bytes;
-  const double top = (1.0 - ax) * r0[0] + ax * r0[1];
-  const double bottom = (1.0 - ax) * r1[0] + ax * r1[1];
-  return (1.0 - ay) * top + ay * bottom;
-}
+// For the columns the vectors leave.
+#include "frontend/kernels/bilinear_inside.inc"
 
 // The per-pixel products of one patch row: residual r, gx r, gy r,
 // gx r x, gy r x (x patch-centred).

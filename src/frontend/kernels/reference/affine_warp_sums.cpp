@@ -8,19 +8,7 @@
 namespace uno::frontend_kernels::UNO_KERNEL_SET {
 namespace {
 
-// Bilinear sample at a position whose 2x2 neighbourhood is inside the
-// image (x, y >= 0, so truncation is the floor, without a libm call).
-double bilinear_inside(const ImageView& image, double x, double y) {
-  const int ix = static_cast<int>(x);
-  const int iy = static_cast<int>(y);
-  const double ax = x - ix;
-  const double ay = y - iy;
-  const std::uint8_t* r0 = image.row(iy) + ix;
-  const std::uint8_t* r1 = r0 + image.stride_bytes;
-  const double top = (1.0 - ax) * r0[0] + ax * r0[1];
-  const double bottom = (1.0 - ax) * r1[0] + ax * r1[1];
-  return (1.0 - ay) * top + ay * bottom;
-}
+#include "frontend/kernels/bilinear_inside.inc"
 
 }  // namespace
 
