@@ -55,28 +55,12 @@ void sample_template(const ImageView& image, double cx, double cy, PatchTemplate
 }
 
 // sum_x SD(x) SD(x)^T over the template, in pixel order; SD is
-// d residual / d (M00, M01, M10, M11, cx, cy, b) at the identity warp. Only
-// the upper triangle is summed and then mirrored: each entry is the same
-// sum of the same products (IEEE multiplication commutes) as the full
-// outer-product sum, for half the work.
+// d residual / d (M00, M01, M10, M11, cx, cy, b) at the identity warp.
 Mat7 template_hessian(const PatchTemplate& t) {
-  Mat7 H = Mat7::Zero();
-  std::size_t k = 0;
-  for (int y = -kAffinePatchHalf; y <= kAffinePatchHalf; ++y) {
-    for (int x = -kAffinePatchHalf; x <= kAffinePatchHalf; ++x, ++k) {
-      const double gx = t.gx[k];
-      const double gy = t.gy[k];
-      const std::array<double, kAffineUnknowns> sd = {gx * x, gx * y, gy * x, gy * y, gx, gy, 1.0};
-      for (int i = 0; i < kAffineUnknowns; ++i) {
-        for (int j = i; j < kAffineUnknowns; ++j) {
-          H(i, j) += sd[static_cast<std::size_t>(i)] * sd[static_cast<std::size_t>(j)];
-        }
-      }
-    }
-  }
-  for (int i = 0; i < kAffineUnknowns; ++i) {
-    for (int j = 0; j < i; ++j) H(i, j) = H(j, i);
-  }
+  static_assert(kAffineUnknowns == frontend_kernels::kAffineHessianSide);
+  const frontend_kernels::AffineTemplateView view{t.value.data(), t.gx.data(), t.gy.data(), kAffinePatchHalf};
+  Eigen::Matrix<double, kAffineUnknowns, kAffineUnknowns, Eigen::RowMajor> H;
+  frontend_kernels::active().affine_hessian(view, H.data());
   return H;
 }
 

@@ -226,6 +226,33 @@ TEST(FrontendKernels, AffineGradientMatchesTheReferenceBitForBit) {
   }
 }
 
+// Random non-integral gradients: the sums round, so a set that summed in
+// another order would differ in the last bits.
+TEST(FrontendKernels, AffineHessianMatchesTheReference) {
+  UNO_REQUIRE_TWINS(sets);
+  Prng prng(17);
+  constexpr int kHalf = 7;
+  constexpr int kPixels = (2 * kHalf + 1) * (2 * kHalf + 1);
+  constexpr int kEntries = fk::kAffineHessianSide * fk::kAffineHessianSide;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<float> value(kPixels, 0.0f), gx(kPixels), gy(kPixels);
+    for (int k = 0; k < kPixels; ++k) {
+      gx[static_cast<std::size_t>(k)] = static_cast<float>(prng.uniform_in(-128.0, 128.0));
+      gy[static_cast<std::size_t>(k)] = static_cast<float>(prng.uniform_in(-128.0, 128.0));
+    }
+    const fk::AffineTemplateView t{value.data(), gx.data(), gy.data(), kHalf};
+    double want[kEntries], got[kEntries];
+    fk::reference::kSet.affine_hessian(t, want);
+    for (int i = 0; i < fk::kAffineHessianSide; ++i) {
+      for (int j = 0; j < i; ++j) ASSERT_EQ(want[i * fk::kAffineHessianSide + j], want[j * fk::kAffineHessianSide + i]);
+    }
+    for (const fk::KernelSet* set : sets) {
+      set->affine_hessian(t, got);
+      ASSERT_EQ(0, std::memcmp(want, got, sizeof want)) << set->name << " trial " << trial;
+    }
+  }
+}
+
 TEST(FrontendKernels, TheActiveSetIsAvailable) {
   const fk::KernelSet& active = fk::active();
   bool found = false;

@@ -39,6 +39,10 @@ struct AffineWarp {
   double m00, m01, m10, m11, cx, cy;
 };
 
+// The affine refiner's unknowns (M00, M01, M10, M11, cx, cy, b): its
+// Gauss-Newton Hessian is kAffineHessianSide^2.
+constexpr int kAffineHessianSide = 7;
+
 // The affine refiner's template (affine_patch_refiner.hpp), row-major
 // side x side values and central-difference gradients.
 struct AffineTemplateView {
@@ -82,6 +86,10 @@ struct KernelSet {
   // warped patch must be inside the image with its bilinear taps.
   void (*affine_gradient)(const ImageView& image, const AffineTemplateView& t, const AffineWarp& w, double offset,
                           double* g);
+  // The template's Gauss-Newton Hessian sum_x SD(x) SD(x)^T (row-major
+  // kAffineHessianSide^2, symmetric), SD = d residual / d unknowns at the
+  // identity warp; each entry summed in pixel order.
+  void (*affine_hessian)(const AffineTemplateView& t, double* h);
 };
 
 // Products of two int16 patch quantities (|value| <= 4080 = 255 in Q4) are

@@ -18,4 +18,5 @@ void binomial_horizontal(const std::int32_t* cxx, const std::int32_t* cyy, int b
                          std::int32_t* syy, std::int32_t* bound);
 void affine_gradient(const ImageView& image, const AffineTemplateView& t, const AffineWarp& w, double offset,
                      double* g);
+void affine_hessian(const AffineTemplateView& t, double* h);
 extern const KernelSet kSet;

@@ -4,6 +4,8 @@
 // same IEEE operations in the same order as the reference; the row sums,
 // where order matters, then run over the stored products in column order.
 // So the bits are the reference's (tests/frontend/test_frontend_kernels.cpp).
+// affine_hessian: the upper triangle's rows as vectors over the columns,
+// each lane one entry's serial sum in pixel order, as the reference.
 #include <immintrin.h>
 
 #include "frontend/kernels/frontend_kernels.hpp"
@@ -21,6 +23,8 @@ constexpr int kBitsPerByte = 8;
 
 // For the columns the vectors leave.
 #include "frontend/kernels/bilinear_inside.inc"
+
+#include "frontend/kernels/affine_hessian_terms.inc"
 
 // The per-pixel products of one patch row: residual r, gx r, gy r,
 // gx r x, gy r x (x patch-centred).
@@ -161,6 +165,33 @@ void affine_gradient(const ImageView& image, const AffineTemplateView& t, const 
   g[4] = s_gx;
   g[5] = s_gy;
   g[6] = s_r;
+}
+
+// Row i of the upper triangle: sd_i times (sd_0..sd_3) for the rows 0..3
+// and times (sd_4, sd_5, sd_6, 0) for every row; the lanes left of the
+// diagonal are summed too and discarded.
+void affine_hessian(const AffineTemplateView& t, double* h) {
+  constexpr int n = kAffineHessianSide;
+  constexpr int kLowRows = 4;
+  __m256d low[kLowRows], high[n];
+  for (auto& v : low) v = _mm256_setzero_pd();
+  for (auto& v : high) v = _mm256_setzero_pd();
+  for_each_steepest_descent(t, [&low, &high](const double* sd) {
+    const __m256d sd_low = _mm256_setr_pd(sd[0], sd[1], sd[2], sd[3]);
+    const __m256d sd_high = _mm256_setr_pd(sd[4], sd[5], sd[6], 0.0);
+    for (int i = 0; i < n; ++i) {
+      const __m256d s = _mm256_set1_pd(sd[i]);
+      if (i < kLowRows) low[i] = _mm256_add_pd(low[i], _mm256_mul_pd(s, sd_low));
+      high[i] = _mm256_add_pd(high[i], _mm256_mul_pd(s, sd_high));
+    }
+  });
+  alignas(32) double row[2 * kLanes];
+  for (int i = 0; i < n; ++i) {
+    _mm256_store_pd(row, i < kLowRows ? low[i] : _mm256_setzero_pd());
+    _mm256_store_pd(row + kLanes, high[i]);
+    for (int j = i; j < n; ++j) h[i * n + j] = row[j];
+  }
+  mirror_upper_triangle(h);
 }
 
 }  // namespace uno::frontend_kernels::avx2

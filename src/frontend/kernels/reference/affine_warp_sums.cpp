@@ -1,6 +1,6 @@
 // The affine refiner's per-iteration work (affine_patch_refiner.cpp):
 // resample the warped patch (bilinear, double) and sum the Gauss-Newton
-// gradient. Double arithmetic in the source's order: one IEEE operation
+// gradient; and its per-template work, the Gauss-Newton Hessian. Double arithmetic in the source's order: one IEEE operation
 // per source operation, the row sums in column order, so every kernel set
 // (and every target) gives the same bits.
 #include "frontend/kernels/reference/kernel_set.hpp"
@@ -8,6 +8,7 @@
 namespace uno::frontend_kernels::UNO_KERNEL_SET {
 namespace {
 
+#include "frontend/kernels/affine_hessian_terms.inc"
 #include "frontend/kernels/bilinear_inside.inc"
 
 }  // namespace
@@ -51,6 +52,20 @@ void affine_gradient(const ImageView& image, const AffineTemplateView& t, const 
   g[4] = s_gx;
   g[5] = s_gy;
   g[6] = s_r;
+}
+
+// Only the upper triangle is summed and then mirrored: each entry is the
+// same sum of the same products (IEEE multiplication commutes) as the full
+// outer-product sum, for half the work.
+void affine_hessian(const AffineTemplateView& t, double* h) {
+  constexpr int n = kAffineHessianSide;
+  for (int i = 0; i < n * n; ++i) h[i] = 0.0;
+  for_each_steepest_descent(t, [h](const double* sd) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = i; j < n; ++j) h[i * n + j] += sd[i] * sd[j];
+    }
+  });
+  mirror_upper_triangle(h);
 }
 
 }  // namespace uno::frontend_kernels::UNO_KERNEL_SET

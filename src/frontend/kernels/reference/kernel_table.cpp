@@ -14,6 +14,7 @@ const KernelSet kSet = {UNO_KERNEL_STRINGIFY(UNO_KERNEL_SET),
                         &gradient_products,
                         &gradient_products_and_vertical,
                         &binomial_horizontal,
-                        &affine_gradient};
+                        &affine_gradient,
+                        &affine_hessian};
 
 }  // namespace uno::frontend_kernels::UNO_KERNEL_SET
