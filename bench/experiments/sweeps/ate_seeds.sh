@@ -32,7 +32,7 @@ ate_of() {  # SEQ [CONFIG]: the ATE, or "-" when the run gives none
   local cfg=()
   [ $# -gt 1 ] && cfg=(--config "$2")
   "$uno" run "$1" --threads 1 --quiet --out "$work/t.txt" "${cfg[@]}" 2>/dev/null |
-    awk '$1 == "ATE" { v = $2 } END { print (v == "" ? "-" : v) }'
+    awk '$1 == "ATE" { v = ($2 ~ /^[0-9.e-]+$/ ? $2 : "-") } END { print (v == "" ? "-" : v) }'
 }
 header="| sequence | default seed"; sep="| --- | ---"
 for ((s = 1; s < seeds; ++s)); do header+=" | seed $s"; sep+=" | ---"; done
