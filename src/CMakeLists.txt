@@ -46,7 +46,7 @@ target_include_directories(uno_tools_api INTERFACE $<BUILD_INTERFACE:${UNO_INCLU
 #   experts   -> core                 (the PoseExpert seam: hypothesis, status)
 #   geometry  -> core experts         (the geometric expert is a PoseExpert)
 #   pose      -> core geometry        (RANSAC)
-#   backend   -> core pose            (robust loss, reprojection Jacobian)
+#   backend   -> core pose loss       (robust loss, reprojection Jacobian; the shared losses)
 #   pipeline  -> core (threads)
 #   loss      -> (header-only)        the losses shared with training (src/loss/README.md)
 #   nn        -> (standard library)   the int8 engine; its networks/ (uno_nn_networks) -> nn core

@@ -94,6 +94,13 @@ struct OdometryConfig {
   // 1 px; vo_params.hpp). 1 is the paper's alpha when the two terms are
   // balanced so; without the photometric term: no effect.
   double photometric_weight = 1.0;
+  // YAML key `geometric_weight`: beta of the geometric term, the normalised
+  // depth difference of the host's and the target's affine-corrected depth
+  // priors at each tracked observation (src/backend/geometric_residual.hpp),
+  // balanced against 1 px of reprojection error through the prior's
+  // relative scatter. 0 (default): off; the paper's beta is 0.1. Needs a
+  // depth prior; independent of `backend`.
+  double geometric_weight = 0.0;
 };
 
 // "reprojection", "photometric", "both".

@@ -90,6 +90,7 @@ void BundleAdjuster::select_residuals() {
     const BundleKeyframe& host = problem.keyframe(lm.host_keyframe);
     prior_used_[at(l)] = lm.has_prior() && host.affine_scale * lm.prior_depth + host.affine_shift_m > 0.0;
   }
+  select_geometric();
 }
 
 const char* BundleAdjuster::choose_scale_gauge() {

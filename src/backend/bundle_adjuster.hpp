@@ -8,6 +8,7 @@
 //   sum_edge  r^T Info r,  r = log(T_j T_i^-1 T_j_i^-1)  (rho, phi)
 //   gauge     scale_gauge_weight * (|c_b - c_a| - distance_m)^2
 //   prior     2 b^T delta + delta^T H delta   (marginal_prior.hpp)
+//   geo       sum_obs geometric_weight * huber(r_geo^2)    (geometric_residual.hpp)
 //   photo     photometric_weight * sum_point sum_target sum_pattern huber(r^2)
 //             + brightness_prior_weight * sum_k (a_k^2 + b_k^2)
 //             intensities in [0, 1] (photometric_residual.hpp)
@@ -60,6 +61,7 @@
 #include <Eigen/Core>
 
 #include "backend/bundle_problem.hpp"
+#include "backend/geometric_residual.hpp"
 #include "backend/photometric_pattern.hpp"
 #include "backend/window_capacity.hpp"
 
@@ -84,14 +86,29 @@ struct BundleAdjusterOptions {
   int photometric_levels = kMaxPhotometricLevels;  // 1 .. kMaxPhotometricLevels
   int photometric_coarse_iterations = 3;           // LM iterations on each level above 0
   // A point's pairs reach at most this many keyframes from its host: the
-  // patch deforms with the baseline, and the cost grows with the pairs.
+  // patch (one inverse depth for its 8 pixels: fronto-parallel) deforms
+  // with the baseline, and the cost grows with the pairs. 1 helps the
+  // forward-moving car render and loses elsewhere
+  // (bench/experiments/2026-12-24-photometric-geometric.md).
   int photometric_max_keyframe_gap = 3;
+  // Rescale photometric_weight per solve by the measured noise of the two
+  // terms, (sigma_reprojection / reference_pixel_sigma)^2 *
+  // (reference_sigma / sigma_photometric)^2, robust sigmas (1.4826 median
+  // |r|) at level 0's start; photometric_weight was balanced for the
+  // reference sigmas. Without corners (terms = photometric): no rescaling.
+  bool photometric_balance_by_residuals = true;
+  double photometric_reference_pixel_sigma_norm = 0.002;  // 1 px at f = 500 px
+  double photometric_reference_sigma = 8.0 / 255.0;
   // Pattern rms (intensity) beyond which a pair is an outlier at a level's start.
   double photometric_outlier_rms = 24.0 / 255.0;
   // Inverse-depth search: candidates seed * 2^(i / 2), |i| <= this.
   int photometric_depth_search_steps = 4;
   // Holds brightness unknowns that few pixels see; per unit of a or b.
   double brightness_prior_weight = 1e-3;
+  // Geometric term (each observation's geometric_weight; 0 everywhere: off):
+  // Huber threshold on the normalised depth difference (0.05: the two
+  // depths differ by about 10 %).
+  double geometric_huber_delta = 0.05;
 };
 
 // The report's costs by term (the sum is final_cost), at the final state.
@@ -99,6 +116,7 @@ struct BundleTermCosts {
   double reprojection = 0.0;
   double depth_prior = 0.0;
   double photometric = 0.0;  // with the brightness prior
+  double geometric = 0.0;
   double other = 0.0;        // edges, scale gauge, marginal prior
 };
 
@@ -204,6 +222,12 @@ class BundleAdjuster {
   double iterate(double cost, BundleReport* report);
   void write_back(BundleProblem& problem) const;
 
+  // Geometric term (bundle_geometric.cpp): the residuals valid at the start.
+  GeometricSamples geometric_samples(int o) const;
+  void select_geometric();
+  double geometric_cost(const WindowState& state) const;
+  void add_geometric(const WindowState& state);
+
   // Photometric term (bundle_photometric.cpp).
   bool photometric_active() const { return photometric_on_; }
   // Keyframe k's brightness offset (after its pose and affine ones), in prepare().
@@ -228,6 +252,12 @@ class BundleAdjuster {
   void photometric_back_substitute();
   double photometric_predicted_gain(double* dx_D_dx) const;
   double photometric_max_abs(bool gradient) const;
+  // Robust sigmas (1.4826 * median |r|) of the used reprojection residuals
+  // (normalised units) and of the current level's photometric residuals.
+  double reprojection_sigma(const WindowState& state);
+  double photometric_sigma(const WindowState& state);
+  // The factor photometric_balance_by_residuals applies (1 when off).
+  double photometric_balance();
 
   BundleAdjusterOptions options_;
   const BundleProblem* problem_ = nullptr;
@@ -272,6 +302,9 @@ class BundleAdjuster {
   std::array<double, kMaxWindowLandmarks> damp_l_{};
   std::array<double, kMaxWindowLandmarks> dx_l_{};
 
+  bool geometric_on_ = false;
+  std::array<std::uint8_t, kMaxWindowObservations> geometric_used_{};
+
   // Photometric term: layout, level, valid pairs, host intensities, and the
   // points' Schur blocks as the landmarks'.
   bool photometric_on_ = false;
@@ -290,6 +323,8 @@ class BundleAdjuster {
   std::array<double, kMaxPhotometricPoints> damp_p_{};
   std::array<double, kMaxPhotometricPoints> dx_p_{};
   BundleTermCosts terms_;  // of the last evaluate_cost
+  double photometric_scale_ = 1.0;  // multiplies the pair weights of the next select_photometric
+  std::array<double, kMaxPhotometricPoints * kMaxWindowKeyframes * kPatternPixels> abs_residuals_{};
   Eigen::LLT<ReducedMatrix> llt_{kMaxReducedDof};
 };
 

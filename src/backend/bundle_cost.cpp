@@ -85,6 +85,10 @@ double BundleAdjuster::evaluate_cost(const WindowState& state) {
     cost += prior_cost_;
   }
   terms_.other = cost - data_cost;
+  if (geometric_on_) {
+    terms_.geometric = geometric_cost(state);
+    cost += terms_.geometric;
+  }
   if (photometric_on_) {
     terms_.photometric = photometric_cost(state);
     cost += terms_.photometric;

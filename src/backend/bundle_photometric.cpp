@@ -105,7 +105,7 @@ void BundleAdjuster::select_photometric(int level, bool reject_outliers) {
       }
       for (int i = 0; i < kPatternPixels; ++i) {
         sum_r2 += r[at(i)] * r[at(i)];
-        pair_weight_[pair][at(i)] = options_.photometric_weight * gradient_weight(grad[at(i)], level_scale_);
+        pair_weight_[pair][at(i)] = photometric_scale_ * options_.photometric_weight * gradient_weight(grad[at(i)], level_scale_);
       }
       const double max_r2 = options_.photometric_outlier_rms * options_.photometric_outlier_rms * kPatternPixels;
       if (reject_outliers && !(sum_r2 <= max_r2)) pair_used_[pair] = 0;
@@ -316,8 +316,10 @@ double BundleAdjuster::solve_photometric_levels(BundleReport* report) {
   const int top = options_.photometric_levels - 1;
   // The depths start from the nearest landmark's: searched first on the
   // coarsest level (poses held), then outliers are judged at each level.
+  photometric_scale_ = 1.0;
   select_photometric(top, /*reject_outliers=*/false);
   search_point_depths();
+  photometric_scale_ = photometric_balance();
   for (int level = top; level >= 0; --level) {
     select_photometric(level, /*reject_outliers=*/true);
     BundleReport level_report;

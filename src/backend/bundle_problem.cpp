@@ -38,7 +38,11 @@ Result<int> BundleProblem::add_observation(int landmark, int keyframe, const Vec
   if (keyframe == landmarks_[static_cast<std::size_t>(landmark)].host_keyframe)
     return usage_error("bundle problem: landmark " + std::to_string(landmark) +
                        " observed in its own host (the host bearing is the anchor, not a residual)");
-  observations_[static_cast<std::size_t>(num_observations_)] = {landmark, keyframe, xy};
+  BundleObservation& ob = observations_[static_cast<std::size_t>(num_observations_)];
+  ob = BundleObservation{};
+  ob.landmark = landmark;
+  ob.keyframe = keyframe;
+  ob.xy = xy;
   return num_observations_++;
 }
 

@@ -60,6 +60,15 @@ struct BundleObservation {
   int landmark = -1;
   int keyframe = -1;  // never the landmark's host (the host bearing is the anchor)
   Vec2 xy = Vec2::Zero();  // normalised image point
+  // Geometric term (geometric_residual.hpp): the depth prior sampled at xy
+  // in this keyframe (affine-invariant units, NaN: none) and the weight of
+  // the squared normalised depth difference against the host's sample
+  // (0: no geometric residual). Needs a landmark prior and both keyframes
+  // with an affine map.
+  double prior_depth = std::numeric_limits<double>::quiet_NaN();
+  double geometric_weight = 0.0;
+
+  bool has_geometric() const { return !std::isnan(prior_depth) && geometric_weight > 0.0; }
 };
 
 // A pixel with gradient of a host keyframe's image, the unknown its inverse
@@ -128,6 +137,7 @@ class BundleProblem {
   const BundleKeyframe& keyframe(int k) const { return keyframes_[static_cast<std::size_t>(k)]; }
   BundleLandmark& landmark(int l) { return landmarks_[static_cast<std::size_t>(l)]; }
   const BundleLandmark& landmark(int l) const { return landmarks_[static_cast<std::size_t>(l)]; }
+  BundleObservation& observation(int o) { return observations_[static_cast<std::size_t>(o)]; }
   const BundleObservation& observation(int o) const { return observations_[static_cast<std::size_t>(o)]; }
   const RelativePoseEdge& edge(int e) const { return edges_[static_cast<std::size_t>(e)]; }
   const ScaleGauge& scale_gauge() const { return scale_gauge_; }

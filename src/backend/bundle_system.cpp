@@ -236,6 +236,7 @@ void BundleAdjuster::build_system(const WindowState& state, double lambda) {
   add_edges(state);
   add_scale_gauge(state);
   add_marginal_prior(state);
+  if (geometric_on_) add_geometric(state);
   if (photometric_on_) {
     for (int p = 0; p < problem_->num_photometric_points(); ++p) add_photometric_point(p, state, lambda);
     add_brightness_prior(state);

@@ -21,4 +21,11 @@ T geometric_error(T depth_warped_m, T depth_target_m) {
   return std::abs(depth_warped_m - depth_target_m) / (depth_warped_m + depth_target_m);
 }
 
+// The signed difference whose magnitude geometric_error is: the residual a
+// Gauss-Newton solver squares (the back-end), differentiable at zero.
+template <typename T>
+T geometric_residual(T depth_warped_m, T depth_target_m) {
+  return (depth_warped_m - depth_target_m) / (depth_warped_m + depth_target_m);
+}
+
 }  // namespace uno::loss

@@ -168,6 +168,7 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
   }
   if (key == "backend") return read_window_terms(value, &config->backend);
   if (key == "photometric_weight") return read_weight(key, value, kMaxPhotometricWeight, &config->photometric_weight);
+  if (key == "geometric_weight") return read_weight(key, value, kMaxPhotometricWeight, &config->geometric_weight);
   for (const IntKey& k : kIntKeys) {
     if (key == k.name) return read_int_key(k, value, config);
   }

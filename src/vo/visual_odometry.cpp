@@ -47,11 +47,14 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   bundle.edges.weight = vo_params::kPairEdgeWeight;
   backend_.set_graph(expert_, pair_scorer_);
   bundle.terms = config.backend;
+  bundle.geometric_weight = config.geometric_weight;
   // alpha times the weight that balances an intensity error of
   // kPhotometricSigma against a reprojection error of 1 px.
   const double balance = px_to_norm(vo_params::kPhotometricPixelSigmaPx) / vo_params::kPhotometricSigma;
   bundle.adjuster.photometric_weight = config.photometric_weight * balance * balance;
   bundle.adjuster.brightness_prior_weight = bundle.adjuster.photometric_weight * vo_params::kBrightnessPriorPixels;
+  bundle.adjuster.photometric_reference_pixel_sigma_norm = px_to_norm(vo_params::kPhotometricPixelSigmaPx);
+  bundle.adjuster.photometric_reference_sigma = vo_params::kPhotometricSigma;
   return backend_.configure(config, bundle, n, /*with_samples=*/depth_prior_ != nullptr, camera_, thread_hook, &times_);
 }
 

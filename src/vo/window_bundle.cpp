@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "core/prng.hpp"
 #include "pipeline/stage_clock.hpp"
@@ -190,7 +191,10 @@ int WindowBundle::add_landmarks(const KeyframeWindow& window, const TrackSet& tr
     landmark_track_id_[static_cast<std::size_t>(*l)] = id;
     for (int k = host + 1; k < window.size() && (reprojection() || host_only >= 0); ++k) {
       if (seen_at[k] < 0) continue;
-      (void)problem.add_observation(*l, k, window.xy_norm(k)[static_cast<std::size_t>(seen_at[k])]);
+      const Result<int> o = problem.add_observation(*l, k, window.xy_norm(k)[static_cast<std::size_t>(seen_at[k])]);
+      const auto samples_k = window.samples(k);
+      if (o.ok() && !samples_k.empty() && landmark.has_prior())
+        add_geometric(window, host, k, samples_k[static_cast<std::size_t>(seen_at[k])], *o);
     }
   }
   return problem.num_landmarks();
@@ -257,6 +261,19 @@ void WindowBundle::add_prior(const WindowKeyframe& host, float sample, BundleLan
   const double balance = options_.pixel_sigma_norm / inv_depth_sigma;
   landmark->prior_depth = static_cast<double>(sample);
   landmark->prior_weight = options_.prior_weight * balance * balance;
+}
+
+// Weight: the normalised difference of two depths with relative sigma s
+// each has sigma about s / sqrt(2); balanced as the prior against the
+// reprojection noise, times beta.
+void WindowBundle::add_geometric(const KeyframeWindow& window, int host, int k, float sample, int o) {
+  const WindowKeyframe& h = window.record(host);
+  if (!(options_.geometric_weight > 0.0) || !window.record(k).has_affine || !h.has_affine || !(sample > 0.0f)) return;
+  const double sigma_rel = std::max(h.prior_sigma_rel, kMinPriorSigmaRel) / std::numbers::sqrt2;
+  const double balance = options_.pixel_sigma_norm / sigma_rel;
+  BundleObservation& ob = problem_->observation(o);
+  ob.prior_depth = static_cast<double>(sample);
+  ob.geometric_weight = options_.geometric_weight * balance * balance;
 }
 
 void WindowBundle::write_back(KeyframeWindow& window, TrackSet& tracks) const {

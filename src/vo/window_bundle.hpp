@@ -98,6 +98,8 @@ struct WindowBundleOptions {
   PairEdgeOptions edges;
   // The data terms (uno/odometry_config.hpp).
   WindowTerms terms = WindowTerms::kReprojection;
+  // beta of the geometric term (OdometryConfig::geometric_weight; 0: off).
+  double geometric_weight = 0.0;
 };
 
 struct WindowBundleReport {
@@ -165,6 +167,8 @@ class WindowBundle final : public pipeline::StageJob {
   // (no prior attached) when a block's keyframe is not in the window.
   bool attach_prior(const KeyframeWindow& window);
   void add_prior(const WindowKeyframe& host, float sample, BundleLandmark* landmark) const;
+  // The geometric residual of observation o in keyframe k (sample: the prior there).
+  void add_geometric(const KeyframeWindow& window, int host, int k, float sample, int o);
   void write_back(KeyframeWindow& window, TrackSet& tracks) const;
   bool photometric() const { return options_.terms != WindowTerms::kReprojection && images_ != nullptr; }
   bool reprojection() const { return options_.terms != WindowTerms::kPhotometric; }

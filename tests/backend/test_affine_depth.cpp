@@ -156,5 +156,60 @@ TEST(BundleAdjusterAffinePrior, RecoversPerKeyframeScaleAndShift) {
               worst_fit_A, n_keyframes, rms_A, worst_A, rms_B, worst_B, worst_vs_oracle_A, worst_vs_oracle_B);
 }
 
+// The geometric term alone recovers a keyframe's affine map: the newest
+// keyframe's (A, B) start 20 % / 0.3 m off and none of its landmarks has a
+// depth-prior residual, so only the other keyframes' depths, carried into it
+// by the poses, can correct them (exact priors: the truth is the optimum).
+TEST(GeometricTerm, RecoversAKeyframesAffineMapFromTheOthers) {
+  // Noise-free bearings: the truth is then the optimum (with noise, the
+  // newest pose's forward translation, which trades against its B, moves).
+  test::BundleSceneSpec spec;
+  spec.noise_px = 0.0;
+  const test::BundleScene scene = test::make_bundle_scene(31, spec);
+  const double sigma_norm = 0.5 / 500.0;  // the weights' nominal pixel noise
+  auto problem = std::make_unique<BundleProblem>();
+  test::fill_true_problem(scene, problem.get());
+  const int K = problem->num_keyframes();
+  const AffineTruth truth{1.5, 0.2};  // every keyframe: prior = (depth - B) / A
+  for (int k = 0; k < K; ++k) {
+    BundleKeyframe& kf = problem->keyframe(k);
+    kf.has_affine = true;
+    kf.affine_scale = truth.A;
+    kf.affine_shift_m = truth.B;
+  }
+  problem->keyframe(K - 1).affine_scale = 1.2 * truth.A;
+  problem->keyframe(K - 1).affine_shift_m = truth.B + 0.3;
+  for (int l = 0; l < problem->num_landmarks(); ++l) {
+    BundleLandmark& lm = problem->landmark(l);
+    if (lm.host_keyframe == K - 1) continue;
+    lm.prior_depth = (scene.landmarks[at(l)].depth_m - truth.B) / truth.A;
+    // Balanced as the pipeline does (window_bundle.cpp), for a 2 % prior.
+    const double sigma_inv_depth = 0.02 * lm.inv_depth_per_m;
+    lm.prior_weight = (sigma_norm / sigma_inv_depth) * (sigma_norm / sigma_inv_depth);
+  }
+  for (int o = 0; o < problem->num_observations(); ++o) {
+    BundleObservation& ob = problem->observation(o);
+    const auto& lm = scene.landmarks[at(ob.landmark)];
+    const Vec3 p_world = scene.T_cam_world[at(lm.host)].inverse() * (lm.depth_m * Vec3(lm.xy_host.x(), lm.xy_host.y(), 1.0));
+    ob.prior_depth = ((scene.T_cam_world[at(ob.keyframe)] * p_world).z() - truth.B) / truth.A;
+    ob.geometric_weight = (sigma_norm / 0.014) * (sigma_norm / 0.014);
+  }
+  BundleAdjusterOptions options;
+  options.max_iterations = 30;
+  options.function_tolerance = 1e-14;
+  auto without = std::make_unique<BundleProblem>(*problem);
+  for (int o = 0; o < without->num_observations(); ++o) without->observation(o).geometric_weight = 0.0;
+  const BundleReport report = BundleAdjuster(options).solve(*problem);
+  ASSERT_TRUE(report.ok) << report.reason;
+  EXPECT_LT(report.final_cost, report.initial_cost);
+  std::printf("geometric: %d iterations, converged %d, A %.5f B %.5f\n", report.iterations, report.converged,
+              problem->keyframe(K - 1).affine_scale, problem->keyframe(K - 1).affine_shift_m);
+  EXPECT_LT(std::abs(problem->keyframe(K - 1).affine_scale / truth.A - 1.0), 1e-4);
+  EXPECT_LT(std::abs(problem->keyframe(K - 1).affine_shift_m - truth.B), 1e-3);
+  // Without the term nothing constrains that map: it stays where it started.
+  ASSERT_TRUE(BundleAdjuster(options).solve(*without).ok);
+  EXPECT_NEAR(without->keyframe(K - 1).affine_scale, 1.2 * truth.A, 1e-6);
+}
+
 }  // namespace
 }  // namespace uno

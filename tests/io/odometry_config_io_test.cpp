@@ -72,6 +72,13 @@ TEST(OdometryConfig, WindowTermsAndPhotometricWeight) {
   auto negative = load(dir, "photometric_weight: -1\n");
   ASSERT_FALSE(negative.ok());
   EXPECT_NE(negative.error().message.find("photometric_weight"), std::string::npos);
+  EXPECT_EQ(OdometryConfig{}.geometric_weight, 0.0);
+  auto geometric = load(dir, "geometric_weight: 0.1\n");
+  ASSERT_TRUE(geometric.ok()) << geometric.error().message;
+  EXPECT_EQ(geometric->geometric_weight, 0.1);
+  auto bad_geometric = load(dir, "geometric_weight: -0.1\n");
+  ASSERT_FALSE(bad_geometric.ok());
+  EXPECT_NE(bad_geometric.error().message.find("geometric_weight"), std::string::npos);
 }
 
 TEST(OdometryConfig, BadBundleAdjustmentValueIsAUsageErrorNamingTheKey) {
