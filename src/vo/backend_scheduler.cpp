@@ -82,6 +82,7 @@ std::optional<HeldKeyframe> BackendScheduler::collect(TrackSet& tracks, bool* re
     reprojection_cost_sum_ += report.final_terms.reprojection;
     prior_cost_sum_ += report.final_terms.depth_prior;
     photometric_cost_sum_ += report.final_terms.photometric;
+    geometric_cost_sum_ += report.final_terms.geometric;
     photometric_points_sum_ += report.photometric_points;
     held_.T_world_cam = window_.record(window_.size() - 1).T_world_cam;
     *refined = true;
@@ -114,7 +115,12 @@ std::string BackendScheduler::terms_summary() const {
         to_string(terms_), reprojection_cost_sum_ / n, prior_cost_sum_ / n, photometric_cost_sum_ / n,
         static_cast<double>(photometric_points_sum_) / n);
   }
-  return line;
+  std::string text = line;
+  if (geometric_cost_sum_ > 0.0) {  // geometric_weight > 0 with a depth prior
+    std::snprintf(line, sizeof line, " + geometric (mean final cost %.3g)", geometric_cost_sum_ / n);
+    text += line;
+  }
+  return text;
 }
 
 }  // namespace uno

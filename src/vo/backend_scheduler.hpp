@@ -88,6 +88,7 @@ class BackendScheduler {
   double reprojection_cost_sum_ = 0.0;
   double prior_cost_sum_ = 0.0;
   double photometric_cost_sum_ = 0.0;
+  double geometric_cost_sum_ = 0.0;
   long photometric_points_sum_ = 0;
   WindowBundle bundle_;
   // After bundle_: destroyed first, so its thread is joined before the job goes.

@@ -9,6 +9,7 @@
 #include "backend/affine_depth_fit.hpp"
 #include "backend/bundle_adjuster.hpp"
 #include "bundle_scene.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace uno {
 namespace {
@@ -199,7 +200,10 @@ TEST(GeometricTerm, RecoversAKeyframesAffineMapFromTheOthers) {
   options.function_tolerance = 1e-14;
   auto without = std::make_unique<BundleProblem>(*problem);
   for (int o = 0; o < without->num_observations(); ++o) without->observation(o).geometric_weight = 0.0;
-  const BundleReport report = BundleAdjuster(options).solve(*problem);
+  auto adjuster = std::make_unique<BundleAdjuster>(options);
+  const std::size_t allocations_before = test::allocation_count();
+  const BundleReport report = adjuster->solve(*problem);
+  EXPECT_EQ(test::allocation_count(), allocations_before);  // no heap per solve, geometric term included
   ASSERT_TRUE(report.ok) << report.reason;
   EXPECT_LT(report.final_cost, report.initial_cost);
   std::printf("geometric: %d iterations, converged %d, A %.5f B %.5f\n", report.iterations, report.converged,
