@@ -132,6 +132,7 @@ struct BundleReport {
   int inlier_observations = 0;   // of those, |r| <= huber_delta_norm at the end
   int photometric_points = 0;    // points with a residual at level 0
   int photometric_residuals = 0;  // their (point, target) pairs at level 0
+  double photometric_balance = 1.0;  // the factor photometric_balance_by_residuals applied
   BundleTermCosts final_terms;
 };
 

@@ -320,6 +320,7 @@ double BundleAdjuster::solve_photometric_levels(BundleReport* report) {
   select_photometric(top, /*reject_outliers=*/false);
   search_point_depths();
   photometric_scale_ = photometric_balance();
+  report->photometric_balance = photometric_scale_;
   for (int level = top; level >= 0; --level) {
     select_photometric(level, /*reject_outliers=*/true);
     BundleReport level_report;

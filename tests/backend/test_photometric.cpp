@@ -10,6 +10,7 @@
 #include "backend/bundle_adjuster.hpp"
 #include "backend/photometric_residual.hpp"
 #include "backend/se3_tangent.hpp"
+#include "core/prng.hpp"
 #include "photometric_scene.hpp"
 #include "support/allocation_counter.hpp"
 
@@ -173,6 +174,40 @@ TEST(PhotometricBundle, SolveDoesNotAllocateAndRepeatsBitForBit) {
   EXPECT_EQ(std::memcmp(first_pose.translation().data(), problem->keyframe(3).T_cam_world.translation().data(),
                         3 * sizeof(double)),
             0);
+}
+
+// The balance by residuals: the photometric term's weight follows the
+// corners' measured noise (squared), and is left alone when it is off.
+TEST(PhotometricBundle, BalanceFollowsTheCornersNoise) {
+  const test::PhotometricScene scene = test::make_photometric_scene();
+  auto factor = [&](double corner_noise_px, bool balance) {
+    auto problem = std::make_unique<BundleProblem>();
+    test::fill_photometric_problem(scene, 3, problem.get());
+    Prng prng(5);
+    for (const PhotometricPoint& point : scene.points) {  // each point also a tracked corner
+      const int l = *problem->add_landmark(
+          {.host_keyframe = point.host_keyframe, .xy_host = point.xy_host, .inv_depth_per_m = point.inv_depth_per_m});
+      for (int k = 0; k < problem->num_keyframes(); ++k) {
+        if (k == point.host_keyframe) continue;
+        const SE3 T = scene.T_cam_world[static_cast<std::size_t>(k)] *
+                      scene.T_cam_world[static_cast<std::size_t>(point.host_keyframe)].inverse();
+        const Vec3 q = inverse_depth_point_in_target(T, point.xy_host, point.inv_depth_per_m);
+        const Vec2 noise(prng.uniform_in(-1.0, 1.0), prng.uniform_in(-1.0, 1.0));
+        (void)problem->add_observation(l, k, project_normalized(q) + corner_noise_px / 160.0 * noise);
+      }
+    }
+    BundleAdjusterOptions options = photometric_options();
+    options.photometric_balance_by_residuals = balance;
+    options.photometric_reference_pixel_sigma_norm = 1.0 / 160.0;
+    auto adjuster = std::make_unique<BundleAdjuster>(options);
+    const BundleReport report = adjuster->solve(*problem);
+    EXPECT_TRUE(report.ok) << report.reason;
+    return report.photometric_balance;
+  };
+  const double noisy = factor(1.0, true), clean = factor(0.1, true);
+  EXPECT_GT(noisy, 0.0);
+  EXPECT_NEAR(clean / noisy, 0.01, 0.003);  // (0.1 / 1)^2, up to the medians' sampling
+  EXPECT_EQ(factor(1.0, false), 1.0);
 }
 
 }  // namespace
