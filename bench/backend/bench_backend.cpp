@@ -96,6 +96,7 @@ BENCHMARK(BM_MarginaliseOldestK7)->Unit(benchmark::kMicrosecond);
 // looking at a textured plane, the window's budget of points (36 per
 // keyframe), 3 levels; keyframes 2.. start 2-3 cm and ~0.6 deg off, the
 // depths 5 % off. Each iteration restores the start and solves.
+// range(0): photometric_max_keyframe_gap; range(1): depth search steps.
 void BM_PhotometricK7(benchmark::State& state) {
   const test::PhotometricScene scene = test::make_photometric_scene({.keyframes = 7,
                                                                      .width = 640,
@@ -115,6 +116,8 @@ void BM_PhotometricK7(benchmark::State& state) {
   BundleAdjusterOptions options;
   options.photometric_weight = 4e-3;
   options.brightness_prior_weight = 4e-3;
+  options.photometric_max_keyframe_gap = static_cast<int>(state.range(0));
+  options.photometric_depth_search_steps = static_cast<int>(state.range(1));
   auto adjuster = std::make_unique<BundleAdjuster>(options);
   long iterations = 0;
   for (auto _ : state) {
@@ -128,7 +131,8 @@ void BM_PhotometricK7(benchmark::State& state) {
   state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["points"] = static_cast<double>(start->num_photometric_points());
 }
-BENCHMARK(BM_PhotometricK7)->Unit(benchmark::kMillisecond);
+// The defaults (gap 3, 4 steps), then the cheaper settings the record weighs.
+BENCHMARK(BM_PhotometricK7)->Args({3, 4})->Args({1, 4})->Args({3, 1})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace uno

@@ -87,7 +87,8 @@ struct OdometryConfig {
   int graph_samples = 1;
   // YAML key `backend: reprojection | photometric | both`. The default stays
   // reprojection: the photometric term did not measure better on every
-  // sequence (bench/experiments/2026-12-24-photometric-backend.md).
+  // sequence (bench/experiments/2026-12-24-photometric-backend.md,
+  // 2026-12-24-photometric-geometric.md).
   WindowTerms backend = WindowTerms::kReprojection;
   // alpha of the photometric term: multiplies its weight balanced against
   // the reprojection term (an intensity error of photometric_sigma against
