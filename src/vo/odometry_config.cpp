@@ -173,6 +173,7 @@ Status set_odometry_config_key(const std::string& key, const OdometryConfigValue
   if (key == "learned_inlier_share") {
     return read_weight(key, value, kMaxLearnedInlierShare, &config->learned_inlier_share);
   }
+  if (key == "geometric_weight") return read_weight(key, value, kMaxPhotometricWeight, &config->geometric_weight);
   for (const IntKey& k : kIntKeys) {
     if (key == k.name) return read_int_key(k, value, config);
   }
