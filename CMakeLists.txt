@@ -25,6 +25,12 @@ if(UNO_WITH_LIBCAMERA AND NOT LIBCAMERA_FOUND)
 endif()
 option(UNO_BUILD_TRAINING "Build the offline training tools (libtorch)" OFF)
 set(UNO_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+# libFuzzer targets (tests/fuzz): clang only; every target gets the coverage
+# instrumentation, and UNO_SANITIZE adds the sanitizers (address,undefined).
+option(UNO_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(UNO_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "UNO_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -56,6 +62,11 @@ if(UNO_SANITIZE)
   target_compile_options(uno_build_flags INTERFACE -fsanitize=${UNO_SANITIZE} -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=all)
   target_link_options(uno_build_flags INTERFACE -fsanitize=${UNO_SANITIZE})
+endif()
+if(UNO_FUZZ)
+  # The GCC-only pragmas and warning names some files carry are no error for clang.
+  target_compile_options(uno_build_flags INTERFACE -fsanitize=fuzzer-no-link
+                         $<BUILD_INTERFACE:-Wno-unknown-pragmas;-Wno-unknown-warning-option>)
 endif()
 
 # ---- dependencies (Debian packages, nothing downloaded) ----------------------
@@ -91,4 +102,7 @@ if(UNO_BUILD_TESTS)
 endif()
 if(UNO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(UNO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,5 +1,6 @@
 #include "capture/grey_conversion.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "uno/luma.hpp"
@@ -8,6 +9,7 @@ namespace uno::platform {
 
 void grey_from_grey(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst) {
   const auto row_bytes = static_cast<std::size_t>(width);
+  if (row_bytes == 0) return;  // nothing to copy; dst may then be null, which memcpy must never get
   for (int y = 0; y < height; ++y) std::memcpy(dst + y * row_bytes, src + y * bytes_per_line, row_bytes);
 }
 
@@ -59,10 +61,15 @@ void grey_from_nv12(const std::uint8_t* src, std::size_t bytes_per_line, int wid
   grey_from_grey(src, bytes_per_line, width, height, dst);
 }
 
-std::size_t grey_source_bytes(std::size_t bytes_per_line, int height) {
+std::size_t grey_source_bytes(std::size_t bytes_per_line, std::size_t row_bytes, int height) {
+  if (height <= 0) return 0;
   // The last row needs only its pixels, but drivers fill whole lines: ask
-  // for whole lines, which every sane driver's sizeimage covers.
-  return bytes_per_line * static_cast<std::size_t>(height);
+  // for whole lines, which every sane driver's sizeimage covers. A line
+  // shorter than its pixels (a driver's wrong bytesperline) must still not
+  // let the last row's pixels run past the buffer.
+  const auto rows = static_cast<std::size_t>(height);
+  const std::size_t last_row_end = bytes_per_line * (rows - 1) + row_bytes;
+  return std::max(bytes_per_line * rows, last_row_end);
 }
 
 }  // namespace uno::platform

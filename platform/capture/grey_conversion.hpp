@@ -23,7 +23,10 @@ void grey_from_bgr_bytes(const std::uint8_t* src, std::size_t bytes_per_line, in
 // NV12: the Y plane is the first `height` rows; the UV plane is ignored.
 void grey_from_nv12(const std::uint8_t* src, std::size_t bytes_per_line, int width, int height, std::uint8_t* dst);
 
-// Bytes a buffer must hold for the conversion above to stay inside it.
-std::size_t grey_source_bytes(std::size_t bytes_per_line, int height);
+// Bytes a buffer must hold for the conversion above to stay inside it, for
+// rows of row_bytes (width x the format's bytes per pixel): whole lines, and
+// never less than the last row's pixels, also when a driver reports a
+// bytes_per_line below row_bytes.
+std::size_t grey_source_bytes(std::size_t bytes_per_line, std::size_t row_bytes, int height);
 
 }  // namespace uno::platform

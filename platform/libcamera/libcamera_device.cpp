@@ -245,15 +245,29 @@ Result<lc::Request*> wait_for_request(LibcameraSource::Device& d) {
   }
 }
 
+// Bytes of one pixel in the luma's plane (grey_source_bytes' row length).
+std::size_t plane_bytes_per_pixel(LumaLayout layout) {
+  switch (layout) {
+    case LumaLayout::kYFirst:
+    case LumaLayout::kYSecond: return 2;
+    case LumaLayout::kBytesRgb:
+    case LumaLayout::kBytesBgr: return 3;
+    case LumaLayout::kGrey:
+    case LumaLayout::kYPlane: break;
+  }
+  return 1;
+}
+
 Status convert(LibcameraSource::Device& d, const lc::FrameBuffer& buffer) {
   const lc::FrameMetadata& metadata = buffer.metadata();
   if (metadata.status != lc::FrameMetadata::FrameSuccess) return input_error(name_of(d) + " delivered a frame flagged as an error");
   const MappedPlane& m = d.planes[static_cast<std::size_t>(buffer.cookie())];
   const int w = d.format.width;
   const int h = d.format.height;
-  if (m.length < grey_source_bytes(d.stride, h)) {
+  const std::size_t needed = grey_source_bytes(d.stride, static_cast<std::size_t>(w) * plane_bytes_per_pixel(d.layout), h);
+  if (m.length < needed) {
     return input_error(name_of(d) + " has a plane of " + std::to_string(m.length) + " bytes, short of " +
-                       std::to_string(grey_source_bytes(d.stride, h)));
+                       std::to_string(needed));
   }
   std::uint8_t* dst = d.grey.data();
   switch (d.layout) {

@@ -262,7 +262,8 @@ Status convert(V4l2Source::Device& d, const std::uint8_t* data, std::size_t byte
   const NegotiatedFormat& n = d.negotiated;
   std::uint8_t* dst = d.grey.data();
   if (n.format == CapturePixelFormat::kMjpeg) return d.mjpeg->decode(data, bytes, n.width, n.height, dst);
-  if (bytes < grey_source_bytes(d.bytes_per_line, n.height)) {
+  const std::size_t row_bytes = static_cast<std::size_t>(n.width) * (n.format == CapturePixelFormat::kYuyv ? 2 : 1);
+  if (bytes < grey_source_bytes(d.bytes_per_line, row_bytes, n.height)) {
     return input_error("camera " + d.path + " delivered a short frame (" + std::to_string(bytes) + " bytes)");
   }
   switch (n.format) {

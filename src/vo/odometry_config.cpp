@@ -2,6 +2,7 @@
 // the tools' (src/io/odometry_config_yaml.cpp reads YAML).
 #include "uno/odometry_config.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace uno {
@@ -15,6 +16,9 @@ struct IntKey {
   int min_value;
   int max_value;
 };
+
+// The largest whole number below which every integer is a double (2^53).
+constexpr double kMaxExactSeed = 9007199254740992.0;
 
 // Enough votes for any decision a seeded vote can make; more only costs time.
 constexpr int kMaxGraphSamples = 1001;
@@ -143,8 +147,14 @@ Status parse_expert_mode(const std::string& text, ExpertMode* mode) {
 
 Status set_odometry_config_key(const std::string& key, const OdometryConfigValue& value, OdometryConfig* config) {
   if (key == "ransac_seed") {
-    if (!is_number(value)) return usage_error("'ransac_seed' must be an integer");
-    config->ransac_seed = static_cast<std::uint64_t>(number(value));
+    // A negative, fractional, huge or NaN seed converted to unsigned would be
+    // undefined behaviour (found by tests/fuzz/fuzz_odometry_config): refused.
+    // Reals pass only as the whole numbers a double holds exactly.
+    const double seed = is_number(value) ? number(value) : -1.0;
+    if (!(seed >= 0.0 && seed <= kMaxExactSeed && seed == std::floor(seed))) {
+      return usage_error("'ransac_seed' must be an integer in [0, 2^53]");
+    }
+    config->ransac_seed = static_cast<std::uint64_t>(seed);
     return ok_status();
   }
   if (key == "bundle_adjustment") return read_bool(key, value, &config->bundle_adjustment);

@@ -54,7 +54,25 @@ TEST(GreyConversion, GreyCopiesRowsWithoutThePadding) {
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) EXPECT_EQ(grey[y * kWidth + x], luma(x, y));
   }
-  EXPECT_EQ(grey_source_bytes(line, kHeight), line * kHeight);
+  EXPECT_EQ(grey_source_bytes(line, kWidth, kHeight), line * kHeight);
+}
+
+// Found by fuzz_grey_conversion: a driver reporting a bytes-per-line below
+// the row's pixels (YUYV at width bytes a line) passed the size check of
+// whole lines, and the last row's pixels were read past the buffer. The
+// check now covers the last row's pixels, whatever the line length.
+TEST(GreyConversion, SourceBytesCoverTheLastRowWhenTheLineIsShort) {
+  const std::size_t short_line = kWidth;  // YUYV needs 2 * kWidth
+  const std::size_t row_bytes = 2 * kWidth;
+  const std::size_t needed = grey_source_bytes(short_line, row_bytes, kHeight);
+  EXPECT_EQ(needed, short_line * (kHeight - 1) + row_bytes);
+  EXPECT_GT(needed, short_line * kHeight);
+  // A buffer of exactly that size converts without reading past its end (ASan checks).
+  std::vector<std::uint8_t> yuyv(needed, 0x10);
+  std::vector<std::uint8_t> grey(kWidth * kHeight);
+  grey_from_yuyv(yuyv.data(), short_line, kWidth, kHeight, grey.data());
+  EXPECT_EQ(grey.back(), 0x10);
+  EXPECT_EQ(grey_source_bytes(short_line, row_bytes, 0), 0u);
 }
 
 TEST(GreyConversion, UyvyTakesTheOddBytesOfEachLine) {

@@ -1,0 +1,16 @@
+%YAML:1.0
+---
+calibration_time: "Mon 01 Jan 2024"
+image_width: 640
+image_height: 480
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 5.2e+02, 0., 3.2e+02, 0., 5.1e+02, 2.4e+02, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 1
+   cols: 5
+   dt: d
+   data: [ 0.1, -0.2, 0.001, -0.002, 0.05 ]
+avg_reprojection_error: 0.3

@@ -1,0 +1,43 @@
+// Regression tests for what the fuzz targets (tests/fuzz) found in the
+// parsers of src/io and the configuration keys: each input that crashed or
+// hit undefined behaviour, now a defined error. (The camera buffers' finding
+// is tests/capture/grey_conversion_test.cpp's.)
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "support/test_data.hpp"
+#include "uno/tools/odometry_config_io.hpp"
+
+namespace uno::test {
+namespace {
+
+Result<OdometryConfig> load(const ScratchDir& dir, const std::string& text) {
+  const std::string path = (dir / "config.yaml").string();
+  std::ofstream(path) << text;
+  return load_odometry_config(path);
+}
+
+// fuzz_odometry_config: a ransac_seed of -1, .nan or 1e300 was converted to
+// std::uint64_t, which is undefined (UBSan: "outside the range of
+// representable values"), and 3.7 was silently truncated.
+TEST(FuzzFindings, RansacSeedOutsideTheUnsignedRangeIsRefused) {
+  const ScratchDir dir("fuzz-findings");
+  for (const char* text : {"ransac_seed: -1\n", "ransac_seed: .nan\n", "ransac_seed: -.inf\n", "ransac_seed: .inf\n",
+                           "ransac_seed: 1e300\n", "ransac_seed: 3.7\n", "ransac_seed: seven\n"}) {
+    auto config = load(dir, text);
+    ASSERT_FALSE(config.ok()) << text;
+    EXPECT_NE(config.error().message.find("'ransac_seed' must be an integer"), std::string::npos)
+        << text << config.error().message;
+  }
+  for (const auto& [text, seed] : {std::pair{"ransac_seed: 0\n", 0ull}, std::pair{"ransac_seed: 24301\n", 24301ull},
+                                   std::pair{"ransac_seed: 2147483647\n", 2147483647ull},
+                                   std::pair{"ransac_seed: 5.0e9\n", 5000000000ull}}) {
+    auto config = load(dir, text);
+    ASSERT_TRUE(config.ok()) << text << config.error().message;
+    EXPECT_EQ(config->ransac_seed, seed) << text;
+  }
+}
+
+}  // namespace
+}  // namespace uno::test
