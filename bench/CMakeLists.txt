@@ -17,7 +17,7 @@ function(uno_add_bench name)
   target_link_libraries(${name} PRIVATE uno_tools uno_bench_data_dir benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
-foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration nn hard_set)
+foreach(area camera frontend geometry pose backend synthetic vo pipeline table calibration nn hard_set soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
