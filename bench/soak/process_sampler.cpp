@@ -1,10 +1,11 @@
 #include "process_sampler.hpp"
 
-#include <dirent.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
+
+#include <dirent.h>
 
 namespace uno::soak {
 namespace {

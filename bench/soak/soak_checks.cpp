@@ -41,7 +41,8 @@ Curve curve_of(const std::vector<Sample>& samples, const std::function<double(co
 
 double window_median(const std::vector<Sample>& samples, std::size_t from) {
   std::vector<double> v;
-  for (std::size_t i = from; i < std::min(samples.size(), from + kTimeWindows); ++i) v.push_back(samples[i].frame_cpu_ms);
+  for (std::size_t i = from; i < std::min(samples.size(), from + kTimeWindows); ++i)
+    v.push_back(samples[i].frame_cpu_ms);
   return median_of(v);
 }
 
@@ -73,12 +74,13 @@ bool report(const std::vector<Sample>& curve, const TrajectorySummary& trajector
   const double early_ms = window_median(curve, kWarmupSamples);
   const double late_ms = window_median(curve, curve.size() - kTimeWindows);
   std::printf("CPU ms / frame, median of %zu windows: early %.3f, late %.3f\n", kTimeWindows, early_ms, late_ms);
-  std::printf("poses %d of %llu frames (without %llu), recovered %d, re-initialisations %llu, keyframes %llu, "
-              "non-finite %d\n",
-              trajectory.poses, static_cast<unsigned long long>(stats.frames),
-              static_cast<unsigned long long>(stats.without_pose), trajectory.recovered,
-              static_cast<unsigned long long>(stats.reinitialisations), static_cast<unsigned long long>(stats.keyframes),
-              trajectory.non_finite);
+  std::printf(
+      "poses %d of %llu frames (without %llu), recovered %d, re-initialisations %llu, keyframes %llu, "
+      "non-finite %d\n",
+      trajectory.poses, static_cast<unsigned long long>(stats.frames),
+      static_cast<unsigned long long>(stats.without_pose), trajectory.recovered,
+      static_cast<unsigned long long>(stats.reinitialisations), static_cast<unsigned long long>(stats.keyframes),
+      trajectory.non_finite);
   std::printf("step between poses: median %.6f, max %.6f (x%.1f)\n", trajectory.median_step, trajectory.max_step,
               trajectory.median_step > 0 ? trajectory.max_step / trajectory.median_step : 0.0);
   bool ok = true;

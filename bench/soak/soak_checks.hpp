@@ -10,7 +10,7 @@
 namespace uno::soak {
 
 struct Sample {
-  int frames = 0;          // frames processed when taken
+  int frames = 0;  // frames processed when taken
   ProcessSample process;
   double frame_cpu_ms = 0;  // mean CPU time per frame over the window (all threads)
 };

@@ -38,13 +38,20 @@ bool parse_options(int argc, char** argv, Options& o) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
-    if (key == "--frames") o.frames = std::atoi(value.c_str());
-    else if (key == "--profile") o.profile = value;
-    else if (key == "--width") o.width = std::atoi(value.c_str());
-    else if (key == "--height") o.height = std::atoi(value.c_str());
-    else if (key == "--threads") o.threads = std::atoi(value.c_str());
-    else if (key == "--sample-every") o.sample_every = std::atoi(value.c_str());
-    else return false;
+    if (key == "--frames")
+      o.frames = std::atoi(value.c_str());
+    else if (key == "--profile")
+      o.profile = value;
+    else if (key == "--width")
+      o.width = std::atoi(value.c_str());
+    else if (key == "--height")
+      o.height = std::atoi(value.c_str());
+    else if (key == "--threads")
+      o.threads = std::atoi(value.c_str());
+    else if (key == "--sample-every")
+      o.sample_every = std::atoi(value.c_str());
+    else
+      return false;
   }
   return argc % 2 == 1 && o.frames > 0 && o.sample_every > 0 && o.frames >= 4 * o.sample_every;
 }
@@ -137,7 +144,8 @@ int run(const Options& o) {
       window_cpu_s = 0;
     }
   }
-  if (Status s = (*odometry)->finish(watch); !s) return std::fprintf(stderr, "uno_soak: %s\n", s.error().message.c_str()), 1;
+  if (Status s = (*odometry)->finish(watch); !s)
+    return std::fprintf(stderr, "uno_soak: %s\n", s.error().message.c_str()), 1;
   std::printf("uno_soak: %s %dx%d, %d frames (ping-pong over %zu), threads %d, sampled every %d frames\n",
               o.profile.c_str(), o.width, o.height, o.frames, images->size(), o.threads, o.sample_every);
   std::printf("%s\n", (*odometry)->summary().c_str());

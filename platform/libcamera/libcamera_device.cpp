@@ -264,7 +264,8 @@ Status convert(LibcameraSource::Device& d, const lc::FrameBuffer& buffer) {
   const MappedPlane& m = d.planes[static_cast<std::size_t>(buffer.cookie())];
   const int w = d.format.width;
   const int h = d.format.height;
-  const std::size_t needed = grey_source_bytes(d.stride, static_cast<std::size_t>(w) * plane_bytes_per_pixel(d.layout), h);
+  const std::size_t needed = grey_source_bytes(d.stride, static_cast<std::size_t>(w) * plane_bytes_per_pixel(d.layout),
+                                               h);
   if (m.length < needed) {
     return input_error(name_of(d) + " has a plane of " + std::to_string(m.length) + " bytes, short of " +
                        std::to_string(needed));

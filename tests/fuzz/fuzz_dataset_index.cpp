@@ -36,9 +36,9 @@ constexpr const char* kEurocGroundtruth =
     "#timestamp, p_x, p_y, p_z, q_w, q_x, q_y, q_z, v_x, v_y, v_z, bw_x, bw_y, bw_z, ba_x, ba_y, ba_z\n"
     "1000000000,1.0,2.0,3.0,1.0,0.0,0.0,0.0,0.1,0.2,0.3,0,0,0,0,0,0\n"
     "1050000000,0.0,0.0,0.0,0.7071067811865476,0.7071067811865476,0.0,0.0,0,0,0,0,0,0,0,0,0\n";
-constexpr const char* kKittiCalib =
-    "P0: 7.0 0 3.5 0 0 7.1 2.5 0 0 0 1 0\nP1: 7.0 0 3.5 -3.8 0 7.1 2.5 0 0 0 1 0\n";
-constexpr const char* kKittiPoses = "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.1 0 1 0 0 0 0 1 0.9\n1 0 0 0.2 0 1 0 0 0 0 1 1.8\n";
+constexpr const char* kKittiCalib = "P0: 7.0 0 3.5 0 0 7.1 2.5 0 0 0 1 0\nP1: 7.0 0 3.5 -3.8 0 7.1 2.5 0 0 0 1 0\n";
+constexpr const char* kKittiPoses =
+    "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.1 0 1 0 0 0 0 1 0.9\n1 0 0 0.2 0 1 0 0 0 0 1 1.8\n";
 
 struct IndexFile {
   const char* layout_dir;

@@ -29,15 +29,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)uno::nn::load_model(rest, model);
       (void)uno::nn::load_model_bundle(rest, bundle);
       break;
-    case Mode::kVersion1Payload:
-      (void)uno::nn::load_model(uno::nn::wrap_model_payload(1, rest), model);
-      break;
+    case Mode::kVersion1Payload: (void)uno::nn::load_model(uno::nn::wrap_model_payload(1, rest), model); break;
     case Mode::kVersion2Payload:
       (void)uno::nn::load_model_bundle(uno::nn::wrap_model_payload(uno::nn::kModelBundleVersion, rest), bundle);
       break;
-    case Mode::kGraphBody:
-      (void)uno::nn::load_graph_body(rest, 0, model);
-      break;
+    case Mode::kGraphBody: (void)uno::nn::load_graph_body(rest, 0, model); break;
     default: break;
   }
   return 0;

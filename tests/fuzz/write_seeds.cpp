@@ -82,9 +82,13 @@ void write_images(const fs::path& dir, const fs::path& tmp) {
 
   // Camera buffers: format, width (u16), height (u16), bytes per line (u16), pixels.
   const auto buffer = [](std::uint8_t format, int w, int h, int bpl, std::vector<std::uint8_t> pixels) {
-    std::vector<std::uint8_t> out = {format, static_cast<std::uint8_t>(w), static_cast<std::uint8_t>(w >> 8),
-                                     static_cast<std::uint8_t>(h), static_cast<std::uint8_t>(h >> 8),
-                                     static_cast<std::uint8_t>(bpl), static_cast<std::uint8_t>(bpl >> 8)};
+    std::vector<std::uint8_t> out = {format,
+                                     static_cast<std::uint8_t>(w),
+                                     static_cast<std::uint8_t>(w >> 8),
+                                     static_cast<std::uint8_t>(h),
+                                     static_cast<std::uint8_t>(h >> 8),
+                                     static_cast<std::uint8_t>(bpl),
+                                     static_cast<std::uint8_t>(bpl >> 8)};
     out.insert(out.end(), pixels.begin(), pixels.end());
     return out;
   };
@@ -117,7 +121,8 @@ void write_models(const fs::path& dir) {
     write_seed(dir / "model" / name, 0, bytes);
     // The same network as a version-1 file (one unnamed graph), 1: the envelope rebuilt.
     Graph g;
-    if (build_graph(network->spec(), network->values(), g).ok()) write_seed(dir / "model" / ("v1_" + std::string(name)), 0, write_model(g));
+    if (build_graph(network->spec(), network->values(), g).ok())
+      write_seed(dir / "model" / ("v1_" + std::string(name)), 0, write_model(g));
   }
 }
 

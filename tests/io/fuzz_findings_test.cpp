@@ -30,9 +30,9 @@ TEST(FuzzFindings, RansacSeedOutsideTheUnsignedRangeIsRefused) {
     EXPECT_NE(config.error().message.find("'ransac_seed' must be an integer"), std::string::npos)
         << text << config.error().message;
   }
-  for (const auto& [text, seed] : {std::pair{"ransac_seed: 0\n", 0ull}, std::pair{"ransac_seed: 24301\n", 24301ull},
-                                   std::pair{"ransac_seed: 2147483647\n", 2147483647ull},
-                                   std::pair{"ransac_seed: 5.0e9\n", 5000000000ull}}) {
+  for (const auto& [text, seed] :
+       {std::pair{"ransac_seed: 0\n", 0ull}, std::pair{"ransac_seed: 24301\n", 24301ull},
+        std::pair{"ransac_seed: 2147483647\n", 2147483647ull}, std::pair{"ransac_seed: 5.0e9\n", 5000000000ull}}) {
     auto config = load(dir, text);
     ASSERT_TRUE(config.ok()) << text << config.error().message;
     EXPECT_EQ(config->ransac_seed, seed) << text;
