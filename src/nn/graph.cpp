@@ -1,10 +1,17 @@
 #include "nn/graph.hpp"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace uno::nn {
 
 std::int32_t window_output_extent(std::int32_t in, std::int32_t kernel, std::int32_t stride, std::int32_t pad) {
-  const std::int32_t span = in + 2 * pad - kernel;
-  return span < 0 ? 0 : span / stride + 1;
+  // In 64 bits: a model file's sizes are outside input, and in + 2 * pad
+  // overflowed int32 for a fuzzed one (tests/fuzz/fuzz_model, UB). An extent
+  // beyond int32 is then refused by the shape checks as any too-large one.
+  const std::int64_t span = std::int64_t{in} + 2 * std::int64_t{pad} - kernel;
+  if (span < 0) return 0;
+  return static_cast<std::int32_t>(std::min<std::int64_t>(span / stride + 1, INT32_MAX));
 }
 
 bool Graph::check(bool condition, ErrorKind kind, const char* what, std::int32_t index) {
