@@ -84,6 +84,26 @@ int parse_error_line(std::string_view what, std::string* reason) {
   return 0;
 }
 
+// OpenCV 4.6's parser loops forever on some malformed documents (the
+// fuzzers found two: tests/fuzz/README.md). Both carry what no calibration
+// or configuration file needs, so such text is refused before it gets
+// there: a '%' line other than a leading %YAML directive, and a document
+// marker ("---" or "...") anywhere but alone before the first key.
+// Returns the 1-based line of the first such line, 0 if none.
+std::size_t unsupported_line(const std::vector<std::string_view>& lines) {
+  bool content_seen = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string_view content = trim(lines[i]);
+    if (content.empty() || content.front() == '#') continue;
+    const bool directive = content.front() == '%';
+    const bool marker = content.substr(0, 3) == "---" || content.substr(0, 3) == "...";
+    if (directive && (i != 0 || content.substr(0, kYamlDirective.size()) != kYamlDirective)) return i + 1;
+    if (marker && (content_seen || (content != "---" && content.substr(0, 4) != "--- "))) return i + 1;
+    content_seen = content_seen || (!directive && !marker);
+  }
+  return 0;
+}
+
 // Prepares text for cv::FileStorage (see yaml_file.hpp).
 std::string normalize_yaml_for_opencv(std::string_view text, int* lines_prepended) {
   std::vector<std::string_view> lines = all_lines(text);
@@ -107,6 +127,10 @@ Status YamlFile::parse(const std::string& path, std::string text) {
   path_ = path;
   text_ = std::move(text);
   lines_ = all_lines(text_);
+  if (const std::size_t line = unsupported_line(lines_); line != 0) {
+    return input_error(location(path, static_cast<int>(line)) +
+                       "unsupported YAML: a '%' directive other than a leading %YAML, or a second document marker");
+  }
   int lines_prepended = 0;
   const std::string prepared = normalize_yaml_for_opencv(text_, &lines_prepended);
   try {

@@ -32,7 +32,7 @@ run_one() {
   # makes a parser allocate with no bound is a finding, as a board would
   # run out of memory on it. Leaks are reported at exit (ASan's LSan).
   (cd "$work" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=512 \
+    "$bin/fuzz_$t" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=512 \
     -print_final_stats=1 -artifact_prefix="$work/" "${dict[@]}" corpus >"$work/log" 2>&1)
 }
 

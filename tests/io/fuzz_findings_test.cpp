@@ -39,5 +39,24 @@ TEST(FuzzFindings, RansacSeedOutsideTheUnsignedRangeIsRefused) {
   }
 }
 
+// fuzz_odometry_config / fuzz_calibration: OpenCV 4.6's YAML parser looped
+// forever on these (kept as seeds in tests/fuzz/corpus, *opencv_hang_fixed.yaml):
+// a stray '%' line and document markers after the first key. Both are now
+// refused, naming the line, before OpenCV sees them.
+TEST(FuzzFindings, YamlThatHangsOpenCvIsRefusedWithItsLine) {
+  const ScratchDir dir("fuzz-findings");
+  const std::string config_hang = "-------\xd9\xd2-----\n-----\nfa\xad" "3e:";
+  auto config = load(dir, config_hang);
+  ASSERT_FALSE(config.ok());
+  EXPECT_NE(config.error().message.find(":1: unsupported YAML"), std::string::npos) << config.error().message;
+  auto directive = load(dir, "%YAMcam0:\n  T_cam_L: 1.0\n---\nrate_hz: 20\n");
+  ASSERT_FALSE(directive.ok());
+  EXPECT_NE(directive.error().message.find(":1: unsupported YAML"), std::string::npos) << directive.error().message;
+  auto late_marker = load(dir, "max_features: 300\n---\n");
+  ASSERT_FALSE(late_marker.ok());
+  EXPECT_NE(late_marker.error().message.find(":2: unsupported YAML"), std::string::npos) << late_marker.error().message;
+  EXPECT_TRUE(load(dir, "%YAML 1.2\n---\nmax_features: 300\n").ok());
+}
+
 }  // namespace
 }  // namespace uno::test
