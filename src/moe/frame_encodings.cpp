@@ -21,6 +21,7 @@ Status FrameEncodings::configure(const nn::ModelBundle& model, int frame_width, 
   if (!s.ok()) return usage_error(std::string("model encoder: ") + s.what);
   for (FrameEncoding& e : slots_) size(e);
   size(reference_);
+  size(last_tracked_);
   for (FrameEncoding& e : keyframes_) size(e);
   configured_ = true;
   return ok_status();

@@ -42,6 +42,9 @@ class FrameEncodings {
   void hold_reference() { copy(current(), reference_); }
   const FrameEncoding& reference() const { return reference_; }
   void keep_keyframe();
+  // The current frame was tracked (not predicted): the gate's next older frame.
+  void hold_last_tracked() { copy(current(), last_tracked_); }
+  const FrameEncoding& last_tracked() const { return last_tracked_; }
   // The copy kept for keyframe frame_index, nullptr when none (never a keyframe, or overwritten).
   const FrameEncoding* keyframe(std::uint64_t frame_index) const;
 
@@ -56,6 +59,7 @@ class FrameEncodings {
   std::array<FrameEncoding, 2> slots_;
   int current_ = 0;
   FrameEncoding reference_;
+  FrameEncoding last_tracked_;
   std::array<FrameEncoding, kKeyframeEncodings> keyframes_;
   int next_keyframe_ = 0;
   bool configured_ = false;

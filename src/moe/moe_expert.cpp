@@ -75,6 +75,8 @@ int MoeExpert::choose(const PairEncodings& pair, const PoseHypothesis& geometric
   c.essential = geometric.model == RelativePoseModel::kEssential;
   if (gate_.choose(experts_.volume(), pair.cur->state, c) < 0) return -1;
   // The hard argmax over the experts this run may use: 0 .. N (`learned`: 1 .. N).
+  // Forcing a learned choice where geometry has no answer was measured to
+  // hurt (initialisations from learned poses; 2026-12-24-moe-output-convention.md).
   const auto logits = gate_.logits();
   const int first = options_.mode == ExpertMode::kLearned ? 1 : 0;
   int best = first;

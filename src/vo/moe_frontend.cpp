@@ -59,11 +59,11 @@ const void* MoeFrontend::reference_pair() {
 
 const moe::MoeDecision* MoeFrontend::gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index,
                                                      std::uint64_t seed) {
-  if (!active_ || !pairs_.has_previous() || pairs_.previous_index() != encodings_.previous().frame_index) {
+  if (!active_ || !pairs_.has_previous() || pairs_.previous_index() != encodings_.last_tracked().frame_index) {
     return nullptr;
   }
   const int n = pairs_.match(tracks, kGatePairPoints);
-  pair_ = {&encodings_.previous(), &encodings_.current()};
+  pair_ = {&encodings_.last_tracked(), &encodings_.current()};
   ExpertInput edge;
   edge.ref_frame_index = pairs_.previous_index();
   edge.cur_frame_index = frame_index;
@@ -99,8 +99,10 @@ void MoeFrontend::record(const moe::MoeDecision* decision, const SE3& T_prev_cur
   }
 }
 
-void MoeFrontend::end_frame(const TrackSet& tracks, std::uint64_t frame_index) {
-  if (active_) pairs_.remember(tracks, frame_index);
+void MoeFrontend::end_frame(const TrackSet& tracks, std::uint64_t frame_index, bool tracked) {
+  if (!active_ || !tracked) return;
+  pairs_.remember(tracks, frame_index);
+  encodings_.hold_last_tracked();
 }
 
 }  // namespace uno

@@ -60,7 +60,7 @@ class MoeFrontend {
     encodings_.keep_keyframe();
     if (graph_scorer_) remember_current();
   }
-  // The gate on the previous frame -> this one (tracking); nullptr when inactive or without a previous frame.
+  // The gate on the last tracked frame -> this one; nullptr when inactive or without one.
   const moe::MoeDecision* gate_frame_pair(const TrackSet& tracks, std::uint64_t frame_index, std::uint64_t seed);
   // The pose of a lost frame from the chosen learned expert: the previous
   // pose moved by its rotation and direction, at the length of the last
@@ -71,7 +71,8 @@ class MoeFrontend {
   void count_learned_relocalisation() { usage_.add_learned_relocalisation(); }
   // Counts the decision with the pair's motion T_prev_cur.
   void record(const moe::MoeDecision* decision, const SE3& T_prev_cur);
-  void end_frame(const TrackSet& tracks, std::uint64_t frame_index);
+  // tracked: not a predicted frame; the gate's pairs start at the last tracked one.
+  void end_frame(const TrackSet& tracks, std::uint64_t frame_index, bool tracked);
   void forget_previous() { pairs_.forget(); }
 
   const moe::FrameEncodings* encodings() const { return active_ ? &encodings_ : nullptr; }

@@ -92,7 +92,7 @@ Status VisualOdometry::process(const Frame& frame, PoseSink& sink) {
     case Phase::kInitialising: s = skip ? wait_for_parallax(frame, out) : initialise(frame, out); break;
     case Phase::kTracking: s = skip ? predict_frame(frame, out) : track(frame, out); break;
   }
-  moe_.end_frame(tracks_, frame.index);
+  moe_.end_frame(tracks_, frame.index, predicted_run_ == 0);
   return s;
 }
 
