@@ -10,7 +10,7 @@ namespace {
 constexpr int kMotionBlurPx = 15;      // horizontal box length at 640 px: a fast pan in a 1/30 s exposure
 constexpr int kLowTextureBlurPx = 21;  // box side at 640 px
 constexpr int kLowTextureContrastPercent = 20;
-constexpr int kDarkGainPermille = 350;    // an auto-exposure overshoot
+constexpr int kDarkGainPermille = 350;     // an auto-exposure overshoot
 constexpr int kBrightGainPermille = 2200;  // saturates the highlights
 constexpr int kBlurEvery = 4;              // every 4th frame after the clean start is blurred
 constexpr int kCleanStartFifths = 1;

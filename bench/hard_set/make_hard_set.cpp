@@ -31,10 +31,11 @@ std::string degrade(int k, int kept, uno::Image& image) {
 int main(int argc, char** argv) {
   const bool help = argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h");
   if (help || (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--step"))) {
-    std::fprintf(help ? stdout : stderr,
-                 "usage: uno-hard-set SOURCE OUT_DIR [--step N]\n"
-                 "  writes SOURCE's every N-th frame (default 2) with blur, exposure jumps, black frames and a\n"
-                 "  low-texture stretch into OUT_DIR, replacing it (bench/experiments/2026-12-24-hard-set-baseline.md)\n");
+    std::fprintf(
+        help ? stdout : stderr,
+        "usage: uno-hard-set SOURCE OUT_DIR [--step N]\n"
+        "  writes SOURCE's every N-th frame (default 2) with blur, exposure jumps, black frames and a\n"
+        "  low-texture stretch into OUT_DIR, replacing it (bench/experiments/2026-12-24-hard-set-baseline.md)\n");
     return help ? 0 : 2;
   }
   const int step = argc == 5 ? std::atoi(argv[4]) : 2;

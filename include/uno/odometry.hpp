@@ -32,8 +32,8 @@ struct OdometryStats {
   std::uint64_t without_pose = 0;    // frames reported as kNoEstimate
   std::uint64_t keyframes = 0;
   std::uint64_t reinitialisations = 0;  // tracking lost and recovered
-  std::uint64_t predicted = 0;       // frames with a pose from the motion model only (TrackingState::kPredicted)
-  std::uint64_t relocalisations = 0; // tracking resumed from the last tracked frame after a lost frame
+  std::uint64_t predicted = 0;          // frames with a pose from the motion model only (TrackingState::kPredicted)
+  std::uint64_t relocalisations = 0;    // tracking resumed from the last tracked frame after a lost frame
   std::uint64_t degraded = 0;        // frames processed with a capacity reached (e.g. features capped)
 };
 

@@ -1,7 +1,7 @@
 #include "foxglove_ws/foxglove_protocol.hpp"
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 
 #include "io/foxglove_json.hpp"
 

@@ -1,7 +1,5 @@
 #include "foxglove_ws/foxglove_server.hpp"
 
-#include <netdb.h>
-#include <netinet/in.h>
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/socket.h>
@@ -10,6 +8,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+
+#include <netdb.h>
+#include <netinet/in.h>
 
 namespace uno::platform {
 namespace {

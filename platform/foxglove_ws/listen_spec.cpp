@@ -6,7 +6,11 @@ namespace uno::platform {
 
 std::string ListenSpec::describe() const {
   const bool ipv6 = host.find(':') != std::string::npos;
-  return "ws://" + (host.empty() ? std::string("0.0.0.0") : ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
+  return "ws://" +
+         (host.empty() ? std::string("0.0.0.0")
+          : ipv6       ? "[" + host + "]"
+                       : host) +
+         ":" + std::to_string(port);
 }
 
 Result<ListenSpec> parse_listen_spec(const std::string& text) {

@@ -56,8 +56,8 @@ void LiveClient::on_readable() {
 
 // The response, then (on success) serverInfo and advertise, in one buffer.
 void LiveClient::handle_handshake() {
-  const UpgradeRequest request =
-      parse_upgrade_request(std::string_view(reinterpret_cast<const char*>(in_.data()), in_bytes_));
+  const UpgradeRequest request = parse_upgrade_request(
+      std::string_view(reinterpret_cast<const char*>(in_.data()), in_bytes_));
   if (request.status == UpgradeRequest::Status::kIncomplete) return;
   out_sent_ = 0;
   out_bytes_ = format_upgrade_response(request, reinterpret_cast<char*>(out_.data()), out_.size());
@@ -89,8 +89,8 @@ bool LiveClient::append_text_frame(std::span<const char> text) {
 void LiveClient::handle_frames() {
   std::size_t used = 0;
   while (connected()) {
-    const ClientFrame frame =
-        parse_client_frame(std::span(in_.data() + used, in_bytes_ - used), kClientRequestBytes - kMaxWsHeaderBytes - 4);
+    const ClientFrame frame = parse_client_frame(std::span(in_.data() + used, in_bytes_ - used),
+                                                 kClientRequestBytes - kMaxWsHeaderBytes - 4);
     if (frame.status == ClientFrame::Status::kIncomplete) break;
     if (frame.status == ClientFrame::Status::kProtocolError) return close();
     const std::span<const std::uint8_t> payload(in_.data() + used + frame.payload_offset, frame.payload_bytes);

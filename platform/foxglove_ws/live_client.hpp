@@ -78,7 +78,7 @@ class LiveClient {
 
   const PathStore& path_;
   int fd_ = -1;
-  bool open_ = false;  // the handshake is done
+  bool open_ = false;             // the handshake is done
   std::vector<std::uint8_t> in_;  // request bytes not yet handled
   std::size_t in_bytes_ = 0;
   std::vector<std::uint8_t> out_;  // the frame(s) in flight

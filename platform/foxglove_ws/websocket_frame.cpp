@@ -15,7 +15,8 @@ std::size_t write_ws_header(WsOpcode opcode, std::size_t payload_bytes, std::uin
     return 4;
   }
   out[1] = 127;
-  for (int i = 0; i < 8; ++i) out[2 + i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(payload_bytes) >> (56 - 8 * i));
+  for (int i = 0; i < 8; ++i)
+    out[2 + i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(payload_bytes) >> (56 - 8 * i));
   return kMaxWsHeaderBytes;
 }
 

@@ -9,7 +9,14 @@
 
 namespace uno::platform {
 
-enum class WsOpcode : std::uint8_t { kContinuation = 0x0, kText = 0x1, kBinary = 0x2, kClose = 0x8, kPing = 0x9, kPong = 0xA };
+enum class WsOpcode : std::uint8_t {
+  kContinuation = 0x0,
+  kText = 0x1,
+  kBinary = 0x2,
+  kClose = 0x8,
+  kPing = 0x9,
+  kPong = 0xA
+};
 
 // The longest server frame header: 2 bytes and a 64-bit length.
 inline constexpr std::size_t kMaxWsHeaderBytes = 10;
@@ -21,7 +28,7 @@ struct ClientFrame {
   enum class Status { kIncomplete, kFrame, kProtocolError };
   Status status = Status::kIncomplete;
   WsOpcode opcode = WsOpcode::kText;
-  std::size_t frame_bytes = 0;    // header + payload, to consume
+  std::size_t frame_bytes = 0;     // header + payload, to consume
   std::size_t payload_offset = 0;  // the unmasked payload within the buffer
   std::size_t payload_bytes = 0;
 };

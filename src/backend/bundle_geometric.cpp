@@ -36,12 +36,13 @@ void BundleAdjuster::select_geometric() {
     const BundleObservation& ob = p.observation(o);
     const int h = p.landmark(ob.landmark).host_keyframe;
     double r = 0.0;
-    geometric_used_[at(o)] =
-        obs_used_[at(o)] && ob.has_geometric() && prior_used_[at(ob.landmark)] && p.keyframe(h).has_affine &&
-        p.keyframe(ob.keyframe).has_affine &&
-        geometric_residual(state_.T_cam_world[at(ob.keyframe)] * state_.T_cam_world[at(h)].inverse(),
-                           geometric_samples(o), state_.affine_scale[at(h)], state_.affine_shift_m[at(h)],
-                           state_.affine_scale[at(ob.keyframe)], state_.affine_shift_m[at(ob.keyframe)], &r);
+    geometric_used_[at(o)] = obs_used_[at(o)] && ob.has_geometric() && prior_used_[at(ob.landmark)] &&
+                             p.keyframe(h).has_affine && p.keyframe(ob.keyframe).has_affine &&
+                             geometric_residual(state_.T_cam_world[at(ob.keyframe)] *
+                                                    state_.T_cam_world[at(h)].inverse(),
+                                                geometric_samples(o), state_.affine_scale[at(h)],
+                                                state_.affine_shift_m[at(h)], state_.affine_scale[at(ob.keyframe)],
+                                                state_.affine_shift_m[at(ob.keyframe)], &r);
     geometric_on_ = geometric_on_ || geometric_used_[at(o)];
   }
 }

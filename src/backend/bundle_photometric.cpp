@@ -105,7 +105,8 @@ void BundleAdjuster::select_photometric(int level, bool reject_outliers) {
       }
       for (int i = 0; i < kPatternPixels; ++i) {
         sum_r2 += r[at(i)] * r[at(i)];
-        pair_weight_[pair][at(i)] = photometric_scale_ * options_.photometric_weight * gradient_weight(grad[at(i)], level_scale_);
+        pair_weight_[pair][at(i)] = photometric_scale_ * options_.photometric_weight *
+                                    gradient_weight(grad[at(i)], level_scale_);
       }
       const double max_r2 = options_.photometric_outlier_rms * options_.photometric_outlier_rms * kPatternPixels;
       if (reject_outliers && !(sum_r2 <= max_r2)) pair_used_[pair] = 0;

@@ -19,8 +19,8 @@ namespace uno {
 
 struct GeometricLinearization {
   double residual = 0.0;
-  Eigen::Matrix<double, 1, 6> J_host;    // d r / d xi_host
-  Eigen::Matrix<double, 1, 6> J_target;  // d r / d xi_target
+  Eigen::Matrix<double, 1, 6> J_host;           // d r / d xi_host
+  Eigen::Matrix<double, 1, 6> J_target;         // d r / d xi_target
   Eigen::Matrix<double, 1, 2> J_affine_host;    // d r / d (A_h, B_h)
   Eigen::Matrix<double, 1, 2> J_affine_target;  // d r / d (A_t, B_t)
 };
@@ -33,8 +33,8 @@ struct GeometricSamples {
 
 // False when a depth is not positive (behind a camera, or a map that makes
 // the prior negative): the residual is then undefined.
-inline bool geometric_residual(const SE3& T_target_host, const GeometricSamples& s, double A_h, double B_h,
-                               double A_t, double B_t, double* residual) {
+inline bool geometric_residual(const SE3& T_target_host, const GeometricSamples& s, double A_h, double B_h, double A_t,
+                               double B_t, double* residual) {
   const double D_h = A_h * s.prior_host + B_h;
   const double D_t = A_t * s.prior_target + B_t;
   if (!(D_h > 0.0) || !(D_t > 0.0)) return false;
@@ -44,8 +44,8 @@ inline bool geometric_residual(const SE3& T_target_host, const GeometricSamples&
   return true;
 }
 
-inline bool linearize_geometric(const SE3& T_target_host, const GeometricSamples& s, double A_h, double B_h,
-                                double A_t, double B_t, GeometricLinearization* out) {
+inline bool linearize_geometric(const SE3& T_target_host, const GeometricSamples& s, double A_h, double B_h, double A_t,
+                                double B_t, GeometricLinearization* out) {
   const double D_h = A_h * s.prior_host + B_h;
   const double D_t = A_t * s.prior_target + B_t;
   if (!(D_h > 0.0) || !(D_t > 0.0)) return false;

@@ -13,7 +13,7 @@
 namespace uno::cli {
 
 struct FoxgloveOptions {
-  std::string listen;         // PORT or HOST:PORT; empty: no live view
+  std::string listen;        // PORT or HOST:PORT; empty: no live view
   bool wait_client = false;  // --foxglove-wait: start the run once a client subscribed to the pose
 };
 

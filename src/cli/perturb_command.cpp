@@ -162,9 +162,8 @@ int perturb_command(int argc, const char* const* argv, std::FILE* out, std::FILE
   }
   auto in = perturb::resolve_source(args->positional[0], out_dir + ".render");
   if (!in.ok()) return fail(err, in.error());
-  auto kept = perturb::write_perturbed_sequence(
-      *in, out_dir, schedule.every, replace,
-      [&](int k, int, Image& image) { return apply(schedule, k, image); });
+  auto kept = perturb::write_perturbed_sequence(*in, out_dir, schedule.every, replace,
+                                                [&](int k, int, Image& image) { return apply(schedule, k, image); });
   if (*in != args->positional[0]) std::filesystem::remove_all(*in);
   if (!kept.ok()) return fail(err, kept.error());
   std::fprintf(out, "%s: %d frame(s) (every %d-th of %s); what each got: %s/perturbations.txt\n", out_dir.c_str(),

@@ -40,7 +40,8 @@ void kernel_pass(Image& image, const std::vector<int>& weights, int weight_sum, 
     auto at = [&](int i) { return static_cast<int>(line[static_cast<std::size_t>(std::clamp(i, 0, size - 1))]); };
     for (int i = 0; i < size; ++i) {
       std::int64_t sum = 0;
-      for (int k = -r; k <= r; ++k) sum += static_cast<std::int64_t>(weights[static_cast<std::size_t>(std::abs(k))]) * at(i + k);
+      for (int k = -r; k <= r; ++k)
+        sum += static_cast<std::int64_t>(weights[static_cast<std::size_t>(std::abs(k))]) * at(i + k);
       pixel(image, l, i, horizontal) = static_cast<std::uint8_t>((sum + weight_sum / 2) / weight_sum);
     }
   }
@@ -101,9 +102,8 @@ void flatten(Image& image, int blur_px, int contrast_percent) {
     for (int x = 0; x < image.width(); ++x) sum += image.at(x, y);
   }
   const int mean = static_cast<int>(sum / (static_cast<std::int64_t>(image.width()) * image.height()));
-  for_each_pixel(image, [&](std::uint8_t v) {
-    return static_cast<std::uint8_t>(mean + (v - mean) * contrast_percent / 100);
-  });
+  for_each_pixel(image,
+                 [&](std::uint8_t v) { return static_cast<std::uint8_t>(mean + (v - mean) * contrast_percent / 100); });
 }
 
 }  // namespace uno::perturb

@@ -56,7 +56,8 @@ Result<OpenedSource> open_rosbag(const std::string& path, const SourceOptions& o
   if (!bag) return bag.error();
   if (options.calib_path.empty()) {
     return usage_error(path + ": a ROS bag needs --calib FILE (calib.txt, Kalibr or OpenCV YAML, ...) for its " +
-                       std::to_string((*bag)->first_width()) + "x" + std::to_string((*bag)->first_height()) + " images");
+                       std::to_string((*bag)->first_width()) + "x" + std::to_string((*bag)->first_height()) +
+                       " images");
   }
   auto camera = load_calibration(options.calib_path, ImageSize{(*bag)->first_width(), (*bag)->first_height()});
   if (!camera) return camera.error();
@@ -91,10 +92,12 @@ Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& o
   // By extension, so that a damaged log says what is wrong with it, or by
   // magic, so that a log renamed on its way still replays.
   if (has_unolog_extension(spec) || io::looks_like_unolog(spec)) return open_replay_log(spec, options);
-  if (!options.image_topic.empty() && !dataset::looks_like_rosbag(spec)) return usage_error("--image-topic is for ROS bags (FILE.bag) only");
+  if (!options.image_topic.empty() && !dataset::looks_like_rosbag(spec))
+    return usage_error("--image-topic is for ROS bags (FILE.bag) only");
   if (dataset::looks_like_rosbag(spec)) return open_rosbag(spec, options);
   return input_error("source '" + spec +
-                     "' is neither a dataset folder, a replay log (.unolog), a ROS bag (.bag) nor synthetic:PROFILE nor a camera (/dev/videoN, libcamera:ID)");
+                     "' is neither a dataset folder, a replay log (.unolog), a ROS bag (.bag) nor synthetic:PROFILE "
+                     "nor a camera (/dev/videoN, libcamera:ID)");
 }
 
 }  // namespace uno::cli

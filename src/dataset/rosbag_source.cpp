@@ -34,7 +34,8 @@ bool read_exact(std::FILE* file, std::uint64_t offset, void* out, std::size_t by
 Result<RecordAt> read_record(std::FILE* file, const std::string& path, std::uint64_t offset, std::uint64_t file_bytes) {
   std::uint8_t length[4];
   if (offset + 4 > file_bytes || !read_exact(file, offset, length, 4)) {
-    return input_error(at_byte(path, offset) + ": truncated (the file ends at byte " + std::to_string(file_bytes) + ")");
+    return input_error(at_byte(path, offset) + ": truncated (the file ends at byte " + std::to_string(file_bytes) +
+                       ")");
   }
   RecordAt record;
   const std::uint32_t header_bytes = read_u32le(length);
@@ -115,7 +116,8 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
   }
   if (*index_pos == 0 || *index_pos >= file_bytes) {
     return input_error(path_ + ": the bag has no index (index_pos " + std::to_string(*index_pos) + ", " +
-                       std::to_string(file_bytes) + " bytes): it was cut short or never closed; `rosbag reindex` "
+                       std::to_string(file_bytes) +
+                       " bytes): it was cut short or never closed; `rosbag reindex` "
                        "rebuilds the index");
   }
   std::map<std::uint32_t, std::pair<std::string, std::string>> topics;  // connection -> topic, type
@@ -125,7 +127,8 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
     if (!record) return record.error();
     const RosbagFields r(record->header);
     std::vector<std::uint8_t> data(record->data_bytes);
-    if (!read_exact(f, record->data_offset, data.data(), data.size())) return input_error(at_byte(path_, at) + ": unreadable");
+    if (!read_exact(f, record->data_offset, data.data(), data.size()))
+      return input_error(at_byte(path_, at) + ": unreadable");
     if (r.op() == static_cast<std::uint8_t>(RosbagOp::kConnection)) {
       const auto conn = r.u32("conn");
       const auto topic = r.text("topic");
@@ -145,15 +148,17 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
   std::string listing;
   std::vector<std::string> image_topics;
   for (const auto& [conn, tt] : topics) {
-    if (listing.find("\n  " + tt.first + " ") == std::string::npos) listing += "\n  " + tt.first + " (" + tt.second + ")";
+    if (listing.find("\n  " + tt.first + " ") == std::string::npos)
+      listing += "\n  " + tt.first + " (" + tt.second + ")";
     const bool image = tt.second == kRosImageType || tt.second == kRosCompressedImageType;
     if (image && std::find(image_topics.begin(), image_topics.end(), tt.first) == image_topics.end()) {
       image_topics.push_back(tt.first);
     }
   }
   if (image_topic.empty() && image_topics.size() != 1) {
-    return usage_error(path_ + (image_topics.empty() ? ": no sensor_msgs/Image or CompressedImage topic; its topics:"
-                                                     : ": several image topics, choose one with --image-topic:") +
+    return usage_error(path_ +
+                       (image_topics.empty() ? ": no sensor_msgs/Image or CompressedImage topic; its topics:"
+                                             : ": several image topics, choose one with --image-topic:") +
                        listing);
   }
   topic_ = image_topic.empty() ? image_topics[0] : image_topic;
@@ -173,7 +178,8 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
     std::uint64_t n = 0;
     for (std::size_t i = 0; i < counts.size(); i += 8) {
       const std::uint32_t conn = read_u32le(counts.data() + i);
-      if (std::find(connections_.begin(), connections_.end(), conn) != connections_.end()) n += read_u32le(counts.data() + i + 4);
+      if (std::find(connections_.begin(), connections_.end(), conn) != connections_.end())
+        n += read_u32le(counts.data() + i + 4);
     }
     if (n > 0) positions.push_back(pos);
     frames_ += n;
@@ -188,7 +194,8 @@ Status RosbagSource::read_chunks(const std::vector<std::uint64_t>& positions, st
     auto record = read_record(file_.get(), path_, pos, file_bytes);
     if (!record) return record.error();
     const RosbagFields r(record->header);
-    if (r.op() != static_cast<std::uint8_t>(RosbagOp::kChunk)) return input_error(at_byte(path_, pos) + ": not a chunk (corrupt index)");
+    if (r.op() != static_cast<std::uint8_t>(RosbagOp::kChunk))
+      return input_error(at_byte(path_, pos) + ": not a chunk (corrupt index)");
     const auto compression = r.text("compression");
     if (!compression || *compression != "none") {
       return input_error(path_ + ": its chunks are compressed (" + std::string(compression.value_or("?")) +
@@ -245,8 +252,8 @@ Result<std::optional<Frame>> RosbagSource::next_message() {
     const auto record = parse_rosbag_record(std::span(chunk_.data() + chunk_at_, chunk_bytes_ - chunk_at_));
     const RosbagFields fields = record ? RosbagFields(record->header) : RosbagFields(std::span<const std::uint8_t>{});
     if (!record || !fields.well_formed() || !fields.op()) {
-      return input_error(path_ + ": chunk " + std::to_string(chunk_index_ - 1) + ", offset " + std::to_string(chunk_at_) +
-                         ": malformed record (corrupt)");
+      return input_error(path_ + ": chunk " + std::to_string(chunk_index_ - 1) + ", offset " +
+                         std::to_string(chunk_at_) + ": malformed record (corrupt)");
     }
     chunk_at_ += record->bytes;
     const auto conn = fields.u32("conn");
@@ -258,11 +265,13 @@ Result<std::optional<Frame>> RosbagSource::next_message() {
     UNO_TRY(decode_ros_image(image_type_, record->data, path_, next_index_, &image_, &t_ns));
     if (t_ns == 0) t_ns = fields.time_ns("time").value_or(0);
     if (next_index_ > 0 && t_ns <= last_t_ns_) {
-      return input_error(path_ + ": image message " + std::to_string(next_index_) + " is not later than the one before");
+      return input_error(path_ + ": image message " + std::to_string(next_index_) +
+                         " is not later than the one before");
     }
     if (camera_ && (image_.width() != camera_->width() || image_.height() != camera_->height())) {
       return input_error(path_ + ": image message " + std::to_string(next_index_) + " is " +
-                         std::to_string(image_.width()) + "x" + std::to_string(image_.height()) + ", not the calibrated size");
+                         std::to_string(image_.width()) + "x" + std::to_string(image_.height()) +
+                         ", not the calibrated size");
     }
     last_t_ns_ = t_ns;
     return std::optional<Frame>(Frame{next_index_++, t_ns, image_.view()});

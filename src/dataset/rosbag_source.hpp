@@ -71,7 +71,7 @@ class RosbagSource final : public FrameSource {
   std::string topic_, type_;
   RosImageType image_type_ = RosImageType::kImage;
   std::vector<std::uint32_t> connections_;  // of the topic
-  std::vector<Chunk> chunks_;              // holding the topic, in file order
+  std::vector<Chunk> chunks_;               // holding the topic, in file order
   std::uint64_t frames_ = 0;
   std::vector<std::uint8_t> chunk_;  // the records of the current chunk, sized at open
   std::size_t chunk_index_ = 0, chunk_bytes_ = 0, chunk_at_ = 0;

@@ -24,8 +24,8 @@ namespace uno {
 
 struct FrameQuality {
   std::int32_t mean_grey = 0;
-  std::int32_t texture_q4 = 0;       // 1/16 grey per pixel, coarse level
-  std::int32_t sharpness_q10 = 0;    // fine texture / coarse texture, 1/1024
+  std::int32_t texture_q4 = 0;     // 1/16 grey per pixel, coarse level
+  std::int32_t sharpness_q10 = 0;  // fine texture / coarse texture, 1/1024
 };
 
 // Levels 1 and 3 (or the deepest there is): under 30 k pixels at 640x480.

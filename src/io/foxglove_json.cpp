@@ -5,11 +5,12 @@
 namespace uno::io {
 namespace {
 
-#define UNO_FOXGLOVE_TIME R"("timestamp":{"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}},)"
-#define UNO_FOXGLOVE_POSE                                                                                        \
-  R"({"type":"object","properties":{)"                                                                          \
+#define UNO_FOXGLOVE_TIME \
+  R"("timestamp":{"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}},)"
+#define UNO_FOXGLOVE_POSE                                                                                             \
+  R"({"type":"object","properties":{)"                                                                                \
   R"("position":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}},)" \
-  R"("orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},)"                \
+  R"("orientation":{"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},)"                      \
   R"("z":{"type":"number"},"w":{"type":"number"}}}}})"
 
 std::size_t finish(int n, std::size_t capacity) {
@@ -22,9 +23,9 @@ std::uint64_t stamp_ns(TimeNs t_ns) { return static_cast<std::uint64_t>(t_ns < 0
 int format_pose(const SE3& T_world_cam, char* out, std::size_t capacity) {
   const Vec3& t = T_world_cam.translation();
   const Quat q = T_world_cam.quaternion();
-  return std::snprintf(out, capacity,
-                       R"({"position":{"x":%.9g,"y":%.9g,"z":%.9g},"orientation":{"x":%.9g,"y":%.9g,"z":%.9g,"w":%.9g}})",
-                       t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  return std::snprintf(
+      out, capacity, R"({"position":{"x":%.9g,"y":%.9g,"z":%.9g},"orientation":{"x":%.9g,"y":%.9g,"z":%.9g,"w":%.9g}})",
+      t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
 }
 
 }  // namespace
@@ -59,7 +60,8 @@ std::size_t format_pose_in_frame(const PoseEstimate& e, char* out, std::size_t c
 
 std::size_t format_tracking_state(const PoseEstimate& e, char* out, std::size_t capacity) {
   return finish(std::snprintf(out, capacity, R"({"index":%llu,"state":"%s","keyframe":%s})",
-                              static_cast<unsigned long long>(e.index), to_string(e.state), e.keyframe ? "true" : "false"),
+                              static_cast<unsigned long long>(e.index), to_string(e.state),
+                              e.keyframe ? "true" : "false"),
                 capacity);
 }
 

@@ -13,8 +13,8 @@
 namespace uno::io {
 
 // JSON Schemas: the subset of each Foxglove schema uno fills.
-extern const std::string_view kPoseInFrameSchema;   // foxglove.PoseInFrame
-extern const std::string_view kPosesInFrameSchema;  // foxglove.PosesInFrame
+extern const std::string_view kPoseInFrameSchema;    // foxglove.PoseInFrame
+extern const std::string_view kPosesInFrameSchema;   // foxglove.PosesInFrame
 extern const std::string_view kTrackingStateSchema;  // uno.TrackingState
 
 // The frame every pose is in: uno's first camera (optical axes).

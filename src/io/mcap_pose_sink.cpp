@@ -12,8 +12,7 @@ Status put(McapWriter& writer, std::uint16_t channel, std::uint64_t log_time_ns,
   if (length == 0 || length >= McapWriter::kMaxMessageBytes) {
     return runtime_error("MCAP message too long");
   }
-  return writer.write(channel, log_time_ns,
-                      std::span(reinterpret_cast<const std::uint8_t*>(text), length));
+  return writer.write(channel, log_time_ns, std::span(reinterpret_cast<const std::uint8_t*>(text), length));
 }
 
 }  // namespace

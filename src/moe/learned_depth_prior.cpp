@@ -26,8 +26,8 @@ std::array<float, kCodes> depth_table(const nn::QuantParams& q) {
   for (int code = -128; code < 128; ++code) {
     const double out = static_cast<double>(nn::dequantize_value(static_cast<std::int8_t>(code), q));
     const double sigmoid = 1.0 / (1.0 + det_exp(-out));
-    table[static_cast<std::size_t>(code + 128)] =
-        static_cast<float>(1.0 / (kDepthPriorMinDisparity + (kDepthPriorMaxDisparity - kDepthPriorMinDisparity) * sigmoid));
+    table[static_cast<std::size_t>(code + 128)] = static_cast<float>(
+        1.0 / (kDepthPriorMinDisparity + (kDepthPriorMaxDisparity - kDepthPriorMinDisparity) * sigmoid));
   }
   return table;
 }

@@ -125,7 +125,8 @@ Result<DepthFrameSet> read_depth_folder(const std::string& dir, std::int64_t tar
       return input_error("'" + depth_files[i] + "' is not the size of the frames");
     }
     depth_m.resize(mm.size());
-    std::transform(mm.begin(), mm.end(), depth_m.begin(), [](std::uint16_t v) { return static_cast<float>(v * kMillimetre); });
+    std::transform(mm.begin(), mm.end(), depth_m.begin(),
+                   [](std::uint16_t v) { return static_cast<float>(v * kMillimetre); });
     append_image((*frame)->image, *g, out);
     append_depth(depth_m, w, *g, out);
     ++out.frames;

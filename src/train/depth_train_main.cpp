@@ -43,23 +43,40 @@ bool parse(int argc, char** argv, Options& o) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return false;
     const char* v = argv[++i];
-    if (a == "--out") o.out = v;
-    else if (a == "--export") o.export_path = v;
-    else if (a == "--init-self-supervised") o.init_from = v;
-    else if (a == "--train") o.train.emplace_back(v);
-    else if (a == "--held") o.held.emplace_back(v);
-    else if (a == "--steps") o.steps = std::atoll(v);
-    else if (a == "--checkpoint-every") o.checkpoint_every = std::atoll(v);
-    else if (a == "--log-every") o.log_every = std::atoll(v);
-    else if (a == "--eval-every") o.eval_every = std::atoll(v);
-    else if (a == "--target-pixels") o.target_pixels = std::atoll(v);
-    else if (a == "--threads") o.threads = std::atoi(v);
-    else if (a == "--calibration-batches") o.calibration_batches = std::atoi(v);
-    else if (a == "--held-step") o.frame_step = std::atoi(v);
-    else if (a == "--batch") o.config.batch = std::atoi(v);
-    else if (a == "--seed") o.config.seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--lr") o.config.learning_rate = std::atof(v);
-    else return false;
+    if (a == "--out")
+      o.out = v;
+    else if (a == "--export")
+      o.export_path = v;
+    else if (a == "--init-self-supervised")
+      o.init_from = v;
+    else if (a == "--train")
+      o.train.emplace_back(v);
+    else if (a == "--held")
+      o.held.emplace_back(v);
+    else if (a == "--steps")
+      o.steps = std::atoll(v);
+    else if (a == "--checkpoint-every")
+      o.checkpoint_every = std::atoll(v);
+    else if (a == "--log-every")
+      o.log_every = std::atoll(v);
+    else if (a == "--eval-every")
+      o.eval_every = std::atoll(v);
+    else if (a == "--target-pixels")
+      o.target_pixels = std::atoll(v);
+    else if (a == "--threads")
+      o.threads = std::atoi(v);
+    else if (a == "--calibration-batches")
+      o.calibration_batches = std::atoi(v);
+    else if (a == "--held-step")
+      o.frame_step = std::atoi(v);
+    else if (a == "--batch")
+      o.config.batch = std::atoi(v);
+    else if (a == "--seed")
+      o.config.seed = std::strtoull(v, nullptr, 10);
+    else if (a == "--lr")
+      o.config.learning_rate = std::atof(v);
+    else
+      return false;
   }
   return !o.out.empty() && o.steps >= 0 && o.log_every > 0 && o.checkpoint_every > 0 && o.eval_every > 0;
 }
@@ -98,7 +115,7 @@ int fail(const Error& e) {
 }
 
 int run_training(DepthTrainer& t, const Options& o, const std::vector<DepthFrameSet>& sets,
-          const std::vector<DepthFrameSet>& held) {
+                 const std::vector<DepthFrameSet>& held) {
   const std::string checkpoint = o.out + "/checkpoint.pt";
   std::ofstream loss_csv(o.out + "/loss.csv", std::ios::app);
   std::ofstream eval_csv(o.out + "/eval.csv", std::ios::app);

@@ -76,8 +76,7 @@ torch::Tensor set_images(const DepthFrameSet& s, std::int64_t first, std::int64_
 
 torch::Tensor set_depth(const DepthFrameSet& s, std::int64_t first, std::int64_t n) {
   const std::int64_t px = static_cast<std::int64_t>(s.width / 2) * (s.height / 2);
-  return torch::from_blob(const_cast<float*>(s.depth_m.data()) + first * px, {n, 1, s.height / 2, s.width / 2})
-      .clone();
+  return torch::from_blob(const_cast<float*>(s.depth_m.data()) + first * px, {n, 1, s.height / 2, s.width / 2}).clone();
 }
 
 std::string adam_key(const torch::Tensor& p) { return c10::guts::to_string(p.unsafeGetTensorImpl()); }
@@ -246,7 +245,8 @@ Status DepthTrainer::export_model(const std::string& path, const std::vector<Dep
   {
     torch::NoGradGuard no_grad;
     for (int i = 0; i < calibration_batches; ++i) {
-      (void)impl_->depth->forward({sample(train, impl_->config, Prng::mix(impl_->config.seed, kCalibrationSalt), i).images});
+      (void)impl_->depth->forward(
+          {sample(train, impl_->config, Prng::mix(impl_->config.seed, kCalibrationSalt), i).images});
     }
   }
   impl_->depth->set_observer({});
@@ -275,8 +275,8 @@ Status DepthTrainer::export_model(const std::string& path, const std::vector<Dep
   for (const DepthFrameSet& set : held) {
     auto e = int8_error(model, set, *impl_->depth);
     if (!e) return e.error();
-    std::fprintf(report, "  %-48s float %.4f  int8 %.4f  int8 vs float depth %.4f\n", set.name.c_str(),
-                 evaluate(set), e->first, e->second);
+    std::fprintf(report, "  %-48s float %.4f  int8 %.4f  int8 vs float depth %.4f\n", set.name.c_str(), evaluate(set),
+                 e->first, e->second);
   }
   return ok_status();
 }

@@ -39,7 +39,8 @@ struct MoeOutputs {
   torch::Tensor keep;            // [P] straight-through 0 / 1 (trained by the trainer's graph term)
   torch::Tensor balance;         // squared coefficient of variation of the learned experts' usage
   torch::Tensor chosen;          // [P] int64, 0 = geometric
-  torch::Tensor learned_share;   // mean over pairs of the gate's probability on learned experts (MoeConfig::learned_cost)
+  torch::Tensor
+      learned_share;  // mean over pairs of the gate's probability on learned experts (MoeConfig::learned_cost)
   torch::Tensor direction_norm;  // mean over experts of direction_norm_penalty (view_synthesis.hpp)
   double tau = 0;
 };

@@ -36,9 +36,9 @@ torch::Tensor config_tensor(const TrainerConfig& c) {
   // A depth-only run's checkpoint keeps the first runs' format.
   if (c.moe.enabled) {
     const MoeConfig& m = c.moe;
-    values.insert(values.end(), {static_cast<double>(m.learned_experts), m.tau.start, m.tau.end,
-                                 static_cast<double>(m.tau.anneal_steps), m.balance_weight, m.edge_cost,
-                                 m.learned_cost});
+    values.insert(values.end(),
+                  {static_cast<double>(m.learned_experts), m.tau.start, m.tau.end,
+                   static_cast<double>(m.tau.anneal_steps), m.balance_weight, m.edge_cost, m.learned_cost});
   }
   return torch::tensor(values, torch::kFloat64);
 }

@@ -35,7 +35,7 @@ struct DataOptions {
   // Each source is loaded once per step, keeping every step-th frame: the
   // larger motions and the frame gaps the hard set has (every 2nd / 3rd frame).
   std::vector<int> frame_steps{1};
-  int max_frames = 0;  // per source and step; 0 = all
+  int max_frames = 0;            // per source and step; 0 = all
   bool geometric_pairs = false;  // run the geometric expert on every consecutive pair (the MoE's slot 0)
 };
 

@@ -133,7 +133,7 @@ class VisualOdometry {
   StageTimes times_;
 
   TrackSet tracks_;
-  TrackSet kept_tracks_;  // the tracks at the last tracked frame, while a frame is tried
+  TrackSet kept_tracks_;   // the tracks at the last tracked frame, while a frame is tried
   int predicted_run_ = 0;  // frames since the last tracked one
   int failed_run_ = 0;     // of those, usable frames whose PnP failed
   PredictedRanges predicted_ranges_;

@@ -191,7 +191,8 @@ TEST(GeometricTerm, RecoversAKeyframesAffineMapFromTheOthers) {
   for (int o = 0; o < problem->num_observations(); ++o) {
     BundleObservation& ob = problem->observation(o);
     const auto& lm = scene.landmarks[at(ob.landmark)];
-    const Vec3 p_world = scene.T_cam_world[at(lm.host)].inverse() * (lm.depth_m * Vec3(lm.xy_host.x(), lm.xy_host.y(), 1.0));
+    const Vec3 p_world = scene.T_cam_world[at(lm.host)].inverse() *
+                         (lm.depth_m * Vec3(lm.xy_host.x(), lm.xy_host.y(), 1.0));
     ob.prior_depth = ((scene.T_cam_world[at(ob.keyframe)] * p_world).z() - truth.B) / truth.A;
     ob.geometric_weight = (sigma_norm / 0.014) * (sigma_norm / 0.014);
   }

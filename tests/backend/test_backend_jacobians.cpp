@@ -117,16 +117,20 @@ TEST(BackendJacobians, GeometricMatchesNumeric) {
     for (int d = 0; d < 6; ++d) {
       const Vec6 e = kStep * Vec6::Unit(d);
       J_target_num(d) = (r(SE3::exp(e) * T_target_world, T_host_world, A_h, B_h, A_t, B_t) -
-                         r(SE3::exp(-e) * T_target_world, T_host_world, A_h, B_h, A_t, B_t)) / (2 * kStep);
+                         r(SE3::exp(-e) * T_target_world, T_host_world, A_h, B_h, A_t, B_t)) /
+                        (2 * kStep);
       J_host_num(d) = (r(T_target_world, SE3::exp(e) * T_host_world, A_h, B_h, A_t, B_t) -
-                       r(T_target_world, SE3::exp(-e) * T_host_world, A_h, B_h, A_t, B_t)) / (2 * kStep);
+                       r(T_target_world, SE3::exp(-e) * T_host_world, A_h, B_h, A_t, B_t)) /
+                      (2 * kStep);
     }
     const SE3& Tt = T_target_world;
     const SE3& Th = T_host_world;
-    const Eigen::Matrix<double, 1, 2> J_ah_num((r(Tt, Th, A_h + kStep, B_h, A_t, B_t) - r(Tt, Th, A_h - kStep, B_h, A_t, B_t)) / (2 * kStep),
-                                               (r(Tt, Th, A_h, B_h + kStep, A_t, B_t) - r(Tt, Th, A_h, B_h - kStep, A_t, B_t)) / (2 * kStep));
-    const Eigen::Matrix<double, 1, 2> J_at_num((r(Tt, Th, A_h, B_h, A_t + kStep, B_t) - r(Tt, Th, A_h, B_h, A_t - kStep, B_t)) / (2 * kStep),
-                                               (r(Tt, Th, A_h, B_h, A_t, B_t + kStep) - r(Tt, Th, A_h, B_h, A_t, B_t - kStep)) / (2 * kStep));
+    const Eigen::Matrix<double, 1, 2> J_ah_num(
+        (r(Tt, Th, A_h + kStep, B_h, A_t, B_t) - r(Tt, Th, A_h - kStep, B_h, A_t, B_t)) / (2 * kStep),
+        (r(Tt, Th, A_h, B_h + kStep, A_t, B_t) - r(Tt, Th, A_h, B_h - kStep, A_t, B_t)) / (2 * kStep));
+    const Eigen::Matrix<double, 1, 2> J_at_num(
+        (r(Tt, Th, A_h, B_h, A_t + kStep, B_t) - r(Tt, Th, A_h, B_h, A_t - kStep, B_t)) / (2 * kStep),
+        (r(Tt, Th, A_h, B_h, A_t, B_t + kStep) - r(Tt, Th, A_h, B_h, A_t, B_t - kStep)) / (2 * kStep));
     expect_near_rel(lin.J_target, J_target_num, "geometric target pose");
     expect_near_rel(lin.J_host, J_host_num, "geometric host pose");
     expect_near_rel(lin.J_affine_host, J_ah_num, "geometric host affine");

@@ -75,7 +75,8 @@ TEST(PerturbCli, WritesTheKeptFramesWithWhatEachGot) {
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_NE(again.output.find("exists"), std::string::npos) << again.output;
   const std::string first = slurp(out / "images" / "000003.png");
-  again = run_uno("perturb " + in.string() + " " + out.string() + " --every 2 --black 1:1 --blur 1.5:2 --noise 4 --force");
+  again = run_uno("perturb " + in.string() + " " + out.string() +
+                  " --every 2 --black 1:1 --blur 1.5:2 --noise 4 --force");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(slurp(out / "images" / "000003.png"), first);
   fs::remove_all(in);
@@ -83,9 +84,9 @@ TEST(PerturbCli, WritesTheKeptFramesWithWhatEachGot) {
 }
 
 TEST(PerturbCli, UsageErrorsExitTwoAndNameTheOption) {
-  for (const char* args : {"perturb", "perturb a", "perturb a b c", "perturb a b --every 0", "perturb a b --blur 2",
-                           "perturb a b --gain 0.5:3", "perturb a b --black x:2", "perturb a b --noise -1",
-                           "perturb a b --bogus"}) {
+  for (const char* args :
+       {"perturb", "perturb a", "perturb a b c", "perturb a b --every 0", "perturb a b --blur 2",
+        "perturb a b --gain 0.5:3", "perturb a b --black x:2", "perturb a b --noise -1", "perturb a b --bogus"}) {
     auto r = run_uno(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find("uno perturb: "), std::string::npos) << args << ": " << r.output;

@@ -85,9 +85,9 @@ INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3
 // The same with `--mavlink`, `--foxglove` (no client connects: the queue to
 // its sender thread, the texts and the path) and an MCAP output on (issue
 // #29): the scale stage, the queue to the sender thread, the ODOMETRY
-// encoding, the UDP sends and the MCAP chunks add no heap call per frame. A socket of the test's own receives (and is never read:
-// its buffer holds the whole run), so that no frame is dropped and both
-// runs print summaries of the same shape.
+// encoding, the UDP sends and the MCAP chunks add no heap call per frame. A socket of the test's own receives (and is
+// never read: its buffer holds the whole run), so that no frame is dropped and both runs print summaries of the same
+// shape.
 TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHeapCalls) {
   if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
   const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
@@ -108,8 +108,9 @@ TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHea
   const auto run = [&](const std::string& log, const std::string& trajectory) {
     const std::uint64_t before = support::malloc_count();
     support::set_malloc_counting(true);
-    const int rc = run_cli(cli::run_command, {"run", log, "--out", trajectory, "--threads", "3", "--quiet",
-                                              "--camera-height", "1.6", "--mavlink", link, "--foxglove", "127.0.0.1:0"});
+    const int rc = run_cli(cli::run_command,
+                           {"run", log, "--out", trajectory, "--threads", "3", "--quiet", "--camera-height", "1.6",
+                            "--mavlink", link, "--foxglove", "127.0.0.1:0"});
     support::set_malloc_counting(false);
     EXPECT_EQ(rc, 0);
     return support::malloc_count() - before;

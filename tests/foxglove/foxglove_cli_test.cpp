@@ -22,11 +22,12 @@ TEST(FoxgloveCli, LiveViewDecodedByFoxgloveClient) {
     GTEST_SKIP() << "@foxglove/ws-protocol is not installed in tests/node (.ci/setup runs npm ci there)";
   }
   if (run_shell("node --version").exit_code != 0) GTEST_SKIP() << "node is not installed (.ci/setup installs it)";
-  if (!std::string(UNO_CLI_LAUNCHER).empty()) GTEST_SKIP() << "the node client starts uno itself: not under an emulator";
+  if (!std::string(UNO_CLI_LAUNCHER).empty())
+    GTEST_SKIP() << "the node client starts uno itself: not under an emulator";
   ScratchDir dir("foxglove");
-  const CommandResult check =
-      run_shell("node " + (clients / "check_foxglove.mjs").string() + " " + (dir / "run.txt").string() + " 40 " +
-                cli_path() + " run synthetic:car --max-frames 40 --threads 3 --quiet");
+  const CommandResult check = run_shell("node " + (clients / "check_foxglove.mjs").string() + " " +
+                                        (dir / "run.txt").string() + " 40 " + cli_path() +
+                                        " run synthetic:car --max-frames 40 --threads 3 --quiet");
   EXPECT_EQ(check.exit_code, 0) << check.output;
   std::printf("%s", check.output.c_str());
 }

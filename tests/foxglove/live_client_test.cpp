@@ -1,6 +1,8 @@
 // A client that stops reading: its ring drops the OLDEST frames (counted)
 // and, once it reads again, it gets the newest; a second server on a port
 // in use fails up front. Over a socketpair, with the test as the client.
+#include "foxglove_ws/live_client.hpp"
+
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include <gtest/gtest.h>
 
 #include "foxglove_ws/foxglove_server.hpp"
-#include "foxglove_ws/live_client.hpp"
 
 namespace uno::platform {
 namespace {
@@ -18,13 +19,20 @@ namespace {
 std::string read_all(int fd) {
   std::string got;
   char buffer[65536];
-  for (ssize_t n; (n = ::recv(fd, buffer, sizeof buffer, MSG_DONTWAIT)) > 0;) got.append(buffer, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = ::recv(fd, buffer, sizeof buffer, MSG_DONTWAIT)) > 0;)
+    got.append(buffer, static_cast<std::size_t>(n));
   return got;
 }
 
 void send_masked_text(int fd, const std::string& text) {
-  std::vector<std::uint8_t> f{0x81, static_cast<std::uint8_t>(0x80 | 126), static_cast<std::uint8_t>(text.size() >> 8),
-                              static_cast<std::uint8_t>(text.size()), 1, 2, 3, 4};
+  std::vector<std::uint8_t> f{0x81,
+                              static_cast<std::uint8_t>(0x80 | 126),
+                              static_cast<std::uint8_t>(text.size() >> 8),
+                              static_cast<std::uint8_t>(text.size()),
+                              1,
+                              2,
+                              3,
+                              4};
   for (std::size_t i = 0; i < text.size(); ++i) f.push_back(static_cast<std::uint8_t>(text[i] ^ (1 + i % 4)));
   ASSERT_EQ(::send(fd, f.data(), f.size(), 0), static_cast<ssize_t>(f.size()));
 }

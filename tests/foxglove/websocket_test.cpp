@@ -66,7 +66,8 @@ TEST(WebSocket, ClientFramesAreUnmaskedAndChecked) {
   ASSERT_EQ(parsed.status, ClientFrame::Status::kFrame);
   EXPECT_EQ(parsed.opcode, WsOpcode::kText);
   EXPECT_EQ(parsed.frame_bytes, f.size());
-  EXPECT_EQ(std::string(reinterpret_cast<const char*>(f.data() + parsed.payload_offset), parsed.payload_bytes), "Hello");
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(f.data() + parsed.payload_offset), parsed.payload_bytes),
+            "Hello");
   auto unmasked = masked_frame(0x81, "Hi");
   unmasked[1] &= 0x7F;
   EXPECT_EQ(parse_client_frame(unmasked, 100).status, ClientFrame::Status::kProtocolError);
@@ -100,7 +101,8 @@ TEST(WebSocket, UpgradeNeedsTheFoxgloveSubprotocol) {
 }
 
 TEST(FoxgloveProtocol, SubscribeAndUnsubscribe) {
-  ClientRequest r = parse_client_request(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":7,"channelId":1}]})");
+  ClientRequest r = parse_client_request(
+      R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":7,"channelId":1}]})");
   ASSERT_EQ(r.op, ClientRequest::Op::kSubscribe);
   ASSERT_EQ(r.count, 2u);
   EXPECT_EQ(r.subscriptions[0].id, 0u);

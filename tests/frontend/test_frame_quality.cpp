@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cstdio>
+
+#include <gtest/gtest.h>
 
 #include "cli/perturbation.hpp"
 #include "frontend/frame_quality.hpp"
@@ -94,9 +94,10 @@ TEST_F(FrameQualityTest, PrintsItsCost) {
   std::int64_t sum = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < kRepeats; ++k) sum += measure_frame_quality(pyramid_).texture_q4;
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
-  std::printf("[ frame quality 640x480 ] %.3f ms per frame (checksum %lld)\n", 1e-6 * static_cast<double>(ns) / kRepeats,
-              static_cast<long long>(sum));
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
+  std::printf("[ frame quality 640x480 ] %.3f ms per frame (checksum %lld)\n",
+              1e-6 * static_cast<double>(ns) / kRepeats, static_cast<long long>(sum));
   EXPECT_GT(sum, 0);
 }
 

@@ -45,7 +45,9 @@ TEST(FuzzFindings, RansacSeedOutsideTheUnsignedRangeIsRefused) {
 // refused, naming the line, before OpenCV sees them.
 TEST(FuzzFindings, YamlThatHangsOpenCvIsRefusedWithItsLine) {
   const ScratchDir dir("fuzz-findings");
-  const std::string config_hang = "-------\xd9\xd2-----\n-----\nfa\xad" "3e:";
+  const std::string config_hang =
+      "-------\xd9\xd2-----\n-----\nfa\xad"
+      "3e:";
   auto config = load(dir, config_hang);
   ASSERT_FALSE(config.ok());
   EXPECT_NE(config.error().message.find(":1: unsupported YAML"), std::string::npos) << config.error().message;

@@ -1,10 +1,10 @@
 // LearnedDepthPrior: the model's depth network behind the DepthPrior seam.
 // A constant network (every weight 0, the output layer's bias chosen)
 // gives a known output code, so the depth the prior reports is known.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "nn/constant_network.hpp"
 #include "nn/networks/depth_prior.hpp"

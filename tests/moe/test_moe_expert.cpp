@@ -152,7 +152,8 @@ TEST(MoeExpert, LearnedExpertsNKeepsTheGateToTheFirstN) {
   (void)learned.expert.propose(input_of(e, &learned.pair), e.mask);
   EXPECT_EQ(learned.expert.last().chosen, 1);
   MoeExpert too_many;
-  EXPECT_FALSE(too_many.configure_model(moe.bundle, moe.encodings.features_desc(), {ExpertMode::kMoe, 4, kFocalPx}).ok());
+  EXPECT_FALSE(
+      too_many.configure_model(moe.bundle, moe.encodings.features_desc(), {ExpertMode::kMoe, 4, kFocalPx}).ok());
 }
 
 TEST(MoeExpert, AllModeMeasuresEveryExpertAgainstTheChosenOne) {

@@ -29,7 +29,8 @@ std::string writer_missing() {
   return "";
 }
 
-CommandResult write_bag(const std::filesystem::path& folder, const std::filesystem::path& bag, const std::string& args) {
+CommandResult write_bag(const std::filesystem::path& folder, const std::filesystem::path& bag,
+                        const std::string& args) {
   return run_shell(std::string("/usr/bin/python3 ") + UNO_ROSBAG_WRITER + " " + folder.string() + " " + bag.string() +
                    " " + args);
 }
@@ -101,7 +102,8 @@ TEST(RosbagCli, DamagedOrAmbiguousBagsFailClearly) {
     ASSERT_EQ(write_bag(kitti, packed, std::string("mono8 --frames 3 --compression ") + compression).exit_code, 0);
     const CommandResult refused = run_uno("run " + packed.string() + calib);
     EXPECT_EQ(refused.exit_code, 3) << refused.output;
-    EXPECT_NE(refused.output.find(std::string("compressed (") + compression + ")"), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find(std::string("compressed (") + compression + ")"), std::string::npos)
+        << refused.output;
   }
 
   // Cut short (a power loss while recording): no index at the end.

@@ -22,9 +22,9 @@
 namespace uno::nn::test {
 
 inline constexpr QuantParams kConstructedQuant{0.05f, 0};
-inline constexpr QuantParams kConstructedFc1Quant{0.001f, 0};   // the pose layer's input
-inline constexpr QuantParams kConstructedPoseQuant{0.1f, 0};    // its raw output (pose_expert.hpp's convention)
-inline constexpr double kRotationStepRad = 0.01;                // 1.0 raw
+inline constexpr QuantParams kConstructedFc1Quant{0.001f, 0};  // the pose layer's input
+inline constexpr QuantParams kConstructedPoseQuant{0.1f, 0};   // its raw output (pose_expert.hpp's convention)
+inline constexpr double kRotationStepRad = 0.01;               // 1.0 raw
 inline constexpr double kLogScale = networks::pose_log_scale(0.1);
 inline constexpr std::int32_t kConstructedFeatureH = 12;  // the encoder trained at 128 x 96
 inline constexpr std::int32_t kConstructedFeatureW = 16;

@@ -300,8 +300,8 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   ASSERT_TRUE(ate.ok()) << ate.error().message;
   const double path = path_length_m((*sequence)->groundtruth());
   std::printf("[ synthetic car, frames %llu-%llu blank ] ATE %.4f m  path %.2f m  %s\n",
-              static_cast<unsigned long long>(kFirstBlank), static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1),
-              ate->rmse_m, path, run->summary.c_str());
+              static_cast<unsigned long long>(kFirstBlank),
+              static_cast<unsigned long long>(kFirstBlank + kBlankFrames - 1), ate->rmse_m, path, run->summary.c_str());
   EXPECT_LE(ate->rmse_m, 0.02 * path);
 }
 
@@ -326,7 +326,8 @@ TEST(VoSynthetic, BadFramesAllocateNothing) {
     int predicted = 0;
   } sink;
   const Camera& camera = (*sequence)->camera();
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(camera.width()) * static_cast<std::size_t>(camera.height()));
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(camera.width()) *
+                                   static_cast<std::size_t>(camera.height()));
   const std::size_t probe = allocation_count();
   const std::vector<int> probe_buffer(64, 1);
   ASSERT_GT(allocation_count(), probe) << "the allocation counter is not linked (" << probe_buffer[7] << ")";

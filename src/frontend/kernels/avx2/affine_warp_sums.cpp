@@ -22,9 +22,8 @@ constexpr std::int32_t kByte = 0xff;
 constexpr int kBitsPerByte = 8;
 
 // For the columns the vectors leave.
-#include "frontend/kernels/bilinear_inside.inc"
-
 #include "frontend/kernels/affine_hessian_terms.inc"
+#include "frontend/kernels/bilinear_inside.inc"
 
 // The per-pixel products of one patch row: residual r, gx r, gy r,
 // gx r x, gy r x (x patch-centred).

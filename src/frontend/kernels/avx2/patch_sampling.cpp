@@ -50,8 +50,8 @@ std::int16_t blend_rows_scalar(std::int16_t top, std::int16_t bottom, std::int32
 
 // cols: kVectorCols, or kVectorCols + 1 (the last column in scalar code;
 // its taps end at x0 + 17, inside by the caller's test).
-void sample_inside16(const ImageView& image, int x0, int y0, std::int32_t fx_q7, std::int32_t fy_q7, int cols,
-                     int rows, std::int16_t* out) {
+void sample_inside16(const ImageView& image, int x0, int y0, std::int32_t fx_q7, std::int32_t fy_q7, int cols, int rows,
+                     std::int16_t* out) {
   const __m256i gx = _mm256_set1_epi16(static_cast<std::int16_t>(kSubpixelOne - fx_q7));
   const __m256i fx = _mm256_set1_epi16(static_cast<std::int16_t>(fx_q7));
   // (top, diff) pairs times (2^7, fy).

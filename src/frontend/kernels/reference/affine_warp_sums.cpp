@@ -1,8 +1,8 @@
 // The affine refiner's per-iteration work (affine_patch_refiner.cpp):
 // resample the warped patch (bilinear, double) and sum the Gauss-Newton
-// gradient; and its per-template work, the Gauss-Newton Hessian. Double arithmetic in the source's order: one IEEE operation
-// per source operation, the row sums in column order, so every kernel set
-// (and every target) gives the same bits.
+// gradient; and its per-template work, the Gauss-Newton Hessian. Double arithmetic in the source's order: one IEEE
+// operation per source operation, the row sums in column order, so every kernel set (and every target) gives the same
+// bits.
 #include "frontend/kernels/reference/kernel_set.hpp"
 
 namespace uno::frontend_kernels::UNO_KERNEL_SET {
