@@ -197,6 +197,19 @@ Status open_depth_prior(const RunOptions& options, RunSession& session) {
   return ok_status();
 }
 
+// --out: MCAP by its suffix, else TUM / KITTI text; none without --out.
+Result<std::unique_ptr<PoseSink>> open_output_file(const RunOptions& options) {
+  if (io::is_mcap_path(options.out_path)) {
+    auto sink = io::McapPoseSink::open(options.out_path);
+    if (!sink) return sink.error();
+    return std::unique_ptr<PoseSink>(std::move(*sink));
+  }
+  if (options.out_path.empty()) return std::unique_ptr<PoseSink>();
+  auto sink = TrajectoryFileSink::open(options.out_path, options.format);
+  if (!sink) return sink.error();
+  return std::unique_ptr<PoseSink>(std::move(*sink));
+}
+
 Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   RunSession session;
 #ifdef UNO_HAVE_REALTIME
@@ -214,36 +227,30 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   session.total = options.max_frames ? std::min(*options.max_frames, source.frame_count().value_or(*options.max_frames))
                                      : source.frame_count();
   UNO_TRY(open_depth_prior(options, session));
-  std::unique_ptr<PoseSink> file;
-  if (io::is_mcap_path(options.out_path)) {
-    auto sink = io::McapPoseSink::open(options.out_path);
-    if (!sink) return sink.error();
-    file = std::move(*sink);
-  } else if (!options.out_path.empty()) {
-    auto sink = TrajectoryFileSink::open(options.out_path, options.format);
-    if (!sink) return sink.error();
-    file = std::move(*sink);
-  }
   // No prior: a null one, so the odometry runs exactly as without the option.
   auto odometry = Odometry::create(source.camera(), options.config,
                                    has_depth_prior(options) ? session.depth_prior.get() : nullptr,
                                    session.realtime.get(), pose_model(session));
   if (!odometry) return odometry.error();
   session.odometry = std::move(*odometry);
-  session.sink = std::make_unique<RunSink>(std::move(file), session.total.value_or(0));
-  if (options.camera_height_m) session.sink->set_scale(*options.camera_height_m);
   if (!options.mavlink.link.empty()) {
     auto mavlink = open_mavlink_output(options.mavlink);
     if (!mavlink) return mavlink.error();
     session.mavlink = std::move(*mavlink);
-    session.sink->set_mavlink(&session.mavlink->sink());
   }
   if (!options.foxglove.listen.empty()) {
     auto foxglove = open_foxglove_output(options.foxglove);
     if (!foxglove) return foxglove.error();
     session.foxglove = std::move(*foxglove);
-    session.sink->set_live_view(&session.foxglove->sink());
   }
+  // The output file is opened (truncated) last: a run that cannot start
+  // leaves an existing file as it was.
+  auto file = open_output_file(options);
+  if (!file) return file.error();
+  session.sink = std::make_unique<RunSink>(std::move(*file), session.total.value_or(0));
+  if (options.camera_height_m) session.sink->set_scale(*options.camera_height_m);
+  if (session.mavlink) session.sink->set_mavlink(&session.mavlink->sink());
+  if (session.foxglove) session.sink->set_live_view(&session.foxglove->sink());
   return session;
 }
 

@@ -66,6 +66,22 @@ TEST(Cli, GraphOptionsAreCheckedAtStart) {
   EXPECT_EQ(run_uno("run --graph dense --max-frames 3 --quiet").exit_code, 0);
 }
 
+// A run that cannot start (here the odometry refuses `--graph gumbel`
+// without a model, after the source opened) leaves an existing output file
+// as it was: the file is opened last.
+TEST(Cli, ARunThatCannotStartKeepsAnExistingOutput) {
+  uno::test::ScratchDir dir("cli-keep");
+  for (const char* name : {"old.txt", "old.mcap"}) {
+    write_file(dir / name, "the last good trajectory\n");
+    const auto r = run_uno("run synthetic:car --max-frames 2 --graph gumbel --out " + (dir / name).string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    std::ifstream in(dir / name);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "the last good trajectory") << name;
+  }
+}
+
 TEST(Cli, MissingSourceExitsThree) {
   const auto r = run_uno("run /no/such/folder");
   EXPECT_EQ(r.exit_code, 3);
