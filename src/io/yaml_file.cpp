@@ -85,11 +85,19 @@ int parse_error_line(std::string_view what, std::string* reason) {
 }
 
 // OpenCV 4.6's parser loops forever on some malformed documents (the
-// fuzzers found two: tests/fuzz/README.md). Both carry what no calibration
+// fuzzers found four: tests/fuzz/README.md). All carry what no calibration
 // or configuration file needs, so such text is refused before it gets
-// there: a '%' line other than a leading %YAML directive, and a document
-// marker ("---" or "...") anywhere but alone before the first key.
+// there: a '%' line other than a leading %YAML directive, a document
+// marker ("---" or "...") anywhere but alone before the first key, and a
+// line that starts with '-' but is neither a sequence item nor a number
+// ("-x", "--").
 // Returns the 1-based line of the first such line, 0 if none.
+// "- item" or a negative number continuing a flow sequence ("-0.02,").
+bool starts_item_or_number(std::string_view content) {
+  const char c = content[1];
+  return c == ' ' || c == '.' || std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
+
 std::size_t unsupported_line(const std::vector<std::string_view>& lines) {
   bool content_seen = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -99,6 +107,7 @@ std::size_t unsupported_line(const std::vector<std::string_view>& lines) {
     const bool marker = content.substr(0, 3) == "---" || content.substr(0, 3) == "...";
     if (directive && (i != 0 || content.substr(0, kYamlDirective.size()) != kYamlDirective)) return i + 1;
     if (marker && (content_seen || (content != "---" && content.substr(0, 4) != "--- "))) return i + 1;
+    if (!marker && content.front() == '-' && content.size() > 1 && !starts_item_or_number(content)) return i + 1;
     content_seen = content_seen || (!directive && !marker);
   }
   return 0;
@@ -129,7 +138,8 @@ Status YamlFile::parse(const std::string& path, std::string text) {
   lines_ = all_lines(text_);
   if (const std::size_t line = unsupported_line(lines_); line != 0) {
     return input_error(location(path, static_cast<int>(line)) +
-                       "unsupported YAML: a '%' directive other than a leading %YAML, or a second document marker");
+                       "unsupported YAML: a '%' directive other than a leading %YAML, a second document marker, "
+                       "or a '-' that starts no sequence item");
   }
   int lines_prepended = 0;
   const std::string prepared = normalize_yaml_for_opencv(text_, &lines_prepended);

@@ -41,8 +41,9 @@ TEST(FuzzFindings, RansacSeedOutsideTheUnsignedRangeIsRefused) {
 
 // fuzz_odometry_config / fuzz_calibration: OpenCV 4.6's YAML parser looped
 // forever on these (kept as seeds in tests/fuzz/corpus, *opencv_hang_fixed.yaml):
-// a stray '%' line and document markers after the first key. Both are now
-// refused, naming the line, before OpenCV sees them.
+// a stray '%' line, document markers after the first key, a '-' line that
+// is no sequence item. All are now refused, naming the line, before OpenCV
+// sees them (tests/fuzz/run_fuzzers.sh reports new shapes without failing).
 TEST(FuzzFindings, YamlThatHangsOpenCvIsRefusedWithItsLine) {
   const ScratchDir dir("fuzz-findings");
   const std::string config_hang =
@@ -57,6 +58,9 @@ TEST(FuzzFindings, YamlThatHangsOpenCvIsRefusedWithItsLine) {
   auto late_marker = load(dir, "max_features: 300\n---\n");
   ASSERT_FALSE(late_marker.ok());
   EXPECT_NE(late_marker.error().message.find(":2: unsupported YAML"), std::string::npos) << late_marker.error().message;
+  auto dash = load(dir, " -x\n-\n-\n");  // the smallest of the CI fuzz run's finding (opencv_hang2_fixed.yaml)
+  ASSERT_FALSE(dash.ok());
+  EXPECT_NE(dash.error().message.find(":1: unsupported YAML"), std::string::npos) << dash.error().message;
   EXPECT_TRUE(load(dir, "%YAML 1.2\n---\nmax_features: 300\n").ok());
 }
 
