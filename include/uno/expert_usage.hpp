@@ -41,9 +41,6 @@ class ExpertUsage {
   // Frames whose pose the chosen learned expert gave when tracking was lost.
   void add_learned_seed() { ++learned_seeds_; }
   std::uint64_t learned_seeds() const { return learned_seeds_; }
-  // Frames whose lost tracks were found again where the learned expert put them (no re-initialisation).
-  void add_learned_relocalisation() { ++learned_relocalisations_; }
-  std::uint64_t learned_relocalisations() const { return learned_relocalisations_; }
   // Mean angles of expert k to the chosen answer (`all` only; 0 without samples).
   double mean_rotation_diff_deg(int k) const;
   double mean_direction_diff_deg(int k) const;
@@ -58,7 +55,6 @@ class ExpertUsage {
   std::uint64_t pairs_ = 0;
   std::uint64_t fallbacks_ = 0;
   std::uint64_t learned_seeds_ = 0;
-  std::uint64_t learned_relocalisations_ = 0;
   std::array<Bins, kMaxExperts> by_translation_{};
   std::array<Bins, kMaxExperts> by_rotation_{};
   std::array<double, kMaxExperts> rotation_diff_sum_{};

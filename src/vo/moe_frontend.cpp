@@ -75,17 +75,11 @@ const moe::MoeDecision* MoeFrontend::gate_frame_pair(const TrackSet& tracks, std
   return expert_.last().gated ? &expert_.last() : nullptr;
 }
 
-std::optional<SE3> MoeFrontend::learned_pose(const moe::MoeDecision* decision, const SE3& T_world_prev,
-                                             double step_m) const {
+std::optional<SE3> MoeFrontend::learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m) {
   if (decision == nullptr || decision->chosen == 0) return std::nullopt;
+  usage_.add_learned_seed();
   const SE3 T_cur_prev(decision->R_cur_ref, step_m * decision->t_cur_ref_unit);
   return T_world_prev * T_cur_prev.inverse();
-}
-
-std::optional<SE3> MoeFrontend::learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m) {
-  const std::optional<SE3> pose = learned_pose(decision, T_world_prev, step_m);
-  if (pose) usage_.add_learned_seed();
-  return pose;
 }
 
 void MoeFrontend::record(const moe::MoeDecision* decision, const SE3& T_prev_cur) {

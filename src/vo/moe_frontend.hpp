@@ -66,9 +66,6 @@ class MoeFrontend {
   // pose moved by its rotation and direction, at the length of the last
   // step (the map's scale comes from the tracks, not from log s).
   std::optional<SE3> learned_seed(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m);
-  // The same pose, not counted as a seed: where the lost frame's tracks are searched again.
-  std::optional<SE3> learned_pose(const moe::MoeDecision* decision, const SE3& T_world_prev, double step_m) const;
-  void count_learned_relocalisation() { usage_.add_learned_relocalisation(); }
   // Counts the decision with the pair's motion T_prev_cur.
   void record(const moe::MoeDecision* decision, const SE3& T_prev_cur);
   // tracked: not a predicted frame; the gate's pairs start at the last tracked one.

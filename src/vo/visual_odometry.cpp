@@ -186,10 +186,9 @@ Status VisualOdometry::track(const Frame& frame, PoseOutput& out) {
   std::optional<SE3> located = tracker_.locate(tracks_, T_world_pred, seed(frame.index));
   const bool relocalised = !located && predicted_run_ > 0 && (located = relocalise(T_world_pred, frame.index));
   const moe::MoeDecision* decision = moe_.gate_frame_pair(tracks_, frame.index, seed(frame.index));
-  const bool learned = !located && (located = relocalise_learned(decision, frame.index));
   if (!located) return track_failed(frame, T_world_pred, decision, out);
   tracker_.commit();
-  if (relocalised || learned || failed_run_ > 0) ++stats_.relocalisations;
+  if (relocalised || failed_run_ > 0) ++stats_.relocalisations;
   predicted_run_ = failed_run_ = 0;
   const SE3 T_world_cam = *located;
   moe_.record(decision, motion_.last().inverse() * T_world_cam);
@@ -220,23 +219,6 @@ std::optional<SE3> VisualOdometry::relocalise(const SE3& T_world_pred, std::uint
   tracks_.copy_from(kept_tracks_);
   tracker_.track(tracks_, nullptr);
   return tracker_.locate(tracks_, T_world_pred, seed(frame_index) + 2);
-}
-
-// With a model, a lost frame has one more chance before the odometry
-// re-initialises: the gate's learned expert predicts the motion the
-// constant velocity missed (a sudden turn, a frame gap), and the last
-// tracked frame's tracks are searched again where that motion puts their
-// landmarks. PnP against the map must still find the pose, so scale and
-// map continue only if the tracks confirm it.
-std::optional<SE3> VisualOdometry::relocalise_learned(const moe::MoeDecision* decision, std::uint64_t frame_index) {
-  const std::optional<SE3> guess = moe_.learned_pose(decision, motion_.last(), motion_.last_step_m().norm());
-  if (!guess) return std::nullopt;
-  tracks_.copy_from(kept_tracks_);
-  const SE3 T_cam_world_guess = guess->inverse();
-  tracker_.track(tracks_, &T_cam_world_guess, predicted_run_);
-  std::optional<SE3> located = tracker_.locate(tracks_, *guess, seed(frame_index) + 3);
-  if (located) moe_.count_learned_relocalisation();
-  return located;
 }
 
 // Right after a gap the tracks go back to the last tracked frame and wait

@@ -109,7 +109,6 @@ class VisualOdometry {
   Status track(const Frame& frame, PoseOutput& out);
   Status predict_frame(const Frame& frame, PoseOutput& out);
   std::optional<SE3> relocalise(const SE3& T_world_pred, std::uint64_t frame_index);
-  std::optional<SE3> relocalise_learned(const moe::MoeDecision* decision, std::uint64_t frame_index);
   Status track_failed(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision, PoseOutput& out);
   void lose_tracking(const Vec3& step_m);
   Status track_lost(const Frame& frame, const SE3& T_world_pred, const moe::MoeDecision* decision, PoseOutput& out);
