@@ -4,10 +4,12 @@
 // choice, a keep or a drop). Every activation at `quant` unless set.
 #pragma once
 
+#include <cmath>
 #include <cstring>
 #include <deque>
 #include <vector>
 
+#include "core/prng.hpp"
 #include "nn/kernels/reference/gru.hpp"
 #include "nn/networks/build_graph.hpp"
 
@@ -51,6 +53,21 @@ class ConstantNetwork {
   void set_weight(const char* name, std::int32_t row, std::int32_t per_row, std::int32_t col, std::int8_t w) {
     LayerValues& v = values_.layers[static_cast<std::size_t>(index_of(name))];
     const_cast<std::int8_t*>(v.weights.data)[row * per_row + col] = w;
+  }
+
+  // Every weight drawn from `prng` (int8 in [-127, 127], per-row scale
+  // 0.0075 / sqrt(fan-in), which keeps activations inside their int8
+  // range) and every bias within +-64: a network whose outputs depend on
+  // every kernel's arithmetic, for the bit-identity hashes across
+  // architectures. No answer is known any more.
+  void randomise(Prng& prng) {
+    for (std::size_t b = 0; b < bytes_.size(); ++b) {
+      const std::size_t rows = scales_[b].size();
+      const std::size_t per_row = bytes_[b].size() / rows;
+      for (auto& w : bytes_[b]) w = static_cast<std::int8_t>(static_cast<std::int32_t>(prng.uniform(255)) - 127);
+      for (auto& s : scales_[b]) s = 0.0075f / std::sqrt(static_cast<float>(per_row));
+      for (auto& v : biases_[b]) v = static_cast<std::int32_t>(prng.uniform(129)) - 64;
+    }
   }
 
   const NetworkValues& values() const { return values_; }
