@@ -38,11 +38,17 @@ Image pattern_image(int width, int height) {
   return image;
 }
 
-PngFixture rgb_fixture(int width, int height, int channels, bool interlaced) {
+PngFixture png_fixture(int width, int height, int color_type, int bit_depth = 8) {
   PngFixture f;
   f.width = width;
   f.height = height;
-  f.color_type = channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB;
+  f.color_type = color_type;
+  f.bit_depth = bit_depth;
+  return f;
+}
+
+PngFixture rgb_fixture(int width, int height, int channels, bool interlaced) {
+  PngFixture f = png_fixture(width, height, channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB);
   f.interlaced = interlaced;
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -50,6 +56,13 @@ PngFixture rgb_fixture(int width, int height, int channels, bool interlaced) {
     }
   }
   return f;
+}
+
+// Decodes path into *image, which must come out width x height.
+void decode_sized(const std::filesystem::path& path, int width, int height, Image* image) {
+  ASSERT_TRUE(read_gray_image(path.string(), image).ok()) << path;
+  ASSERT_EQ(image->width(), width);
+  ASSERT_EQ(image->height(), height);
 }
 
 void expect_error(const Status& status, const std::filesystem::path& path, const std::string& what) {
@@ -65,9 +78,7 @@ TEST(GrayPng, RoundTripIsExact) {
   const Image original = pattern_image(37, 23);
   ASSERT_TRUE(write_gray_png((dir / "g.png").string(), original.view()).ok());
   Image decoded;
-  ASSERT_TRUE(read_gray_image((dir / "g.png").string(), &decoded).ok());
-  ASSERT_EQ(decoded.width(), 37);
-  ASSERT_EQ(decoded.height(), 23);
+  ASSERT_NO_FATAL_FAILURE(decode_sized(dir / "g.png", 37, 23, &decoded));
   EXPECT_TRUE(std::equal(original.data(), original.data() + 37 * 23, decoded.data()));
 }
 
@@ -99,10 +110,7 @@ TEST(GrayPng, SameSizedFramesReuseTheStorage) {
 
 TEST(ColourPng, RgbUsesIntegerBt601) {
   ScratchDir dir("io");
-  PngFixture f;
-  f.width = 6;
-  f.height = 1;
-  f.color_type = PNG_COLOR_TYPE_RGB;
+  PngFixture f = png_fixture(6, 1, PNG_COLOR_TYPE_RGB);
   f.rows = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255, 10, 20, 30, 0, 0, 0};
   ASSERT_TRUE(test::write_png_fixture(dir / "rgb.png", f));
   Image gray;
@@ -117,9 +125,7 @@ TEST(ColourPng, RgbaDropsAlphaAndMatchesFormulaEverywhere) {
   ScratchDir dir("io");
   ASSERT_TRUE(test::write_png_fixture(dir / "rgba.png", rgb_fixture(33, 17, 4, false)));
   Image gray;
-  ASSERT_TRUE(read_gray_image((dir / "rgba.png").string(), &gray).ok());
-  ASSERT_EQ(gray.width(), 33);
-  ASSERT_EQ(gray.height(), 17);
+  ASSERT_NO_FATAL_FAILURE(decode_sized(dir / "rgba.png", 33, 17, &gray));
   for (int y = 0; y < 17; ++y) {
     for (int x = 0; x < 33; ++x) {
       ASSERT_EQ(gray.at(x, y), bt601(pattern(x, y, 0), pattern(x, y, 1), pattern(x, y, 2))) << x << "," << y;
@@ -133,18 +139,13 @@ TEST(ColourPng, InterlacedDecodesLikeProgressive) {
   ASSERT_TRUE(test::write_png_fixture(dir / "i.png", rgb_fixture(29, 19, 3, true)));
   Image progressive, interlaced;
   ASSERT_TRUE(read_gray_image((dir / "p.png").string(), &progressive).ok());
-  ASSERT_TRUE(read_gray_image((dir / "i.png").string(), &interlaced).ok());
-  ASSERT_EQ(interlaced.width(), 29);
-  ASSERT_EQ(interlaced.height(), 19);
+  ASSERT_NO_FATAL_FAILURE(decode_sized(dir / "i.png", 29, 19, &interlaced));
   EXPECT_TRUE(std::equal(progressive.data(), progressive.data() + 29 * 19, interlaced.data()));
 }
 
 TEST(GrayPng, InterlacedGreyIsExact) {
   ScratchDir dir("io");
-  PngFixture f;
-  f.width = 21;
-  f.height = 14;
-  f.color_type = PNG_COLOR_TYPE_GRAY;
+  PngFixture f = png_fixture(21, 14, PNG_COLOR_TYPE_GRAY);
   f.interlaced = true;
   for (int y = 0; y < 14; ++y) {
     for (int x = 0; x < 21; ++x) f.rows.push_back(pattern(x, y, 0));
@@ -157,17 +158,10 @@ TEST(GrayPng, InterlacedGreyIsExact) {
 
 TEST(GrayPng, SixteenBitIsShiftedBy8AndGreyAlphaKeepsGrey) {
   ScratchDir dir("io");
-  PngFixture g16;
-  g16.width = 4;
-  g16.height = 1;
-  g16.color_type = PNG_COLOR_TYPE_GRAY;
-  g16.bit_depth = 16;
+  PngFixture g16 = png_fixture(4, 1, PNG_COLOR_TYPE_GRAY, 16);
   g16.rows = {0x00, 0xFF, 0x01, 0x00, 0xAB, 0xCD, 0xFF, 0xFF};  // 255, 256, 0xABCD, 65535
   ASSERT_TRUE(test::write_png_fixture(dir / "g16.png", g16));
-  PngFixture ga;
-  ga.width = 3;
-  ga.height = 1;
-  ga.color_type = PNG_COLOR_TYPE_GRAY_ALPHA;
+  PngFixture ga = png_fixture(3, 1, PNG_COLOR_TYPE_GRAY_ALPHA);
   ga.rows = {10, 0, 128, 255, 250, 7};
   ASSERT_TRUE(test::write_png_fixture(dir / "ga.png", ga));
   Image gray;
@@ -184,11 +178,7 @@ TEST(GrayPng, SixteenBitIsShiftedBy8AndGreyAlphaKeepsGrey) {
 
 TEST(ColourPng, SixteenBitRgbUsesTheHighBytes) {
   ScratchDir dir("io");
-  PngFixture f;
-  f.width = 1;
-  f.height = 1;
-  f.color_type = PNG_COLOR_TYPE_RGB;
-  f.bit_depth = 16;
+  PngFixture f = png_fixture(1, 1, PNG_COLOR_TYPE_RGB, 16);
   f.rows = {200, 99, 100, 255, 50, 1};  // R=200.., G=100.., B=50..
   ASSERT_TRUE(test::write_png_fixture(dir / "rgb16.png", f));
   Image gray;
@@ -198,18 +188,11 @@ TEST(ColourPng, SixteenBitRgbUsesTheHighBytes) {
 
 TEST(ColourPng, PaletteAndOneBitGreyExpand) {
   ScratchDir dir("io");
-  PngFixture pal;
-  pal.width = 3;
-  pal.height = 1;
-  pal.color_type = PNG_COLOR_TYPE_PALETTE;
+  PngFixture pal = png_fixture(3, 1, PNG_COLOR_TYPE_PALETTE);
   pal.palette = {255, 0, 0, 0, 0, 255, 40, 80, 120};
   pal.rows = {2, 0, 1};
   ASSERT_TRUE(test::write_png_fixture(dir / "pal.png", pal));
-  PngFixture bits;
-  bits.width = 10;
-  bits.height = 1;
-  bits.color_type = PNG_COLOR_TYPE_GRAY;
-  bits.bit_depth = 1;
+  PngFixture bits = png_fixture(10, 1, PNG_COLOR_TYPE_GRAY, 1);
   bits.rows = {0b10110000, 0b01000000};  // 1 0 1 1 0 0 0 0 | 0 1
   ASSERT_TRUE(test::write_png_fixture(dir / "bits.png", bits));
   Image gray;
@@ -224,11 +207,7 @@ TEST(ColourPng, PaletteAndOneBitGreyExpand) {
 
 TEST(DepthPng, SixteenBitValuesAreExact) {
   ScratchDir dir("io");
-  PngFixture f;
-  f.width = 3;
-  f.height = 2;
-  f.color_type = PNG_COLOR_TYPE_GRAY;
-  f.bit_depth = 16;
+  PngFixture f = png_fixture(3, 2, PNG_COLOR_TYPE_GRAY, 16);
   const std::vector<std::uint16_t> values = {0, 1, 256, 12345, 65535, 40000};
   for (std::uint16_t v : values) {
     f.rows.push_back(static_cast<std::uint8_t>(v >> 8));
@@ -280,9 +259,7 @@ TEST(Jpeg, GreyDecodesWithinCodecTolerance) {
   }
   ASSERT_TRUE(test::write_jpeg_fixture(dir / "g.jpg", kW, kH, 1, gray_in, kJpegQuality));
   Image gray;
-  ASSERT_TRUE(read_gray_image((dir / "g.jpg").string(), &gray).ok());
-  ASSERT_EQ(gray.width(), kW);
-  ASSERT_EQ(gray.height(), kH);
+  ASSERT_NO_FATAL_FAILURE(decode_sized(dir / "g.jpg", kW, kH, &gray));
   int worst = 0;
   for (int i = 0; i < kW * kH; ++i) worst = std::max(worst, std::abs(gray.data()[i] - gray_in[static_cast<std::size_t>(i)]));
   EXPECT_LE(worst, kJpegToleranceLevels);
@@ -294,9 +271,7 @@ TEST(Jpeg, ColourDecodesToBt601LumaWithinCodecTolerance) {
   const std::vector<std::uint8_t> rgb = smooth_rgb(kW, kH);
   ASSERT_TRUE(test::write_jpeg_fixture(dir / "c.jpg", kW, kH, 3, rgb, kJpegQuality));
   Image gray;
-  ASSERT_TRUE(read_gray_image((dir / "c.jpg").string(), &gray).ok());
-  ASSERT_EQ(gray.width(), kW);
-  ASSERT_EQ(gray.height(), kH);
+  ASSERT_NO_FATAL_FAILURE(decode_sized(dir / "c.jpg", kW, kH, &gray));
   int worst = 0;
   for (int i = 0; i < kW * kH; ++i) {
     const std::uint8_t luma = bt601(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
