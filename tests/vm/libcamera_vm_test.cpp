@@ -3,28 +3,24 @@
 // IPA from libcamera-ipa), inside the VM that tests/vm/run_vm_tests.sh
 // boots, after test_v4l2_vm in the same boot. Not run on the host (no vimc
 // there): the VM script runs this binary; ctest runs the script (label vm).
-#include <gtest/gtest.h>
-
-#include <time.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "cli/cli_runner.hpp"
 #include "libcamera/libcamera_camera_list.hpp"
 #include "libcamera/libcamera_source.hpp"
 #include "support/allocation_counter.hpp"
 #include "vm/early_end_checks.hpp"
+#include "vm/live_stream_checks.hpp"
 
 namespace uno::platform {
 namespace {
 
 constexpr const char* kVimcId = "platform/vimc.0 Sensor B";
 constexpr int kFrames = 5;
-// As in the V4L2 VM tests: a CLOCK_MONOTONIC time, not another clock.
-constexpr TimeNs kMaxClockOffsetNs = 10 * kNsPerSecond;
 // Where Debian's libcamera-ipa puts the vimc IPA (the host root, read-only).
 constexpr const char* kVimcIpa = "/usr/lib/x86_64-linux-gnu/libcamera/ipa_vimc.so";
 
@@ -42,38 +38,8 @@ class VimcTest : public ::testing::Test {
   }
 };
 
-TimeNs monotonic_now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<TimeNs>(ts.tv_sec) * kNsPerSecond + ts.tv_nsec;
-}
-
-bool has_texture(const ImageView& image) {
-  int lo = 255, hi = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      lo = std::min<int>(lo, image.at(x, y));
-      hi = std::max<int>(hi, image.at(x, y));
-    }
-  }
-  return hi - lo > 50;  // vimc's test pattern (colour bars), in grey
-}
-
 void expect_streams(LibcameraSource& source) {
-  TimeNs previous_ns = 0;
-  for (int i = 0; i < kFrames; ++i) {
-    auto frame = source.next();
-    ASSERT_TRUE(frame.ok()) << frame.error().message;
-    ASSERT_TRUE(frame->has_value());
-    const Frame& f = **frame;
-    EXPECT_EQ(f.index, static_cast<std::uint64_t>(i));
-    EXPECT_EQ(f.image.width, source.format().width);
-    EXPECT_EQ(f.image.height, source.format().height);
-    EXPECT_GT(f.t_ns, previous_ns) << "timestamps must increase";
-    EXPECT_LT(std::llabs(f.t_ns - monotonic_now_ns()), kMaxClockOffsetNs) << "a CLOCK_MONOTONIC time";
-    EXPECT_TRUE(has_texture(f.image));
-    previous_ns = f.t_ns;
-  }
+  test::expect_streams(source, kFrames, source.format().width, source.format().height);
 }
 
 TEST_F(VimcTest, TheIpaModulesOfLibcameraIpaAreThere) {

@@ -5,11 +5,10 @@
 // The tests run in file order and the disconnect test comes last: after
 // it, vivid's device stays gone until every handle on it is closed. The
 // faults (vivid's error-injection controls, vivid_faults.hpp) come before it.
-#include <time.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +17,7 @@
 #include "v4l2/test_jpeg.hpp"
 #include "v4l2/v4l2_source.hpp"
 #include "vm/early_end_checks.hpp"
+#include "vm/live_stream_checks.hpp"
 #include "vm/loopback_producer.hpp"
 #include "vm/vivid_device.hpp"
 #include "vm/vivid_faults.hpp"
@@ -28,11 +28,8 @@ namespace {
 constexpr int kWidth = 320;  // a vivid webcam size; small, for TCG's ~5 fps
 constexpr int kHeight = 180;
 constexpr int kFrames = 5;
-// How far a frame time may be from CLOCK_MONOTONIC at dequeue: vivid stamps
-// the frame's ideal time (stream start + n x period), which runs ahead of
-// the clock when TCG emulation makes it late; another clock (realtime: ~1.8e18
-// ns) would be decades off.
-constexpr TimeNs kMaxClockOffsetNs = 10 * kNsPerSecond;
+// --max-frames for the fault tests' runs, which a fault ends long before.
+constexpr int kUnboundedFrames = 100000;
 
 class VividTest : public ::testing::Test {
  protected:
@@ -47,43 +44,12 @@ class VividTest : public ::testing::Test {
     r.size = ImageSize{kWidth, kHeight};
     return r;
   }
+  // A camera run (camera_run) into `trajectory`, made anew, while `faults`
+  // hit the camera (run_uno_with_vivid_faults says when).
+  test::FaultedRun run_with_faults(const std::string& trajectory, const std::vector<test::VividFault>& faults,
+                                   std::size_t poses_before_fault, int max_frames = kUnboundedFrames) const;
   std::string device_;
 };
-
-TimeNs monotonic_now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<TimeNs>(ts.tv_sec) * kNsPerSecond + ts.tv_nsec;
-}
-
-bool has_texture(const ImageView& image) {
-  int lo = 255, hi = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      lo = std::min<int>(lo, image.at(x, y));
-      hi = std::max<int>(hi, image.at(x, y));
-    }
-  }
-  return hi - lo > 50;  // vivid's colour bars, in grey
-}
-
-void expect_streams(V4l2Source& source) {
-  TimeNs previous_ns = 0;
-  for (int i = 0; i < kFrames; ++i) {
-    auto frame = source.next();
-    ASSERT_TRUE(frame.ok()) << frame.error().message;
-    ASSERT_TRUE(frame->has_value());
-    const Frame& f = **frame;
-    EXPECT_EQ(f.index, static_cast<std::uint64_t>(i));
-    EXPECT_EQ(f.image.width, kWidth);
-    EXPECT_EQ(f.image.height, kHeight);
-    EXPECT_GT(f.t_ns, previous_ns) << "timestamps must increase";
-    const TimeNs now_ns = monotonic_now_ns();
-    EXPECT_LT(std::llabs(f.t_ns - now_ns), kMaxClockOffsetNs) << "a CLOCK_MONOTONIC time";
-    EXPECT_TRUE(has_texture(f.image));
-    previous_ns = f.t_ns;
-  }
-}
 
 TEST_F(VividTest, GreyYuyvAndNv12EachNegotiateAndStream) {
   for (CapturePixelFormat format : {CapturePixelFormat::kGrey, CapturePixelFormat::kYuyv, CapturePixelFormat::kNv12}) {
@@ -94,7 +60,7 @@ TEST_F(VividTest, GreyYuyvAndNv12EachNegotiateAndStream) {
     EXPECT_EQ((*source)->format().width, kWidth);
     EXPECT_EQ((*source)->format().height, kHeight);
     EXPECT_EQ((*source)->mode(), SourceMode::kLive);
-    expect_streams(**source);
+    test::expect_streams(**source, kFrames, kWidth, kHeight);
   }
 }
 
@@ -209,8 +175,16 @@ TEST_F(VividTest, InterruptEndsTheRunCleanly) {
 // ---- faults at the camera (platform/v4l2/README.md says what each does) ----
 
 // A camera run with output, for the fault tests.
-std::string camera_run(const std::string& device, const std::string& trajectory) {
-  return "run " + device + " --size 320x180 --threads 2 --max-frames 100000 --out " + trajectory;
+std::string camera_run(const std::string& device, const std::string& trajectory, int max_frames = kUnboundedFrames) {
+  return "run " + device + " --size 320x180 --threads 2 --max-frames " + std::to_string(max_frames) + " --out " +
+         trajectory;
+}
+
+test::FaultedRun VividTest::run_with_faults(const std::string& trajectory, const std::vector<test::VividFault>& faults,
+                                            std::size_t poses_before_fault, int max_frames) const {
+  std::filesystem::remove(trajectory);
+  return test::run_uno_with_vivid_faults(device_, camera_run(device_, trajectory, max_frames), trajectory, faults,
+                                         poses_before_fault);
 }
 
 // What a run that met a fault mid-stream must leave: the summary, and every
@@ -222,6 +196,14 @@ void expect_run_kept_its_poses(const test::FaultedRun& run, const std::string& t
   const std::string text = test::read_file(trajectory);
   EXPECT_GT(test::line_count(text), 0U);
   EXPECT_EQ(test::check_tum_lines(text), "");
+}
+
+// A fault that ends the run: exit 4, "camera DEVICE <what>", the poses kept.
+void expect_ended_by_fault(const test::FaultedRun& run, const std::string& device, const std::string& what,
+                           const std::string& trajectory, const char* label) {
+  EXPECT_EQ(run.result.exit_code, 4) << run.result.output;
+  EXPECT_NE(run.result.output.find("camera " + device + " " + what), std::string::npos) << run.result.output;
+  expect_run_kept_its_poses(run, trajectory, label);
 }
 
 // The unplug test waits for these in the file first: poses already written
@@ -251,10 +233,10 @@ TEST_F(VividTest, AFrameTheDriverFlagsCorruptIsSkippedAndCounted) {
 // buffer the driver refuses once is queued again; the run goes on.
 TEST_F(VividTest, TransientFaultsAreSkippedAndTheRunGoesOn) {
   const std::string trajectory = "/tmp/uno_vm_transient.txt";
-  std::filesystem::remove(trajectory);
-  const auto run = test::run_uno_with_vivid_faults(
-      device_, "run " + device_ + " --size 320x180 --threads 2 --max-frames 30 --out " + trajectory, trajectory,
-      {{"Inject V4L2_BUF_FLAG_ERROR"}, {"Inject VIDIOC_QBUF Error"}, {"Inject V4L2_BUF_FLAG_ERROR"}}, 0);
+  const std::vector<test::VividFault> faults = {{"Inject V4L2_BUF_FLAG_ERROR"},
+                                                {"Inject VIDIOC_QBUF Error"},
+                                                {"Inject V4L2_BUF_FLAG_ERROR"}};
+  const auto run = run_with_faults(trajectory, faults, 0, 30);
   EXPECT_EQ(run.result.exit_code, 0) << run.result.output;
   EXPECT_NE(run.result.output.find("frames 30 "), std::string::npos) << run.result.output;
   // Two presses, two flagged frames; vivid drops a press that finds no
@@ -273,28 +255,17 @@ TEST_F(VividTest, TransientFaultsAreSkippedAndTheRunGoesOn) {
 // run with exit 4 after kFrameTimeoutMs.
 TEST_F(VividTest, AStalledStreamTimesOutWithExit4AndKeepsTheTrajectory) {
   const std::string trajectory = "/tmp/uno_vm_stall.txt";
-  std::filesystem::remove(trajectory);
-  const auto run = test::run_uno_with_vivid_faults(device_, camera_run(device_, trajectory), trajectory,
-                                                   {{"Percentage of Dropped Buffers", 100}}, 0);
+  const auto run = run_with_faults(trajectory, {{"Percentage of Dropped Buffers", 100}}, 0);
   EXPECT_EQ(test::set_vivid_control(device_, "Percentage of Dropped Buffers", 0), "");
-  EXPECT_EQ(run.result.exit_code, 4) << run.result.output;
-  EXPECT_NE(run.result.output.find("camera " + device_ + " delivered no frame within 5000 ms (poll timeout)"),
-            std::string::npos)
-      << run.result.output;
-  expect_run_kept_its_poses(run, trajectory, "stalled run");
+  expect_ended_by_fault(run, device_, "delivered no frame within 5000 ms (poll timeout)", trajectory, "stalled run");
 }
 
 // vb2_queue_error: the queue is dead until streaming stops; uno stops.
 TEST_F(VividTest, AFatalStreamingErrorEndsTheRunWithExit4AndKeepsTheTrajectory) {
   const std::string trajectory = "/tmp/uno_vm_fatal.txt";
-  std::filesystem::remove(trajectory);
-  const auto run = test::run_uno_with_vivid_faults(device_, camera_run(device_, trajectory), trajectory,
-                                                   {{"Inject Fatal Streaming Error"}}, 0);
-  EXPECT_EQ(run.result.exit_code, 4) << run.result.output;
-  EXPECT_NE(run.result.output.find("camera " + device_ + " stopped streaming: the driver reported a fatal error"),
-            std::string::npos)
-      << run.result.output;
-  expect_run_kept_its_poses(run, trajectory, "fatal error run");
+  const auto run = run_with_faults(trajectory, {{"Inject Fatal Streaming Error"}}, 0);
+  expect_ended_by_fault(run, device_, "stopped streaming: the driver reported a fatal error", trajectory,
+                        "fatal error run");
 }
 
 // vivid refuses the next VIDIOC_REQBUFS: asked again, it grants them.
@@ -334,14 +305,9 @@ TEST_F(VividTest, ACameraInUseByAnotherProcessIsExit4NamingIt) {
 // Last: vivid's node is gone after this until every handle on it is closed.
 TEST_F(VividTest, ZzUnpluggedMidStreamEndsTheRunWithExit4AndKeepsTheTrajectory) {
   const std::string trajectory = "/tmp/uno_vm_unplug.txt";
-  std::filesystem::remove(trajectory);
-  const auto run = test::run_uno_with_vivid_faults(device_, camera_run(device_, trajectory), trajectory,
-                                                   {{"Disconnect"}}, kPosesBeforeUnplug);
+  const auto run = run_with_faults(trajectory, {{"Disconnect"}}, kPosesBeforeUnplug);
   EXPECT_GE(test::line_count(test::read_file(trajectory)), kPosesBeforeUnplug);
-  EXPECT_EQ(run.result.exit_code, 4) << run.result.output;
-  EXPECT_NE(run.result.output.find("camera " + device_ + " was lost mid-stream"), std::string::npos)
-      << run.result.output;
-  expect_run_kept_its_poses(run, trajectory, "unplug run");
+  expect_ended_by_fault(run, device_, "was lost mid-stream", trajectory, "unplug run");
 }
 
 }  // namespace
