@@ -172,24 +172,26 @@ TEST(VoSynthetic, StageProfileCountsEveryStageWhereItRan) {
   EXPECT_GT(stage(VoStage::kKlt).total_ms, 0.0);
 }
 
+// The car over `frames` frames through the odometry, `config` at `threads` threads.
+Result<VoRun> run_car(int frames, OdometryConfig config, int threads) {
+  auto sequence = synthetic_sequence(MotionProfile::kCar, frames);
+  if (!sequence) return sequence.error();
+  config.threads = threads;
+  return run_vo(**sequence, config);
+}
+
 // The back-end stage (threads >= 4: the window solve on its own thread,
 // collected at the next frame) gives the inline run's estimates bit for
 // bit; every frame comes out once, in index order, including a keyframe
 // whose solve is still in flight when the stream ends (finish() collects it).
 TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
-  SyntheticConfig sequence_config;
-  sequence_config.profile = MotionProfile::kCar;
-  sequence_config.frames = 30;
+  constexpr int kFrames = 30;
   std::vector<PoseEstimate> inline_estimates;
   for (const int threads : {1, 4}) {
-    auto sequence = SyntheticSequence::create(sequence_config);
-    ASSERT_TRUE(sequence.ok());
-    OdometryConfig config;
-    config.threads = threads;
-    auto run = run_vo(**sequence, config);
+    auto run = run_car(kFrames, OdometryConfig{}, threads);
     ASSERT_TRUE(run.ok()) << run.error().message;
     const std::vector<PoseEstimate>& estimates = run->sink.estimates;
-    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(sequence_config.frames)) << "threads " << threads;
+    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(kFrames)) << "threads " << threads;
     for (std::size_t i = 0; i < estimates.size(); ++i) EXPECT_EQ(estimates[i].index, i) << "threads " << threads;
     EXPECT_TRUE(estimates.back().keyframe) << "car motion makes the last frame a keyframe: finish() must emit it";
     const char* backend = threads == 1 ? "(back-end inline: solve ms p50/p99/max " : "(back-end thread: solve ms p50/p99/max ";
@@ -210,22 +212,17 @@ TEST(VoSynthetic, BackEndThreadGivesTheInlineBitsAndEveryFrameOnce) {
 // keyframes' stored images on whichever thread runs it, and gives the same
 // bits; the summary names the terms that ran.
 TEST(VoSynthetic, PhotometricBackEndGivesTheSameBitsOnEveryThreadCount) {
-  SyntheticConfig sequence_config;
-  sequence_config.profile = MotionProfile::kCar;
-  sequence_config.frames = 12;
+  constexpr int kFrames = 12;
+  OdometryConfig config;
+  config.backend = WindowTerms::kBoth;
   std::vector<PoseEstimate> inline_estimates;
   for (const int threads : {1, 4}) {
-    auto sequence = SyntheticSequence::create(sequence_config);
-    ASSERT_TRUE(sequence.ok());
-    OdometryConfig config;
-    config.threads = threads;
-    config.backend = WindowTerms::kBoth;
-    auto run = run_vo(**sequence, config);
+    auto run = run_car(kFrames, config, threads);
     ASSERT_TRUE(run.ok()) << run.error().message;
     EXPECT_NE(run->summary.find("window terms: both (mean final cost per solve: reprojection "), std::string::npos)
         << run->summary;
     const std::vector<PoseEstimate>& estimates = run->sink.estimates;
-    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(sequence_config.frames));
+    ASSERT_EQ(estimates.size(), static_cast<std::size_t>(kFrames));
     if (threads == 1) {
       inline_estimates = estimates;
       continue;
@@ -260,6 +257,12 @@ void expect_speed_kept(const std::vector<PoseEstimate>& e, std::uint64_t first, 
   }
 }
 
+// What a blackout run counted: re-initialisations, and frames given the prediction only.
+void expect_counted(const VoRun& run, std::uint64_t reinitialisations, std::uint64_t predicted) {
+  EXPECT_EQ(run.stats.reinitialisations, reinitialisations) << run.summary;
+  EXPECT_EQ(run.stats.predicted, predicted) << run.summary;
+}
+
 // The run's ATE after Sim(3) is at most `share` of the path (and printed).
 void expect_ate_within(const VoRun& run, const SyntheticSequence& sequence, std::uint64_t first, std::uint64_t count,
                        double share) {
@@ -283,8 +286,7 @@ TEST(VoSynthetic, ABlankStretchIsBridgedWithoutReinitialisation) {
   auto blackout = run_blackout(kFrames, kFirstBlank, kBlankFrames);
   ASSERT_TRUE(blackout.ok()) << blackout.error().message;
   const VoRun* run = &blackout->run;
-  EXPECT_EQ(run->stats.reinitialisations, 0u) << run->summary;
-  EXPECT_EQ(run->stats.predicted, kBlankFrames) << run->summary;
+  expect_counted(*run, 0, kBlankFrames);
   EXPECT_EQ(run->stats.without_pose, 0u) << run->summary;
   const std::vector<PoseEstimate>& e = run->sink.estimates;
   ASSERT_EQ(e.size(), static_cast<std::size_t>(kFrames));
@@ -310,9 +312,8 @@ TEST(VoSynthetic, ALongBlankStretchIsRelocalisedNotReinitialised) {
   auto blackout = run_blackout(kFrames, kFirstBlank, kBlankFrames);
   ASSERT_TRUE(blackout.ok()) << blackout.error().message;
   const VoRun* run = &blackout->run;
-  EXPECT_EQ(run->stats.reinitialisations, 0u) << run->summary;
+  expect_counted(*run, 0, kBlankFrames);
   EXPECT_EQ(run->stats.relocalisations, 1u) << run->summary;
-  EXPECT_EQ(run->stats.predicted, kBlankFrames) << run->summary;
   expect_ate_within(*run, *blackout->sequence, kFirstBlank, kBlankFrames, 0.01);
 }
 
@@ -340,8 +341,7 @@ TEST(VoSynthetic, LostTrackingCarriesTheSpeedUntilTheReinitialisation) {
   auto blackout = run_blackout(kFrames, kFirstBlank, kBlankFrames);
   ASSERT_TRUE(blackout.ok()) << blackout.error().message;
   const VoRun* run = &blackout->run;
-  EXPECT_EQ(run->stats.reinitialisations, 1u) << run->summary;
-  EXPECT_EQ(run->stats.predicted, static_cast<std::uint64_t>(vo_params::kMaxPredictedFrames)) << run->summary;
+  expect_counted(*run, 1, vo_params::kMaxPredictedFrames);
   // 12 of 80 frames: past kPredictedShareWarning.
   EXPECT_TRUE(predicted_share_exceeded(run->stats));
   EXPECT_NE(run->summary.find("(warning: more than 10 % of the frames)"), std::string::npos) << run->summary;
