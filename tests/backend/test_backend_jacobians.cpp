@@ -21,17 +21,27 @@ void expect_near_rel(const A& analytic, const B& numeric, const char* what) {
       << what << "\nanalytic\n" << analytic << "\nnumeric\n" << numeric;
 }
 
+struct HostAndTarget {
+  SE3 T_host_world;
+  SE3 T_target_world;
+};
+
+// A host pose near the origin and a target a small motion away from it.
+HostAndTarget host_and_target(Prng& prng) {
+  Vec6 xi_w;
+  xi_w.head<3>() = 0.5 * test::unit_vector(prng);
+  xi_w.tail<3>() = 0.2 * test::unit_vector(prng);
+  const SE3 T_host_world = SE3::exp(xi_w);
+  Vec6 xi_rel;
+  xi_rel.head<3>() = test::uniform_vec3(prng, Vec3(-0.4, -0.2, -0.3), Vec3(0.4, 0.2, 0.3));
+  xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
+  return {T_host_world, SE3::exp(xi_rel) * T_host_world};
+}
+
 TEST(BackendJacobians, InverseDepthReprojectionMatchesNumeric) {
   Prng prng(11);
   for (int trial = 0; trial < 50; ++trial) {
-    Vec6 xi_w;
-    xi_w.head<3>() = 0.5 * test::unit_vector(prng);
-    xi_w.tail<3>() = 0.2 * test::unit_vector(prng);
-    const SE3 T_host_world = SE3::exp(xi_w);
-    Vec6 xi_rel;
-    xi_rel.head<3>() = test::uniform_vec3(prng, Vec3(-0.4, -0.2, -0.3), Vec3(0.4, 0.2, 0.3));
-    xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
-    const SE3 T_target_world = SE3::exp(xi_rel) * T_host_world;
+    const auto [T_host_world, T_target_world] = host_and_target(prng);
     const Vec2 xy_host = test::uniform_vec2(prng, -0.5, 0.5);
     const double inv_depth = prng.uniform_in(0.1, 0.5);
     const Vec2 xy_obs = test::uniform_vec2(prng, -0.5, 0.5);
@@ -89,14 +99,7 @@ TEST(BackendJacobians, DepthPriorMatchesNumeric) {
 TEST(BackendJacobians, GeometricMatchesNumeric) {
   Prng prng(13);
   for (int trial = 0; trial < 50; ++trial) {
-    Vec6 xi_w;
-    xi_w.head<3>() = 0.5 * test::unit_vector(prng);
-    xi_w.tail<3>() = 0.2 * test::unit_vector(prng);
-    const SE3 T_host_world = SE3::exp(xi_w);
-    Vec6 xi_rel;
-    xi_rel.head<3>() = test::uniform_vec3(prng, Vec3(-0.4, -0.2, -0.3), Vec3(0.4, 0.2, 0.3));
-    xi_rel.tail<3>() = 0.1 * test::unit_vector(prng);
-    const SE3 T_target_world = SE3::exp(xi_rel) * T_host_world;
+    const auto [T_host_world, T_target_world] = host_and_target(prng);
     const GeometricSamples s{test::uniform_vec2(prng, -0.5, 0.5), prng.uniform_in(1.0, 10.0),
                              prng.uniform_in(1.0, 10.0)};
     const double A_h = prng.uniform_in(0.3, 3.0), B_h = prng.uniform_in(-0.2, 0.2);

@@ -190,15 +190,26 @@ test::SceneSpec ground_ahead() {
   return spec;
 }
 
+// The pose chosen from H for noise-free correspondences: a tight epipolar threshold.
+PlanarPose exact_planar_pose(const Mat3& H, const PlanarScene& s, const std::vector<std::uint8_t>& inliers) {
+  PlanarPoseParams params;
+  params.essential_threshold_sq = 1e-6;
+  return choose_planar_pose(H, s.ref, s.cur, inliers, params);
+}
+
+// The homography fitted to every point of s, and the pose chosen from it.
+void fit_and_choose(const PlanarScene& s, PlanarPose* pose) {
+  Mat3 H;
+  ASSERT_TRUE(fit_homography_dlt(s.ref, s.cur, s.all, H));
+  *pose = exact_planar_pose(H, s, s.all);
+  ASSERT_TRUE(pose->ok);
+}
+
 TEST(PlanarPose, VisibilityPicksTheTrueMotion) {
   const test::SceneSpec spec = slanted_wall();
   const PlanarScene s = homogeneous_scene(spec);
-  Mat3 H;
-  ASSERT_TRUE(fit_homography_dlt(s.ref, s.cur, s.all, H));
-  PlanarPoseParams params;
-  params.essential_threshold_sq = 1e-6;
-  const PlanarPose pose = choose_planar_pose(H, s.ref, s.cur, s.all, params);
-  ASSERT_TRUE(pose.ok);
+  PlanarPose pose;
+  ASSERT_NO_FATAL_FAILURE(fit_and_choose(s, &pose));
   EXPECT_FALSE(pose.ambiguous);
   EXPECT_LT(test::rotation_error_deg(pose.pose.R_cur_ref, spec.R_cur_ref), 1e-6);
   EXPECT_LT(test::direction_error_deg(pose.pose.t_cur_ref, spec.t_cur_ref), 1e-6);
@@ -209,12 +220,8 @@ TEST(PlanarPose, VisibilityPicksTheTrueMotion) {
 TEST(PlanarPose, APurePlaneAheadIsAmbiguous) {
   const test::SceneSpec spec = ground_ahead();
   const PlanarScene s = homogeneous_scene(spec);
-  Mat3 H;
-  ASSERT_TRUE(fit_homography_dlt(s.ref, s.cur, s.all, H));
-  PlanarPoseParams params;
-  params.essential_threshold_sq = 1e-6;
-  const PlanarPose pose = choose_planar_pose(H, s.ref, s.cur, s.all, params);
-  ASSERT_TRUE(pose.ok);
+  PlanarPose pose;
+  ASSERT_NO_FATAL_FAILURE(fit_and_choose(s, &pose));
   EXPECT_TRUE(pose.ambiguous);
   EXPECT_GT(pose.alternative_rotation_deg, 1.0);
 }
@@ -230,9 +237,7 @@ TEST(PlanarPose, OffPlanePointsBreakTheAmbiguity) {
   const Mat3 H = spec.R_cur_ref + spec.t_cur_ref * spec.plane_normal_ref.transpose() / spec.plane_distance_m;
   std::vector<std::uint8_t> on_plane(s.ref.size());
   for (std::size_t i = 0; i < s.ref.size(); ++i) on_plane[i] = homography_sampson_sq(H, s.ref[i], s.cur[i]) < 1e-12;
-  PlanarPoseParams params;
-  params.essential_threshold_sq = 1e-6;
-  const PlanarPose pose = choose_planar_pose(H, s.ref, s.cur, on_plane, params);
+  const PlanarPose pose = exact_planar_pose(H, s, on_plane);
   ASSERT_TRUE(pose.ok);
   EXPECT_FALSE(pose.ambiguous);
   EXPECT_LT(test::rotation_error_deg(pose.pose.R_cur_ref, spec.R_cur_ref), 1e-6);
