@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/det_math.hpp"
 #include "geometry/eigen_dense.hpp"
+#include "geometry/robust_correspondences.hpp"
 
 namespace uno {
 namespace {
@@ -17,14 +17,12 @@ class SampsonProblem {
 
   SampsonProblem(std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, std::span<const std::uint8_t> mask,
                  double cauchy_scale)
-      : x_ref_(x_ref), x_cur_(x_cur), mask_(mask), c2_(cauchy_scale * cauchy_scale) {}
+      : pairs_(x_ref, x_cur, mask, cauchy_scale) {}
 
   double cost(const State& s) const {
     const Mat3 E = essential_from_pose(s.R_cur_ref, s.t_cur_ref);
     double c = 0;
-    for (std::size_t i = 0; i < x_ref_.size(); ++i) {
-      if (mask_[i] != 0) c += loss(essential_sampson_sq(E, x_ref_[i], x_cur_[i]));
-    }
+    pairs_.for_each([&](const Vec3& xr, const Vec3& xc) { c += pairs_.loss(essential_sampson_sq(E, xr, xc)); });
     return 0.5 * c;
   }
 
@@ -44,15 +42,12 @@ class SampsonProblem {
     JtJ.setZero();
     Jtr.setZero();
     double c = 0;
-    for (std::size_t i = 0; i < x_ref_.size(); ++i) {
-      if (mask_[i] == 0) continue;
-      const Vec3& xr = x_ref_[i];
-      const Vec3& xc = x_cur_[i];
+    pairs_.for_each([&](const Vec3& xr, const Vec3& xc) {
       // r = e / sqrt(D), e = xc^T E xr, D = |(E xr)_xy|^2 + |(E^T xc)_xy|^2.
       const Vec3 a = E * xr;
       const Vec3 b = E.transpose() * xc;
       const double D = a.x() * a.x() + a.y() * a.y() + b.x() * b.x() + b.y() * b.y();
-      if (!(D > kMinDenominator)) continue;
+      if (!(D > kMinDenominator)) return;
       const double inv_sqrt_D = 1.0 / std::sqrt(D);
       const double e = xc.dot(a);
       const double r = e * inv_sqrt_D;
@@ -67,11 +62,11 @@ class SampsonProblem {
         J(k) = inv_sqrt_D * xc.dot(dE_xr) - k3 * (a_xy.dot(dE_xr) + b_xy.dot(dEt_xc));
       }
       // Iteratively reweighted: the Cauchy weight rho'(r^2) on r's Gauss-Newton terms.
-      const double w = weight(r * r);
+      const double w = pairs_.weight(r * r);
       JtJ += w * J * J.transpose();
       Jtr += w * J * r;
-      c += loss(r * r);
-    }
+      c += pairs_.loss(r * r);
+    });
     return 0.5 * c;
   }
 
@@ -85,14 +80,8 @@ class SampsonProblem {
   }
 
  private:
-  double loss(double r2) const { return c2_ > 0 ? c2_ * det_log1p(r2 / c2_) : r2; }
-  double weight(double r2) const { return c2_ > 0 ? 1.0 / (1.0 + r2 / c2_) : 1.0; }
-
   static constexpr double kMinDenominator = 1e-300;
-  std::span<const Vec3> x_ref_;
-  std::span<const Vec3> x_cur_;
-  std::span<const std::uint8_t> mask_;
-  double c2_;
+  RobustCorrespondences pairs_;
 };
 
 }  // namespace

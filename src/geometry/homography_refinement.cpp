@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/det_math.hpp"
 #include "geometry/eigen_dense.hpp"
+#include "geometry/robust_correspondences.hpp"
 
 namespace uno {
 namespace {
@@ -60,19 +60,17 @@ class TransferProblem {
 
   TransferProblem(std::span<const Vec3> x_ref, std::span<const Vec3> x_cur, std::span<const std::uint8_t> mask,
                   double cauchy_scale)
-      : x_ref_(x_ref), x_cur_(x_cur), mask_(mask), c2_(cauchy_scale * cauchy_scale) {}
+      : pairs_(x_ref, x_cur, mask, cauchy_scale) {}
 
   double cost(const State& H) const {
     const Mat3 G = H.inverse();
     double c = 0;
-    for (std::size_t i = 0; i < x_ref_.size(); ++i) {
-      if (mask_[i] == 0) continue;
-      const Vec3 p = H * x_ref_[i];
-      const Vec3 q = G * x_cur_[i];
-      if (std::abs(p.z()) < kMinProjectiveDepth || std::abs(q.z()) < kMinProjectiveDepth) continue;
-      c += loss((p.hnormalized() - x_cur_[i].head<2>()).squaredNorm() +
-                (q.hnormalized() - x_ref_[i].head<2>()).squaredNorm());
-    }
+    pairs_.for_each([&](const Vec3& xr, const Vec3& xc) {
+      const Vec3 p = H * xr;
+      const Vec3 q = G * xc;
+      if (std::abs(p.z()) < kMinProjectiveDepth || std::abs(q.z()) < kMinProjectiveDepth) return;
+      c += pairs_.loss((p.hnormalized() - xc.head<2>()).squaredNorm() + (q.hnormalized() - xr.head<2>()).squaredNorm());
+    });
     return 0.5 * c;
   }
 
@@ -82,13 +80,10 @@ class TransferProblem {
     JtJ.setZero();
     Jtr.setZero();
     double c = 0;
-    for (std::size_t i = 0; i < x_ref_.size(); ++i) {
-      if (mask_[i] == 0) continue;
-      const Vec3& xr = x_ref_[i];
-      const Vec3& xc = x_cur_[i];
+    pairs_.for_each([&](const Vec3& xr, const Vec3& xc) {
       const Vec3 p = H * xr;
       const Vec3 q = G * xc;
-      if (std::abs(p.z()) < kMinProjectiveDepth || std::abs(q.z()) < kMinProjectiveDepth) continue;
+      if (std::abs(p.z()) < kMinProjectiveDepth || std::abs(q.z()) < kMinProjectiveDepth) return;
       const Vec2 r_fwd = p.hnormalized() - xc.head<2>();
       const Vec2 r_bwd = q.hnormalized() - xr.head<2>();
       // Forward: dp/dH_ij = e_i xr_j. Backward: d(G xc)/dH_ij = -G e_i q_j.
@@ -104,11 +99,11 @@ class TransferProblem {
       const Eigen::Matrix<double, 4, kDim> J = J9 * B;
       Eigen::Matrix<double, 4, 1> r;
       r << r_fwd, r_bwd;
-      const double w = weight(r.squaredNorm());
+      const double w = pairs_.weight(r.squaredNorm());
       JtJ += w * J.transpose() * J;
       Jtr += w * J.transpose() * r;
-      c += loss(r.squaredNorm());
-    }
+      c += pairs_.loss(r.squaredNorm());
+    });
     return 0.5 * c;
   }
 
@@ -118,13 +113,7 @@ class TransferProblem {
   }
 
  private:
-  double loss(double r2) const { return c2_ > 0 ? c2_ * det_log1p(r2 / c2_) : r2; }
-  double weight(double r2) const { return c2_ > 0 ? 1.0 / (1.0 + r2 / c2_) : 1.0; }
-
-  std::span<const Vec3> x_ref_;
-  std::span<const Vec3> x_cur_;
-  std::span<const std::uint8_t> mask_;
-  double c2_;
+  RobustCorrespondences pairs_;
 };
 
 }  // namespace
