@@ -17,6 +17,7 @@
 #include "support/allocation_counter.hpp"
 #include "support/oracle_expert.hpp"
 #include "uno/tools/synthetic.hpp"
+#include "visual_odometry_run.hpp"
 #include "vo/pair_edges.hpp"
 #include "vo/pair_selection.hpp"
 #include "vo/visual_odometry.hpp"
@@ -263,15 +264,6 @@ TEST(PairEdges, AnAnswerFarFromTheWindowIsGatedAndAFailureGivesNoEdge) {
 
 // ---- the odometry with the graph on ----
 
-std::unique_ptr<SyntheticSequence> sequence_of(MotionProfile profile, int frames) {
-  SyntheticConfig config;
-  config.profile = profile;
-  config.frames = frames;
-  auto sequence = SyntheticSequence::create(config);
-  EXPECT_TRUE(sequence.ok()) << sequence.error().message;
-  return sequence.ok() ? std::move(*sequence) : nullptr;
-}
-
 OdometryConfig graph_config(GraphPolicy graph, int threads = 1) {
   OdometryConfig config;
   config.graph = graph;
@@ -283,16 +275,7 @@ OdometryConfig graph_config(GraphPolicy graph, int threads = 1) {
 VoRun run_with_scorer(SyntheticSequence& sequence, const OdometryConfig& config, PairScorer* scorer) {
   VoRun run;
   VisualOdometry vo(sequence.camera(), nullptr, nullptr, scorer);
-  EXPECT_TRUE(vo.configure(config).ok());
-  for (;;) {
-    auto frame = sequence.next();
-    EXPECT_TRUE(frame.ok());
-    if (!frame.ok() || !frame->has_value()) break;
-    EXPECT_TRUE(vo.process(**frame, run.sink).ok());
-  }
-  EXPECT_TRUE(vo.finish(run.sink).ok());
-  run.stats = vo.stats();
-  run.summary = vo.summary();
+  run_visual_odometry(vo, sequence, config, &run);
   return run;
 }
 
@@ -387,14 +370,7 @@ TEST(VoPairGraph, TrueEdgesPullTheWindowTowardsTheTruth) {
     OracleExpert oracle(sequence->groundtruth(), OracleBehaviour{});
     VoRun run;
     VisualOdometry vo(sequence->camera(), nullptr, &oracle);
-    ASSERT_TRUE(vo.configure(graph_config(graph)).ok());
-    for (;;) {
-      auto frame = sequence->next();
-      ASSERT_TRUE(frame.ok());
-      if (!frame->has_value()) break;
-      ASSERT_TRUE(vo.process(**frame, run.sink).ok());
-    }
-    ASSERT_TRUE(vo.finish(run.sink).ok());
+    ASSERT_NO_FATAL_FAILURE(run_visual_odometry(vo, *sequence, graph_config(graph), &run));
     auto ate = ate_sim3(run.sink.trajectory(), sequence->groundtruth());
     ASSERT_TRUE(ate.ok());
     ate_m[graph == GraphPolicy::kDense] = ate->rmse_m;

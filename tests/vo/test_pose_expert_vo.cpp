@@ -13,6 +13,7 @@
 #include "core/prng.hpp"
 #include "support/oracle_expert.hpp"
 #include "uno/tools/synthetic.hpp"
+#include "visual_odometry_run.hpp"
 #include "vo/visual_odometry.hpp"
 #include "vo_harness.hpp"
 
@@ -21,14 +22,7 @@ namespace {
 
 constexpr double kFocalPx = 500.0;
 
-std::unique_ptr<SyntheticSequence> drone(int frames) {
-  SyntheticConfig config;
-  config.profile = MotionProfile::kDrone;
-  config.frames = frames;
-  auto sequence = SyntheticSequence::create(config);
-  EXPECT_TRUE(sequence.ok()) << sequence.error().message;
-  return sequence.ok() ? std::move(*sequence) : nullptr;
-}
+std::unique_ptr<SyntheticSequence> drone(int frames) { return sequence_of(MotionProfile::kDrone, frames); }
 
 double rotation_angle_rad(const Mat3& R_a, const Mat3& R_b) { return so3_log(R_a.transpose() * R_b).norm(); }
 
@@ -118,10 +112,7 @@ TEST(OracleExpert, FailsAsToldWithAnEmptyMask) {
   EXPECT_EQ(oracle.answers(), 1);
 }
 
-struct ExpertRun {
-  RecordingSink sink;
-  OdometryStats stats;
-  std::string summary;
+struct ExpertRun : VoRun {
   // First frame the odometry tracks (the initialisation frame), if any.
   std::optional<std::uint64_t> first_tracked() const {
     for (const PoseEstimate& e : sink.estimates) {
@@ -134,16 +125,7 @@ struct ExpertRun {
 ExpertRun run_with_expert(SyntheticSequence& sequence, PoseExpert& expert) {
   ExpertRun run;
   VisualOdometry vo(sequence.camera(), nullptr, &expert);
-  EXPECT_TRUE(vo.configure(OdometryConfig{}).ok());
-  for (;;) {
-    auto frame = sequence.next();
-    EXPECT_TRUE(frame.ok());
-    if (!frame.ok() || !frame->has_value()) break;
-    EXPECT_TRUE(vo.process(**frame, run.sink).ok());
-  }
-  EXPECT_TRUE(vo.finish(run.sink).ok());
-  run.stats = vo.stats();
-  run.summary = vo.summary();
+  run_visual_odometry(vo, sequence, OdometryConfig{}, &run);
   return run;
 }
 
