@@ -37,15 +37,14 @@ struct RampImage {
 };
 
 Camera distorted_camera() {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kRadTan;
-  k.fx = 90.0;
-  k.fy = 85.0;
-  k.cx = 49.5;
-  k.cy = 39.5;
-  k.dist = {-0.05, 0.01, 0.001, -0.002, 0.0};
-  k.width = RampImage::kWidth;
-  k.height = RampImage::kHeight;
+  const CameraIntrinsics k{.type = CameraModelType::kRadTan,
+                           .fx = 90.0,
+                           .fy = 85.0,
+                           .cx = 49.5,
+                           .cy = 39.5,
+                           .dist = {-0.05, 0.01, 0.001, -0.002, 0.0},
+                           .width = RampImage::kWidth,
+                           .height = RampImage::kHeight};
   return *Camera::create(k);
 }
 

@@ -18,16 +18,14 @@ struct NamedIntrinsics {
 };
 
 inline CameraIntrinsics euroc_cam0_radtan() {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kRadTan;
-  k.fx = 458.654;
-  k.fy = 457.296;
-  k.cx = 367.215;
-  k.cy = 248.375;
-  k.dist = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05, 0.0};
-  k.width = 752;
-  k.height = 480;
-  return k;
+  return {.type = CameraModelType::kRadTan,
+          .fx = 458.654,
+          .fy = 457.296,
+          .cx = 367.215,
+          .cy = 248.375,
+          .dist = {-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05, 0.0},
+          .width = 752,
+          .height = 480};
 }
 
 inline CameraIntrinsics euroc_cam0_pinhole() {
@@ -40,31 +38,27 @@ inline CameraIntrinsics euroc_cam0_pinhole() {
 // A wide automotive lens with all five coefficients set; its radial profile
 // folds at r = 1.63 (distorted radius 1.08), beyond the image corners (0.92).
 inline CameraIntrinsics wide_radtan_k3() {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kRadTan;
-  k.fx = 718.856;
-  k.fy = 718.856;
-  k.cx = 607.193;
-  k.cy = 185.216;
-  k.dist = {-0.34, 0.16, 0.0012, -0.0004, -0.03};
-  k.width = 1241;
-  k.height = 376;
-  return k;
+  return {.type = CameraModelType::kRadTan,
+          .fx = 718.856,
+          .fy = 718.856,
+          .cx = 607.193,
+          .cy = 185.216,
+          .dist = {-0.34, 0.16, 0.0012, -0.0004, -0.03},
+          .width = 1241,
+          .height = 376};
 }
 
 // TUM-VI cam0 (equidistant, 195 degree lens): image corners see rays at
 // ~113 degrees from the optical axis.
 inline CameraIntrinsics tumvi_cam0_kb() {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kKannalaBrandt;
-  k.fx = 190.97847715128717;
-  k.fy = 190.9733070521226;
-  k.cx = 254.93170605935475;
-  k.cy = 256.8974428996504;
-  k.dist = {0.0034823894022493434, 0.0007150348452162257, -0.0020532361418706202, 0.00020293673591811182, 0.0};
-  k.width = 512;
-  k.height = 512;
-  return k;
+  return {.type = CameraModelType::kKannalaBrandt,
+          .fx = 190.97847715128717,
+          .fy = 190.9733070521226,
+          .cx = 254.93170605935475,
+          .cy = 256.8974428996504,
+          .dist = {0.0034823894022493434, 0.0007150348452162257, -0.0020532361418706202, 0.00020293673591811182, 0.0},
+          .width = 512,
+          .height = 512};
 }
 
 // Test names print the calibration's name, not its bytes.

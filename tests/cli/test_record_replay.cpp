@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include "support/synthetic_config.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/synthetic.hpp"
 
@@ -240,11 +241,7 @@ TEST(CliRecord, UsageErrorsExitTwo) {
 
 TEST(CliRecord, SourceErrorKeepsTheFramesRecordedBeforeIt) {
   ScratchDir dir("cli_record");
-  SyntheticConfig config;
-  config.profile = MotionProfile::kDrone;
-  config.frames = 6;
-  config.width = 160;
-  config.height = 120;
+  const SyntheticConfig config = synthetic_config(MotionProfile::kDrone, 6, 160, 120);
   ASSERT_TRUE(write_synthetic_dataset(config, (dir / "seq").string()).ok());
   write_file(dir / "seq" / "images" / "000003.png", "not a png");
   const auto log = dir / "seq.unolog";

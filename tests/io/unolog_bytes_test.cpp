@@ -18,15 +18,14 @@ namespace {
 
 // radtan 4x2, fx 500, fy 250, cx 1.5, cy 0.5, k1 -0.25, description "ab".
 Camera byte_test_camera() {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kRadTan;
-  k.width = 4;
-  k.height = 2;
-  k.fx = 500.0;
-  k.fy = 250.0;
-  k.cx = 1.5;
-  k.cy = 0.5;
-  k.dist = {-0.25, 0, 0, 0, 0};
+  const CameraIntrinsics k{.type = CameraModelType::kRadTan,
+                           .fx = 500.0,
+                           .fy = 250.0,
+                           .cx = 1.5,
+                           .cy = 0.5,
+                           .dist = {-0.25, 0, 0, 0, 0},
+                           .width = 4,
+                           .height = 2};
   auto camera = Camera::create(k);
   EXPECT_TRUE(camera.ok()) << camera.error().message;
   return *camera;

@@ -8,6 +8,7 @@
 
 #include "io/unolog_reader.hpp"
 #include "io/unolog_writer.hpp"
+#include "support/synthetic_config.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/synthetic.hpp"
 #include "unolog_test_util.hpp"
@@ -36,11 +37,7 @@ bool same_pixels(const ImageView& a, const ImageView& b) {
 }
 
 TEST(UnologRoundTrip, SyntheticSequenceBitForBit) {
-  SyntheticConfig config;
-  config.profile = MotionProfile::kDrone;
-  config.frames = 12;
-  config.width = 160;
-  config.height = 120;
+  const SyntheticConfig config = test::synthetic_config(MotionProfile::kDrone, 12, 160, 120);
   auto recorded = SyntheticSequence::create(config);
   ASSERT_TRUE(recorded.ok()) << recorded.error().message;
   test::ScratchDir dir("unolog");
@@ -109,15 +106,15 @@ TEST(UnologRoundTrip, DistortedCameraIndicesAndTimes) {
 }
 
 TEST(UnologRoundTrip, FisheyeCamera) {
-  CameraIntrinsics k;
-  k.type = CameraModelType::kKannalaBrandt;
-  k.width = 64;
-  k.height = 48;
-  k.fx = 190.97847715128717;
-  k.fy = 190.9733070521226;
-  k.cx = 31.5;
-  k.cy = 23.25;
-  k.dist = {0.0034823894022493434, 0.0007150348452162257, -0.0020532361418706202, 0.00020293673591811182, 0};
+  const CameraIntrinsics k{.type = CameraModelType::kKannalaBrandt,
+                           .fx = 190.97847715128717,
+                           .fy = 190.9733070521226,
+                           .cx = 31.5,
+                           .cy = 23.25,
+                           .dist = {0.0034823894022493434, 0.0007150348452162257, -0.0020532361418706202,
+                                    0.00020293673591811182, 0},
+                           .width = 64,
+                           .height = 48};
   auto camera = Camera::create(k);
   ASSERT_TRUE(camera.ok()) << camera.error().message;
   test::ScratchDir dir("unolog");

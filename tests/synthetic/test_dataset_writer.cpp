@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/synthetic_config.hpp"
 #include "support/test_data.hpp"
 #include "synthetic/depth_png.hpp"
 #include "synthetic_test_util.hpp"
@@ -28,11 +29,7 @@ std::vector<std::string> data_lines(const std::filesystem::path& path) {
 }
 
 SyntheticConfig small_config() {
-  SyntheticConfig c;
-  c.profile = MotionProfile::kCar;
-  c.frames = 3;
-  c.width = 160;
-  c.height = 120;
+  SyntheticConfig c = test::synthetic_config(MotionProfile::kCar, 3, 160, 120);
   c.render_depth = true;
   return c;
 }

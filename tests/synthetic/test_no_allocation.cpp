@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/allocation_counter.hpp"
+#include "support/synthetic_config.hpp"
 #include "uno/tools/synthetic.hpp"
 
 namespace uno {
@@ -10,11 +11,7 @@ namespace {
 
 TEST(SyntheticAllocation, NextAndRenderFrameDoNotAllocate) {
   for (MotionProfile profile : {MotionProfile::kCar, MotionProfile::kDrone, MotionProfile::kHandheld}) {
-    SyntheticConfig c;
-    c.profile = profile;
-    c.frames = 6;
-    c.width = 128;
-    c.height = 96;
+    SyntheticConfig c = test::synthetic_config(profile, 6, 128, 96);
     c.render_depth = true;
     auto created = SyntheticSequence::create(c);
     ASSERT_TRUE(created.ok());

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/synthetic_config.hpp"
 #include "synthetic_test_util.hpp"
 #include "uno/tools/synthetic.hpp"
 
@@ -72,11 +73,7 @@ TEST(SyntheticSequence, DefaultsAndDescription) {
 }
 
 TEST(SyntheticSequence, FocalLengthScalesWithWidth) {
-  SyntheticConfig c;
-  c.profile = MotionProfile::kDrone;
-  c.width = 320;
-  c.height = 240;
-  c.frames = 2;
+  const SyntheticConfig c = test::synthetic_config(MotionProfile::kDrone, 2, 320, 240);
   auto seq = SyntheticSequence::create(c);
   ASSERT_TRUE(seq.ok());
   EXPECT_EQ((*seq)->camera().intrinsics().fx, 250.0);
@@ -86,11 +83,7 @@ TEST(SyntheticSequence, FocalLengthScalesWithWidth) {
 }
 
 TEST(SyntheticSequence, NextIteratesEveryFrameThenEnds) {
-  SyntheticConfig c;
-  c.profile = MotionProfile::kHandheld;
-  c.frames = 4;
-  c.width = 96;
-  c.height = 72;
+  const SyntheticConfig c = test::synthetic_config(MotionProfile::kHandheld, 4, 96, 72);
   auto created = SyntheticSequence::create(c);
   ASSERT_TRUE(created.ok());
   SyntheticSequence& seq = **created;
@@ -166,11 +159,7 @@ TEST(SyntheticSequence, IndependentInstancesRenderIdenticalBytes) {
 }
 
 TEST(SyntheticSequence, SeedChangesTheScene) {
-  SyntheticConfig c;
-  c.profile = MotionProfile::kDrone;
-  c.frames = 1;
-  c.width = 160;
-  c.height = 120;
+  SyntheticConfig c = test::synthetic_config(MotionProfile::kDrone, 1, 160, 120);
   auto a = SyntheticSequence::create(c);
   c.seed = 2;
   auto b = SyntheticSequence::create(c);
