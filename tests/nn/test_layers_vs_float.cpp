@@ -35,14 +35,27 @@ ErrorStats merge(ErrorStats a, const ErrorStats& b) {
   return a;
 }
 
+// The errors of kTrials trials, merged; trial(t) builds trial t's graph and compares it.
+template <typename Trial>
+ErrorStats over_trials(Trial&& trial) {
+  ErrorStats all;
+  for (int t = 0; t < kTrials; ++t) all = merge(all, trial(t));
+  return all;
+}
+
+// Prints a layer's errors and checks the worst against tolerance_lsb.
+void expect_within(const char* layer, const ErrorStats& s, double tolerance_lsb) {
+  report(layer, s);
+  EXPECT_LE(s.max_lsb, tolerance_lsb);
+}
+
 QuantParams random_quant(Prng& prng, float scale) {
   return {scale * static_cast<float>(0.5 + prng.uniform01()), static_cast<std::int32_t>(prng.uniform(101)) - 50};
 }
 
 // conv kernel k, stride s, pad p, activation a, over random channel counts.
 ErrorStats conv_trials(std::int32_t k, std::int32_t s, std::int32_t p, Activation a, bool depthwise) {
-  ErrorStats all;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  return over_trials([&](int trial) {
     RandomWeights rw(1000 + static_cast<std::uint64_t>(trial) * 7 + static_cast<std::uint64_t>(k));
     const std::int32_t cin = 1 + static_cast<std::int32_t>(rw.prng().uniform(24));
     const std::int32_t cout = depthwise ? cin : 1 + static_cast<std::int32_t>(rw.prng().uniform(24));
@@ -58,39 +71,30 @@ ErrorStats conv_trials(std::int32_t k, std::int32_t s, std::int32_t p, Activatio
                   : g.add_conv2d(x, cout, geo, a, rw.make(static_cast<std::size_t>(cout), taps, 0.01f, bias), out_q);
     g.mark_output(y);
     EXPECT_TRUE(g.status().ok()) << g.status().what;
-    all = merge(all, test::int8_vs_float(g, rw.prng()));
-  }
-  return all;
+    return test::int8_vs_float(g, rw.prng());
+  });
 }
 
 TEST(Int8VsFloat, Conv3x3Stride1Pad1) {
-  const ErrorStats s = conv_trials(3, 1, 1, Activation::kNone, false);
-  report("conv 3x3 s1 p1", s);
-  EXPECT_LE(s.max_lsb, kRequantToleranceLsb);
+  expect_within("conv 3x3 s1 p1", conv_trials(3, 1, 1, Activation::kNone, false), kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, Conv3x3Stride2Relu) {
-  const ErrorStats s = conv_trials(3, 2, 1, Activation::kRelu, false);
-  report("conv 3x3 s2 p1 relu", s);
-  EXPECT_LE(s.max_lsb, kRequantToleranceLsb);
+  expect_within("conv 3x3 s2 p1 relu", conv_trials(3, 2, 1, Activation::kRelu, false), kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, Conv1x1Relu6) {
-  const ErrorStats s = conv_trials(1, 1, 0, Activation::kRelu6, false);
-  report("conv 1x1 relu6", s);
-  EXPECT_LE(s.max_lsb, kRequantToleranceLsb);
+  expect_within("conv 1x1 relu6", conv_trials(1, 1, 0, Activation::kRelu6, false), kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, Depthwise3x3) {
   const ErrorStats s1 = conv_trials(3, 1, 1, Activation::kRelu, true);
   const ErrorStats s2 = conv_trials(3, 2, 1, Activation::kNone, true);
-  report("depthwise 3x3 s1/s2", merge(s1, s2));
-  EXPECT_LE(merge(s1, s2).max_lsb, kRequantToleranceLsb);
+  expect_within("depthwise 3x3 s1/s2", merge(s1, s2), kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, Linear) {
-  ErrorStats all;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  const ErrorStats all = over_trials([](int trial) {
     RandomWeights rw(2000 + static_cast<std::uint64_t>(trial));
     const std::int32_t n = 1 + static_cast<std::int32_t>(rw.prng().uniform(300));
     const std::int32_t units = 1 + static_cast<std::int32_t>(rw.prng().uniform(40));
@@ -102,10 +106,9 @@ TEST(Int8VsFloat, Linear) {
     g.mark_output(g.add_linear(x, units, trial % 2 == 0 ? Activation::kNone : Activation::kRelu,
                                rw.make(static_cast<std::size_t>(units), static_cast<std::size_t>(n), 0.01f, 5000),
                                out_q));
-    all = merge(all, test::int8_vs_float(g, rw.prng()));
-  }
-  report("linear", all);
-  EXPECT_LE(all.max_lsb, kRequantToleranceLsb);
+    return test::int8_vs_float(g, rw.prng());
+  });
+  expect_within("linear", all, kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, Pooling) {
@@ -126,15 +129,12 @@ TEST(Int8VsFloat, Pooling) {
       if (kind != 0) avg_all = merge(avg_all, s);
     }
   }
-  report("max pool", max_all);
-  report("average pool (+global)", avg_all);
-  EXPECT_LE(max_all.max_lsb, 1e-4);  // the same grid value; float dequantisation only
-  EXPECT_LE(avg_all.max_lsb, kSingleRoundingToleranceLsb);
+  expect_within("max pool", max_all, 1e-4);  // the same grid value; float dequantisation only
+  expect_within("average pool (+global)", avg_all, kSingleRoundingToleranceLsb);
 }
 
 TEST(Int8VsFloat, ConcatenationWithRequantisation) {
-  ErrorStats all;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  const ErrorStats all = over_trials([](int trial) {
     Prng prng(4000 + static_cast<std::uint64_t>(trial));
     const QuantParams qa = random_quant(prng, 0.05f);
     const QuantParams qb = trial % 3 == 0 ? qa : random_quant(prng, 0.05f);
@@ -144,15 +144,13 @@ TEST(Int8VsFloat, ConcatenationWithRequantisation) {
     const std::int32_t b = g.add_input(Shape{4, 5, 6}, qb);
     const std::int32_t ins[] = {a, b};
     g.mark_output(g.add_concatenation(ins, qo));
-    all = merge(all, test::int8_vs_float(g, prng));
-  }
-  report("concatenation", all);
-  EXPECT_LE(all.max_lsb, kSingleRoundingToleranceLsb);
+    return test::int8_vs_float(g, prng);
+  });
+  expect_within("concatenation", all, kSingleRoundingToleranceLsb);
 }
 
 TEST(Int8VsFloat, Correlation) {
-  ErrorStats all;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  const ErrorStats all = over_trials([](int trial) {
     Prng prng(5000 + static_cast<std::uint64_t>(trial));
     const std::int32_t c = 1 + static_cast<std::int32_t>(prng.uniform(32));
     const QuantParams qa = random_quant(prng, 0.05f);
@@ -164,15 +162,13 @@ TEST(Int8VsFloat, Correlation) {
     const std::int32_t a = g.add_input(Shape{6, 8, c}, qa);
     const std::int32_t b = g.add_input(Shape{6, 8, c}, qb);
     g.mark_output(g.add_correlation(a, b, 1 + trial % 3, qo));
-    all = merge(all, test::int8_vs_float(g, prng));
-  }
-  report("correlation", all);
-  EXPECT_LE(all.max_lsb, kRequantToleranceLsb);
+    return test::int8_vs_float(g, prng);
+  });
+  expect_within("correlation", all, kRequantToleranceLsb);
 }
 
 TEST(Int8VsFloat, GruCell) {
-  ErrorStats all;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  const ErrorStats all = over_trials([](int trial) {
     RandomWeights rw(6000 + static_cast<std::uint64_t>(trial));
     const std::int32_t nx = 1 + static_cast<std::int32_t>(rw.prng().uniform(64));
     const std::int32_t units = 1 + static_cast<std::int32_t>(rw.prng().uniform(48));
@@ -188,10 +184,9 @@ TEST(Int8VsFloat, GruCell) {
     const std::int32_t h = g.add_input(Shape{1, 1, units}, kGruStateQuant);
     g.mark_output(g.add_gru(x, h, units, w));
     EXPECT_TRUE(g.status().ok()) << g.status().what;
-    all = merge(all, test::int8_vs_float(g, rw.prng()));
-  }
-  report("GRU cell", all);
-  EXPECT_LE(all.max_lsb, kGruToleranceLsb);
+    return test::int8_vs_float(g, rw.prng());
+  });
+  expect_within("GRU cell", all, kGruToleranceLsb);
 }
 
 }  // namespace
