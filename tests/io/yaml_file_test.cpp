@@ -31,6 +31,13 @@ void expect_error(const std::string& text, int line, const std::string& what) {
   EXPECT_NE(s.error().message.find(what), std::string::npos) << s.error().message << " (wanted '" << what << "')";
 }
 
+// A text the reader must refuse, the line its error names, and what it says.
+struct BadYaml {
+  const char* text;
+  int line;
+  const char* what;
+};
+
 TEST(YamlFile, ScalarsAndTheirTypes) {
   YamlFile file;
   parse_ok(&file,
@@ -144,30 +151,36 @@ TEST(YamlFile, EmptyDocumentsHaveNoKeys) {
 }
 
 TEST(YamlFile, ErrorsNameTheirLine) {
-  expect_error("a: 1\nb: [1, 2\nc: 3\n", 3, "expected ',' or ']'");
-  expect_error("a: 1\nb: [1, 2\n", 2, "'[' is never closed");
-  expect_error("a: [1, 2}\n", 1, "'}' closes a '['");
-  expect_error("a: [1,, 2]\n", 1, "expected a value");
-  expect_error("a: [1] x\n", 1, "text after the closing bracket");
-  expect_error("a:\n  b: 1\n\tc: 2\n", 3, "tab in the indentation");
-  expect_error("a:\n    b: 1\n  c: 2\n", 3, "indentation matches no enclosing block");
-  expect_error("a: 1\n  b: 2\n", 2, "indentation matches no enclosing block");
-  expect_error("a:\n  - 1\n  b: 2\n", 3, "expected a '- ' item");
-  expect_error("a:\n  b: 1\n  - 2\n", 3, "a '- ' item where a key was expected");
-  expect_error("a: \"open\n", 1, "does not end on its line");
-  expect_error("a: \"\\q\"\n", 1, "escape");
-  expect_error("a: 'x' y\n", 1, "text after the quoted string");
-  expect_error("a: 1\nb: 2\na: 3\n", 3, "key 'a' given twice (first on line 1)");
-  expect_error("m:\n  x: 1\n  x: 2\n", 3, "key 'x' given twice");
-  expect_error("a: &anchor 1\n", 1, "unsupported YAML");
-  expect_error("a: *alias\n", 1, "unsupported YAML");
-  expect_error("a: |\n  text\n", 1, "unsupported YAML");
-  expect_error("- 1\n- 2\n", 1, "unsupported YAML: uno reads a map");
-  expect_error("just text\n", 1, "unsupported YAML");
-  expect_error("a: 1\n---\nb: 2\n", 2, "unsupported YAML: a second document");
-  expect_error("a: 1\n...\nb: 2\n", 3, "unsupported YAML: content after the end");
-  expect_error("%TAG ! x\na: 1\n", 1, "unsupported YAML: a '%' directive");
-  expect_error("a: 1\n%YAML 1.2\n", 2, "unsupported YAML: a '%' directive");
+  const BadYaml cases[] = {
+      {"a: 1\nb: [1, 2\nc: 3\n", 3, "expected ',' or ']'"},
+      {"a: 1\nb: [1, 2\n", 2, "'[' is never closed"},
+      {"a: [1, 2}\n", 1, "'}' closes a '['"},
+      {"a: [1,, 2]\n", 1, "expected a value"},
+      {"a: [1] x\n", 1, "text after the closing bracket"},
+      {"a:\n  b: 1\n\tc: 2\n", 3, "tab in the indentation"},
+      {"a:\n    b: 1\n  c: 2\n", 3, "indentation matches no enclosing block"},
+      {"a: 1\n  b: 2\n", 2, "indentation matches no enclosing block"},
+      {"a:\n  - 1\n  b: 2\n", 3, "expected a '- ' item"},
+      {"a:\n  b: 1\n  - 2\n", 3, "a '- ' item where a key was expected"},
+      {"a: \"open\n", 1, "does not end on its line"},
+      {"a: \"\\q\"\n", 1, "escape"},
+      {"a: 'x' y\n", 1, "text after the quoted string"},
+      {"a: 1\nb: 2\na: 3\n", 3, "key 'a' given twice (first on line 1)"},
+      {"m:\n  x: 1\n  x: 2\n", 3, "key 'x' given twice"},
+      {"a: &anchor 1\n", 1, "unsupported YAML"},
+      {"a: *alias\n", 1, "unsupported YAML"},
+      {"a: |\n  text\n", 1, "unsupported YAML"},
+      {"- 1\n- 2\n", 1, "unsupported YAML: uno reads a map"},
+      {"just text\n", 1, "unsupported YAML"},
+      {"a: 1\n---\nb: 2\n", 2, "unsupported YAML: a second document"},
+      {"a: 1\n...\nb: 2\n", 3, "unsupported YAML: content after the end"},
+      {"%TAG ! x\na: 1\n", 1, "unsupported YAML: a '%' directive"},
+      {"a: 1\n%YAML 1.2\n", 2, "unsupported YAML: a '%' directive"},
+  };
+  for (const BadYaml& c : cases) {
+    SCOPED_TRACE(c.text);
+    expect_error(c.text, c.line, c.what);
+  }
 }
 
 // The shapes OpenCV 4.6's parser looped on (tests/fuzz/corpus/*_fixed*
