@@ -14,23 +14,30 @@
 namespace uno {
 namespace {
 
+// Times solves of *problem, its keyframes and landmarks restored from
+// `start` before each; lm_iters: LM iterations per solve. A failed solve, or
+// with require_converged an unconverged one, is the benchmark's error.
+void time_solves(benchmark::State& state, const BundleProblem& start, BundleProblem* problem, bool require_converged) {
+  BundleAdjuster adjuster;
+  long iterations = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < start.num_keyframes(); ++k) problem->keyframe(k) = start.keyframe(k);
+    for (int l = 0; l < start.num_landmarks(); ++l) problem->landmark(l) = start.landmark(l);
+    const BundleReport report = adjuster.solve(*problem);
+    if (!report.ok || (require_converged && !report.converged)) state.SkipWithError("solve failed");
+    iterations += report.iterations;
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+}
+
 void BM_BundleAdjustK7(benchmark::State& state) {
   const test::BundleScene scene = test::make_bundle_scene(1, {.landmarks = static_cast<int>(state.range(0))});
   auto start = std::make_unique<BundleProblem>();
   test::fill_perturbed_problem(scene, 101, {}, start.get());
   auto problem = std::make_unique<BundleProblem>();
   *problem = *start;
-  BundleAdjuster adjuster;
-  long iterations = 0;
-  for (auto _ : state) {
-    for (int k = 0; k < start->num_keyframes(); ++k) problem->keyframe(k) = start->keyframe(k);
-    for (int l = 0; l < start->num_landmarks(); ++l) problem->landmark(l) = start->landmark(l);
-    const BundleReport report = adjuster.solve(*problem);
-    if (!report.ok || !report.converged) state.SkipWithError("solve failed");
-    iterations += report.iterations;
-    benchmark::DoNotOptimize(report);
-  }
-  state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  time_solves(state, *start, problem.get(), /*require_converged=*/true);
   state.counters["observations"] = static_cast<double>(problem->num_observations());
 }
 BENCHMARK(BM_BundleAdjustK7)->Arg(150)->Arg(300)->Unit(benchmark::kMicrosecond);
@@ -60,17 +67,7 @@ void BM_BundleAdjustK7AffineEdges(benchmark::State& state) {
   }
   auto problem = std::make_unique<BundleProblem>();
   *problem = *start;
-  BundleAdjuster adjuster;
-  long iterations = 0;
-  for (auto _ : state) {
-    for (int k = 0; k < start->num_keyframes(); ++k) problem->keyframe(k) = start->keyframe(k);
-    for (int l = 0; l < start->num_landmarks(); ++l) problem->landmark(l) = start->landmark(l);
-    const BundleReport report = adjuster.solve(*problem);
-    if (!report.ok) state.SkipWithError("solve failed");
-    iterations += report.iterations;
-    benchmark::DoNotOptimize(report);
-  }
-  state.counters["lm_iters"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  time_solves(state, *start, problem.get(), /*require_converged=*/false);
 }
 BENCHMARK(BM_BundleAdjustK7AffineEdges)->Unit(benchmark::kMicrosecond);
 

@@ -66,27 +66,28 @@ void BM_FivePointSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_FivePointSolve);
 
-// Draw 5, solve, score every solution on all 300 points (no early exit:
-// the bound is infinite, the worst case of one iteration).
-void BM_EssentialRansacIteration(benchmark::State& state) {
+// One hypothesise-and-verify step of kStep on the pair, the threshold one
+// pixel: the bound on the best hypothesis starts infinite each time, the
+// worst case of one iteration.
+template <typename Hypothesis, auto kStep>
+void time_ransac_step(benchmark::State& state) {
   const Pair p = make_pair(2);
   Prng prng(3);
   const double thr2 = (1.0 / kFocalPx) * (1.0 / kFocalPx);
   for (auto _ : state) {
-    EssentialHypothesis best;
-    benchmark::DoNotOptimize(essential_ransac_step(p.ref_h, p.cur_h, thr2, prng, best));
+    Hypothesis best;
+    benchmark::DoNotOptimize(kStep(p.ref_h, p.cur_h, thr2, prng, best));
   }
+}
+
+// Draw 5, solve, score every solution on all 300 points (no early exit).
+void BM_EssentialRansacIteration(benchmark::State& state) {
+  time_ransac_step<EssentialHypothesis, essential_ransac_step>(state);
 }
 BENCHMARK(BM_EssentialRansacIteration);
 
 void BM_HomographyRansacIteration(benchmark::State& state) {
-  const Pair p = make_pair(2);
-  Prng prng(3);
-  const double thr2 = (1.0 / kFocalPx) * (1.0 / kFocalPx);
-  for (auto _ : state) {
-    HomographyHypothesis best;
-    benchmark::DoNotOptimize(homography_ransac_step(p.ref_h, p.cur_h, thr2, prng, best));
-  }
+  time_ransac_step<HomographyHypothesis, homography_ransac_step>(state);
 }
 BENCHMARK(BM_HomographyRansacIteration);
 
