@@ -5,14 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "cli/args.hpp"
 #include "cli/camera_height_scale.hpp"
-#include "cli/camera_source.hpp"
 #include "cli/expert_plot.hpp"
 #include "cli/foxglove_output.hpp"
 #include "cli/mavlink_output.hpp"
@@ -30,8 +27,6 @@
 #include "uno/model.hpp"
 #include "uno/no_depth_prior.hpp"
 #include "uno/odometry.hpp"
-#include "uno/tools/eval.hpp"
-#include "uno/tools/odometry_config_io.hpp"
 #include "uno/tools/trajectory_io.hpp"
 
 namespace uno::cli {
