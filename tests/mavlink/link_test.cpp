@@ -9,11 +9,11 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <pty.h>
 
 #include "mavlink_link/link_spec.hpp"
 #include "mavlink_link/mavlink_sink.hpp"
+#include "support/loopback_udp.hpp"
 
 namespace uno::platform {
 namespace {
@@ -48,24 +48,17 @@ PoseEstimate tracked(std::uint64_t index) {
 }
 
 TEST(MavlinkSink, SendsOneDatagramPerFrameAndAHeartbeatFirst) {
-  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
-  ASSERT_GE(rx, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  socklen_t len = sizeof addr;
-  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
-  auto sink = MavlinkSink::open(*parse_link_spec("udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port))),
-                                mavlink::Endpoint{3, 197});
+  test::UdpReceiver rx;
+  ASSERT_NO_FATAL_FAILURE(test::bind_loopback_udp(&rx));
+  auto sink = MavlinkSink::open(*parse_link_spec(rx.link), mavlink::Endpoint{3, 197});
   ASSERT_TRUE(sink.ok()) << sink.error().message;
   for (std::uint64_t i = 0; i < 5; ++i) ASSERT_TRUE((*sink)->write(tracked(i)).ok());
   ASSERT_TRUE((*sink)->flush().ok());
   std::uint8_t datagram[300];
   int odometry = 0, heartbeats = 0;
   timeval timeout{0, 200'000};
-  ::setsockopt(rx, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-  for (ssize_t n; (n = ::recv(rx, datagram, sizeof datagram, 0)) > 0;) {
+  ::setsockopt(rx.fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  for (ssize_t n; (n = ::recv(rx.fd, datagram, sizeof datagram, 0)) > 0;) {
     ASSERT_GE(n, 12);
     EXPECT_EQ(datagram[0], 0xFD);
     EXPECT_EQ(datagram[5], 3);
@@ -75,7 +68,6 @@ TEST(MavlinkSink, SendsOneDatagramPerFrameAndAHeartbeatFirst) {
     }
     (id == 331 ? odometry : heartbeats) += 1;
   }
-  ::close(rx);
   EXPECT_EQ(odometry, 5);
   EXPECT_GE(heartbeats, 1);
   EXPECT_EQ((*sink)->counters().odometry_sent, 5u);
