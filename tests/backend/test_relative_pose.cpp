@@ -22,6 +22,15 @@ SE3 random_se3(Prng& prng, double translation_m, double rotation_rad) {
   return SE3::exp(xi);
 }
 
+// The true poses, all but the first (the gauge) moved by 5 cm and 2 deg.
+std::vector<SE3> perturbed_start(const std::vector<SE3>& T_cam_world, Prng& prng) {
+  std::vector<SE3> start = T_cam_world;
+  for (std::size_t k = 1; k < start.size(); ++k) {
+    start[k] = random_se3(prng, 0.05, 2.0 * std::numbers::pi / 180.0) * start[k];
+  }
+  return start;
+}
+
 TEST(SE3Tangent, LogInvertsExp) {
   Prng prng(71);
   for (int trial = 0; trial < 100; ++trial) {
@@ -80,8 +89,7 @@ void fill_edge_problem(const std::vector<SE3>& truth, const std::vector<SE3>& st
 TEST(BundleAdjusterEdges, EdgesAloneRecoverTheConsistentPoses) {
   const test::BundleScene scene = test::make_bundle_scene(81);
   Prng prng(82);
-  std::vector<SE3> start = scene.T_cam_world;
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] = random_se3(prng, 0.05, 2.0 * std::numbers::pi / 180.0) * start[k];
+  const std::vector<SE3> start = perturbed_start(scene.T_cam_world, prng);
   auto problem = std::make_unique<BundleProblem>();
   fill_edge_problem(scene.T_cam_world, start, nullptr, problem.get());
   const test::PoseError before = test::max_pose_error(*problem, scene.T_cam_world);
@@ -101,8 +109,7 @@ TEST(BundleAdjusterEdges, EdgesAloneRecoverTheConsistentPoses) {
 TEST(BundleAdjusterEdges, InconsistentEdgesReachOneOptimum) {
   const test::BundleScene scene = test::make_bundle_scene(83);
   Prng prng(84);
-  std::vector<SE3> start = scene.T_cam_world;
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] = random_se3(prng, 0.05, 2.0 * std::numbers::pi / 180.0) * start[k];
+  const std::vector<SE3> start = perturbed_start(scene.T_cam_world, prng);
   auto a = std::make_unique<BundleProblem>();
   auto b = std::make_unique<BundleProblem>();
   Prng noise_a(85), noise_b(85);

@@ -197,8 +197,9 @@ PlanarPose exact_planar_pose(const Mat3& H, const PlanarScene& s, const std::vec
   return choose_planar_pose(H, s.ref, s.cur, inliers, params);
 }
 
-// The homography fitted to every point of s, and the pose chosen from it.
-void fit_and_choose(const PlanarScene& s, PlanarPose* pose) {
+// The homography fitted to every point of the spec's scene, and the pose chosen from it.
+void fit_and_choose(const test::SceneSpec& spec, PlanarPose* pose) {
+  const PlanarScene s = homogeneous_scene(spec);
   Mat3 H;
   ASSERT_TRUE(fit_homography_dlt(s.ref, s.cur, s.all, H));
   *pose = exact_planar_pose(H, s, s.all);
@@ -207,9 +208,8 @@ void fit_and_choose(const PlanarScene& s, PlanarPose* pose) {
 
 TEST(PlanarPose, VisibilityPicksTheTrueMotion) {
   const test::SceneSpec spec = slanted_wall();
-  const PlanarScene s = homogeneous_scene(spec);
   PlanarPose pose;
-  ASSERT_NO_FATAL_FAILURE(fit_and_choose(s, &pose));
+  ASSERT_NO_FATAL_FAILURE(fit_and_choose(spec, &pose));
   EXPECT_FALSE(pose.ambiguous);
   EXPECT_LT(test::rotation_error_deg(pose.pose.R_cur_ref, spec.R_cur_ref), 1e-6);
   EXPECT_LT(test::direction_error_deg(pose.pose.t_cur_ref, spec.t_cur_ref), 1e-6);
@@ -219,9 +219,8 @@ TEST(PlanarPose, VisibilityPicksTheTrueMotion) {
 
 TEST(PlanarPose, APurePlaneAheadIsAmbiguous) {
   const test::SceneSpec spec = ground_ahead();
-  const PlanarScene s = homogeneous_scene(spec);
   PlanarPose pose;
-  ASSERT_NO_FATAL_FAILURE(fit_and_choose(s, &pose));
+  ASSERT_NO_FATAL_FAILURE(fit_and_choose(spec, &pose));
   EXPECT_TRUE(pose.ambiguous);
   EXPECT_GT(pose.alternative_rotation_deg, 1.0);
 }
