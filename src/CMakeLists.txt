@@ -71,7 +71,7 @@ foreach(area ${uno_estimator_areas} nn_networks)
 endforeach()
 
 # ---- the tools: area -> the areas it may include -------------------------------
-#   io        -> core camera          (+ libpng, libjpeg)
+#   io        -> core camera pipeline (+ libpng, libjpeg; pipeline: the slot mailbox of the MCAP frame copies)
 #   eval      -> core camera frontend pose   (focal consistency: KLT, triangulation)
 #   dataset   -> core camera io eval  (ground truth through the trajectory reader)
 #   synthetic -> core camera io

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "foxglove_ws/live_frame_json.hpp"
-#include "io/foxglove_json.hpp"
-
 namespace uno::platform {
 namespace {
 
@@ -112,21 +109,8 @@ std::size_t format_advertise(char* out, std::size_t capacity) {
       ++at;
     }
   };
-  struct Advertised {
-    LiveChannel id;
-    std::string_view topic, schema_name, schema;
-  };
-  const Advertised channels[] = {
-      {LiveChannel::kPose, "/uno/pose", "foxglove.PoseInFrame", io::kPoseInFrameSchema},
-      {LiveChannel::kPath, "/uno/path", "foxglove.PosesInFrame", io::kPosesInFrameSchema},
-      {LiveChannel::kState, "/uno/state", "uno.TrackingState", io::kTrackingStateSchema},
-      {LiveChannel::kImage, "/uno/image", "foxglove.RawImage", kRawImageSchema},
-      {LiveChannel::kFeatures, "/uno/features", "foxglove.ImageAnnotations", kImageAnnotationsSchema},
-      {LiveChannel::kCalibration, "/uno/camera_info", "foxglove.CameraCalibration", kCameraCalibrationSchema},
-      {LiveChannel::kStages, "/uno/stages", "uno.StageTimes", kStageTimesSchema},
-  };
   put(R"({"op":"advertise","channels":[)", false);
-  for (const Advertised& c : channels) {
+  for (const io::FoxgloveChannelSpec& c : io::foxglove_channels()) {
     char head[160];
     std::snprintf(head, sizeof head, R"(%s{"id":%u,"topic":"%.*s","encoding":"json","schemaName":"%.*s",)",
                   c.id == LiveChannel::kPose ? "" : ",", static_cast<unsigned>(c.id), static_cast<int>(c.topic.size()),

@@ -10,20 +10,13 @@
 #include <cstdint>
 #include <string_view>
 
+#include "io/foxglove_channels.hpp"
+
 namespace uno::platform {
 
-// uno's channels; their ids are the values.
-enum class LiveChannel : std::uint32_t {
-  kPose = 1,   // /uno/pose, foxglove.PoseInFrame: every frame with a pose
-  kPath = 2,   // /uno/path, foxglove.PosesInFrame: the path so far, at most once a second
-  kState = 3,  // /uno/state, uno.TrackingState: every frame
-  // From the VO thread's frame copies, at most every kLiveImagePeriod (live_frame.hpp):
-  kImage = 4,        // /uno/image, foxglove.RawImage: the frame, downsampled, mono8
-  kFeatures = 5,     // /uno/features, foxglove.ImageAnnotations: the tracked features over it
-  kCalibration = 6,  // /uno/camera_info, foxglove.CameraCalibration: of the sent image
-  kStages = 7,       // /uno/stages, uno.StageTimes: CPU ms per frame of each VO stage
-};
-inline constexpr std::size_t kLiveChannelCount = 7;
+// uno's channels (io/foxglove_channels.hpp: shared with the MCAP file); their ids are the values.
+using LiveChannel = io::FoxgloveChannel;
+inline constexpr std::size_t kLiveChannelCount = io::kFoxgloveChannelCount;
 
 // Subscriptions one client request can carry.
 inline constexpr std::size_t kMaxRequestSubscriptions = 16;

@@ -22,7 +22,7 @@ constexpr int kListenBacklog = 8;
 // syscall, and on a busy board a switch to the sender) per frame on the
 // VO's path, for at most this much more latency in the viewer.
 constexpr int kSenderPeriodMs = 20;
-constexpr std::size_t kTextBytes = 512;  // a pose, state or stage-times text (~300-400 characters)
+constexpr std::size_t kTextBytes = 512;  // a pose or state text (~200 characters)
 
 std::int64_t thread_cpu_ns() {
   timespec t{};
@@ -87,19 +87,11 @@ FoxgloveServer::FoxgloveServer(int listen_fd, int wake_fd, const ListenSpec& spe
       wake_fd_(wake_fd),
       spec_(spec),
       port_(port),
-      image_size_(live_image_size(camera.width, camera.height)),
-      calibration_(scaled_calibration(camera, image_size_)) {
+      encoder_(camera),
+      latest_{&encoder_.image(), &encoder_.features(), &encoder_.calibration()} {
   spec_.port = port;
   for (std::size_t i = 0; i < kMaxLiveClients; ++i) clients_.push_back(std::make_unique<LiveClient>(path_, latest_));
-  frames_queue_.for_each_slot([&camera](LiveFrame& slot) { slot.configure(camera.width, camera.height); });
-  image_px_.resize(static_cast<std::size_t>(image_size_.width) * static_cast<std::size_t>(image_size_.height));
-  column_sums_.resize(static_cast<std::size_t>(std::max(camera.width, 0)));
-  latest_.image.text.resize(kRawImageTextBytes);
-  latest_.features.text.resize(kAnnotationsTextBytes);
-  latest_.calibration.text.resize(kCalibrationTextBytes);
-  // The calibration is there for a client that subscribes before the first image.
-  latest_.calibration.bytes = format_camera_calibration(0, calibration_, latest_.calibration.text.data(),
-                                                        latest_.calibration.text.size());
+  frames_queue_.for_each_slot([&camera](io::LiveFrame& slot) { slot.configure(camera.width, camera.height); });
   thread_ = std::thread([this] { run(); });
 }
 
@@ -123,17 +115,11 @@ void FoxgloveServer::offer_frame(const Frame& frame, const Odometry& odometry) {
   if (frame_subscribers_.load(std::memory_order_relaxed) == 0) return;
   const auto now = std::chrono::steady_clock::now();
   if (now < next_frame_due_) return;
-  LiveFrame* slot = frames_queue_.claim();
+  io::LiveFrame* slot = frames_queue_.claim();
   if (slot == nullptr) return;
-  next_frame_due_ = now + kLiveImagePeriod;
+  next_frame_due_ = now + io::kLiveImagePeriod;
   // A frame of another size than the camera's (not expected) leaves the slot as it was: the previous image again.
-  if (slot->copy_image(frame.image)) {
-    slot->index = frame.index;
-    slot->t_ns = frame.t_ns;
-    slot->feature_count = odometry.tracked_features(slot->features);
-    slot->stages = odometry.stage_profile();
-    slot->frames = odometry.stats().frames;
-  }
+  slot->capture(frame, odometry);
   frames_queue_.publish();
 }
 
@@ -179,7 +165,7 @@ void FoxgloveServer::run() {
     if (now >= next_path_ && path_.version() != path_version_sent_) {
       for (auto& c : clients_) c->request_path();
       path_version_sent_ = path_.version();
-      next_path_ = now + kPathPeriod;
+      next_path_ = now + io::kPathPeriod;
     }
     for (std::size_t i = 0; i < kMaxLiveClients; ++i) {
       LiveClient& c = *clients_[i];
@@ -209,35 +195,21 @@ void FoxgloveServer::drain_estimates() {
 }
 
 void FoxgloveServer::drain_frames() {
-  while (const LiveFrame* frame = frames_queue_.take()) {
+  while (const io::LiveFrame* frame = frames_queue_.take()) {
     if (frame->frames > 0) publish_frame(*frame);
     frames_queue_.release();
   }
 }
 
 // Formats the image channels once; each client sends them when it can.
-void FoxgloveServer::publish_frame(const LiveFrame& frame) {
-  const auto t_ns = static_cast<std::uint64_t>(frame.t_ns < 0 ? 0 : frame.t_ns);
-  downsample(frame.pixels, frame.width, frame.height, image_size_, column_sums_, image_px_);
-  LatestMessage& image = latest_.image;
-  image.bytes = format_raw_image(t_ns, image_size_, image_px_, image.text.data(), image.text.size());
-  LatestMessage& features = latest_.features;
-  features.bytes = format_image_annotations(t_ns, std::span(frame.features.data(), frame.feature_count),
-                                            static_cast<double>(image_size_.width) / frame.width,
-                                            static_cast<double>(image_size_.height) / frame.height,
-                                            features.text.data(), features.text.size());
-  LatestMessage& calibration = latest_.calibration;
-  calibration.bytes = format_camera_calibration(t_ns, calibration_, calibration.text.data(), calibration.text.size());
-  image.t_ns = features.t_ns = calibration.t_ns = t_ns;
-  char text[kTextBytes];
-  const std::size_t n = format_stage_times(stage_times_since(stages_sent_, frames_sent_at_, frame), text, sizeof text);
-  stages_sent_ = frame.stages;
-  frames_sent_at_ = frame.frames;
+void FoxgloveServer::publish_frame(const io::LiveFrame& frame) {
+  encoder_.encode(frame);
+  const io::EncodedMessage& stages = encoder_.stages();
   for (auto& c : clients_) {
     c->request_latest(LiveChannel::kImage);
     c->request_latest(LiveChannel::kFeatures);
     c->request_latest(LiveChannel::kCalibration);
-    if (n > 0) c->publish(LiveChannel::kStages, t_ns, {text, n});
+    if (stages.bytes > 0) c->publish(LiveChannel::kStages, stages.t_ns, stages.view());
   }
   images_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -268,7 +240,7 @@ void FoxgloveServer::serve_flush(std::chrono::steady_clock::time_point now) {
   if (path_.version() != path_version_sent_) {
     for (auto& c : clients_) c->request_path();
     path_version_sent_ = path_.version();
-    next_path_ = now + kPathPeriod;
+    next_path_ = now + io::kPathPeriod;
   }
   for (const auto& c : clients_) {
     if (!c->idle()) return;

@@ -10,12 +10,13 @@
 // image channels, at most every kLiveImagePeriod and only while a client
 // subscribes to them: it copies the frame's pixels, tracked features and
 // stage profile into one of kLiveFrameSlots preallocated slots
-// (live_frame.hpp); the sender downsamples, encodes and sends.
+// (io/live_frame.hpp); the sender encodes (io/live_frame_encoder.hpp, as
+// the MCAP file does) and sends.
 //
 // The sender thread owns everything else: the listening socket, up to
 // kMaxLiveClients connections (live_client.hpp: each a bounded ring that
 // drops its oldest frame for a slow client), the path so far
-// (path_store.hpp, sent at most once per kPathPeriod), the latest image
+// (io/path_store.hpp, sent at most once per kPathPeriod), the latest image
 // messages (latest_message.hpp). It serves the Foxglove WebSocket protocol
 // (foxglove.websocket.v1): serverInfo, an advertise of the channels of
 // foxglove_protocol.hpp (JSON, JSON Schema), subscribe and unsubscribe,
@@ -34,9 +35,9 @@
 #include "foxglove_ws/latest_message.hpp"
 #include "foxglove_ws/listen_spec.hpp"
 #include "foxglove_ws/live_client.hpp"
-#include "foxglove_ws/live_frame.hpp"
-#include "foxglove_ws/live_frame_json.hpp"
-#include "foxglove_ws/path_store.hpp"
+#include "io/live_frame.hpp"
+#include "io/live_frame_encoder.hpp"
+#include "io/path_store.hpp"
 #include "pipeline/slot_mailbox.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/frame.hpp"
@@ -47,7 +48,6 @@ namespace uno::platform {
 
 inline constexpr std::size_t kFoxgloveQueueSlots = 64;
 inline constexpr std::size_t kMaxLiveClients = 4;
-inline constexpr std::chrono::milliseconds kPathPeriod{1000};
 // flush() waits at most this long for the clients to take what is queued.
 inline constexpr std::chrono::milliseconds kLiveFlushTimeout{2000};
 
@@ -93,7 +93,7 @@ class FoxgloveServer final : public PoseSink {
   void run();
   void drain_estimates();
   void drain_frames();
-  void publish_frame(const LiveFrame& frame);
+  void publish_frame(const io::LiveFrame& frame);
   void accept_clients();
   void serve_flush(std::chrono::steady_clock::time_point now);
   void update_counters();
@@ -102,22 +102,17 @@ class FoxgloveServer final : public PoseSink {
   ListenSpec spec_;
   int port_;
   // Sender thread only.
-  PathStore path_;
+  io::PathStore path_;
   std::vector<std::unique_ptr<LiveClient>> clients_;
   std::size_t path_version_sent_ = 0;
   std::chrono::steady_clock::time_point next_path_{};
   std::uint64_t flush_served_ = 0;
-  LiveImageSize image_size_;
-  LiveCalibration calibration_;
-  LatestMessages latest_;
-  std::vector<std::uint8_t> image_px_;      // the downsampled image
-  std::vector<std::uint32_t> column_sums_;  // downsample() scratch
-  StageProfile stages_sent_{};              // the last sample's profile (stage times are differences)
-  std::uint64_t frames_sent_at_ = 0;        // and its frame count
+  io::LiveFrameEncoder encoder_;
+  LatestMessages latest_;  // the encoder's
   // VO thread only.
   std::chrono::steady_clock::time_point next_frame_due_{};
   pipeline::SlotMailbox<PoseEstimate, kFoxgloveQueueSlots> estimates_queue_;  // write() -> sender
-  pipeline::SlotMailbox<LiveFrame, kLiveFrameSlots> frames_queue_;            // offer_frame() -> sender
+  pipeline::SlotMailbox<io::LiveFrame, io::kLiveFrameSlots> frames_queue_;    // offer_frame() -> sender
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> flush_requested_{0}, flush_done_{0};
   std::atomic<int> pose_subscribers_{0};

@@ -13,7 +13,7 @@
 
 namespace uno::platform {
 
-LiveClient::LiveClient(const PathStore& path, const LatestMessages& latest)
+LiveClient::LiveClient(const io::PathStore& path, const LatestMessages& latest)
     : path_(path), latest_(latest), in_(kClientRequestBytes), out_(kLargeFrameBytes), queue_(kClientQueueFrames) {}
 
 void LiveClient::attach(int fd) {

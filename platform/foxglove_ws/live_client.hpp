@@ -20,8 +20,8 @@
 
 #include "foxglove_ws/foxglove_protocol.hpp"
 #include "foxglove_ws/latest_message.hpp"
-#include "foxglove_ws/path_store.hpp"
 #include "foxglove_ws/websocket_frame.hpp"
+#include "io/path_store.hpp"
 
 namespace uno::platform {
 
@@ -42,7 +42,7 @@ struct LiveClientCounters {
 class LiveClient {
  public:
   // path, latest: the server's, read when sending (same thread).
-  LiveClient(const PathStore& path, const LatestMessages& latest);
+  LiveClient(const io::PathStore& path, const LatestMessages& latest);
 
   bool connected() const { return fd_ >= 0; }
   int fd() const { return fd_; }
@@ -89,7 +89,7 @@ class LiveClient {
   std::size_t latest_pending_count() const;
   void send_control(WsOpcode opcode, std::span<const std::uint8_t> payload);
 
-  const PathStore& path_;
+  const io::PathStore& path_;
   const LatestMessages& latest_;
   int fd_ = -1;
   bool open_ = false;             // the handshake is done

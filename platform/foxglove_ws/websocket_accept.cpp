@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "foxglove_ws/base64.hpp"
+#include "io/base64.hpp"
 
 namespace uno::platform {
 namespace {
@@ -68,7 +68,7 @@ AcceptKey websocket_accept(std::string_view client_key) {
   std::memcpy(joined + key_bytes, kHandshakeGuid.data(), kHandshakeGuid.size());
   const auto digest = sha1(std::string_view(joined, key_bytes + kHandshakeGuid.size()));
   AcceptKey out{};
-  out[base64_encode(digest, out.data())] = '\0';
+  out[io::base64_encode(digest, out.data())] = '\0';
   return out;
 }
 

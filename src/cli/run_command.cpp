@@ -97,14 +97,17 @@ int fail_keeping_partial(std::FILE* err, const Error& error, const std::string& 
 
 // The VO stage: the Odometry facade, the progress line (printed from the
 // VO thread: it is the one that knows the odometry's counters) and the
-// live view's frame copy (the frame and its tracks are there only now).
+// frame copies of the live view and the MCAP file (the frame and its
+// tracks are there only now).
 class OdometryStage final : public pipeline::FrameProcessor {
  public:
-  OdometryStage(Odometry& odometry, std::FILE* progress, std::optional<std::uint64_t> total, FoxgloveOutput* live_view)
-      : odometry_(odometry), progress_(progress), total_(total), live_view_(live_view) {}
+  OdometryStage(Odometry& odometry, std::FILE* progress, std::optional<std::uint64_t> total, FoxgloveOutput* live_view,
+                io::McapPoseSink* recording)
+      : odometry_(odometry), progress_(progress), total_(total), live_view_(live_view), recording_(recording) {}
   Status process(const Frame& frame, PoseSink& sink) override {
     UNO_TRY(odometry_.process(frame, sink));
     if (live_view_ != nullptr) live_view_->offer_frame(frame, odometry_);
+    if (recording_ != nullptr) recording_->offer_frame(frame, odometry_);
     if (progress_ != nullptr) print_progress(progress_, odometry_.stats().frames, total_, odometry_.stats());
     return ok_status();
   }
@@ -114,7 +117,8 @@ class OdometryStage final : public pipeline::FrameProcessor {
   Odometry& odometry_;
   std::FILE* progress_;
   std::optional<std::uint64_t> total_;
-  FoxgloveOutput* live_view_;  // not owned; may be nullptr
+  FoxgloveOutput* live_view_;    // not owned; may be nullptr
+  io::McapPoseSink* recording_;  // not owned; may be nullptr
 };
 
 // Everything one run needs, opened before the first frame so that a bad
@@ -131,6 +135,8 @@ struct RunSession {
   std::unique_ptr<MavlinkOutput> mavlink;    // --mavlink; declared before the sink that writes to it
   std::unique_ptr<FoxgloveOutput> foxglove;  // --foxglove; likewise
   std::unique_ptr<RunSink> sink;
+  io::McapPoseSink* mcap = nullptr;  // --out RUN.mcap: the sink's file (owned by it), for the frame copies
+  std::string mcap_summary;          // what it wrote, kept when the file is closed
 };
 
 // A model with the pose networks drives the odometry's experts; one with
@@ -169,14 +175,17 @@ Status open_depth_prior(const RunOptions& options, RunSession& session) {
 // --out: MCAP by its suffix, else TUM / KITTI text; none without --out.
 // Written as OUT.partial, renamed onto OUT when the run completes
 // (io/partial_output.hpp).
-Result<std::unique_ptr<PoseSink>> open_output_file(const RunOptions& options) {
+// An MCAP file is also left in *mcap (it takes the frame copies).
+Result<std::unique_ptr<PoseSink>> open_output_file(const RunOptions& options, const CameraIntrinsics& camera,
+                                                   io::McapPoseSink** mcap) {
   const std::string staged = io::partial_path(options.out_path);
   if (io::is_mcap_path(options.out_path)) {
-    auto sink = io::McapPoseSink::open(staged);
+    auto sink = io::McapPoseSink::open(staged, camera);
     if (!sink) {
       std::remove(staged.c_str());  // a run that cannot start leaves nothing behind
       return sink.error();
     }
+    *mcap = sink->get();
     return std::unique_ptr<PoseSink>(std::move(*sink));
   }
   if (options.out_path.empty()) return std::unique_ptr<PoseSink>();
@@ -220,7 +229,7 @@ Result<RunSession> open_session(const RunOptions& options, std::FILE* err) {
   }
   // The output file is opened last: a run that cannot start leaves no
   // OUT.partial behind (and OUT is only ever replaced by a complete run).
-  auto file = open_output_file(options);
+  auto file = open_output_file(options, source.camera().intrinsics(), &session.mcap);
   if (!file) return file.error();
   const std::optional<std::uint64_t> groundtruth_frames = session.opened.groundtruth
                                                               ? std::optional<std::uint64_t>(session.total.value_or(0))
@@ -241,7 +250,7 @@ struct TimedReport {
 Result<TimedReport> run_session(RunSession& session, const RunOptions& options, std::FILE* err) {
   const bool progress = !options.quiet && isatty(fileno(err));
   const auto start = std::chrono::steady_clock::now();
-  OdometryStage stage(*session.odometry, progress ? err : nullptr, session.total, session.foxglove.get());
+  OdometryStage stage(*session.odometry, progress ? err : nullptr, session.total, session.foxglove.get(), session.mcap);
   pipeline::PipelineOptions pipeline_options{options.config.threads, session.total};
   pipeline_options.stage_hook = session.realtime.get();
 #ifndef UNO_HAVE_REALTIME
@@ -279,6 +288,7 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   if (const auto& scale = session.sink->scale()) print_scale(out, *scale);
   if (session.mavlink) std::fprintf(out, "mavlink: %s\n", session.mavlink->summary().c_str());
   if (session.foxglove) std::fprintf(out, "foxglove: %s\n", session.foxglove->summary().c_str());
+  if (!session.mcap_summary.empty()) std::fprintf(out, "mcap: %s\n", session.mcap_summary.c_str());
   const Trajectory& estimate = session.sink->trajectory();
   if (session.opened.groundtruth && !estimate.empty()) {
     print_evaluation(out, estimate, *session.opened.groundtruth, session.sink->scale().has_value());
@@ -302,7 +312,9 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
     if (options->foxglove.wait_client) session->foxglove->wait_for_client();
   }
   auto timed = run_session(*session, *options, err);
+  if (session->mcap != nullptr) session->mcap_summary = session->mcap->summary();
   session->sink->close_file();
+  session->mcap = nullptr;  // closed with the file
   if (!timed) return fail_keeping_partial(err, timed.error(), options->out_path);
   // An input failure (a cut-short log, a camera lost) ends the run cleanly:
   // its trajectory is complete up to the failure and becomes OUT.

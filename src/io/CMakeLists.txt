@@ -31,5 +31,11 @@ target_sources(uno_io PRIVATE
   odometry_config_yaml.cpp
   mcap_writer.cpp
   mcap_pose_sink.cpp
-  foxglove_json.cpp)
-target_link_libraries(uno_io PUBLIC uno_core PRIVATE uno_camera PNG::PNG JPEG::JPEG)
+  foxglove_json.cpp
+  foxglove_channels.cpp
+  base64.cpp
+  live_frame.cpp
+  live_frame_json.cpp
+  live_frame_encoder.cpp)
+# uno_pipeline: the slot mailbox (header only) that hands the MCAP file's frame copies to the output stage.
+target_link_libraries(uno_io PUBLIC uno_core PRIVATE uno_camera uno_pipeline PNG::PNG JPEG::JPEG)

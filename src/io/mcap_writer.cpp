@@ -19,6 +19,9 @@ enum Opcode : std::uint8_t {
   kDataEnd = 0x0F,
 };
 
+// A message record without its data: opcode, length, channel, sequence, two times.
+constexpr std::size_t kMessageRecordBytes = 1 + 8 + 2 + 4 + 8 + 8;
+
 // Little-endian appends (MCAP's byte order); the vectors' capacity is
 // reserved at open, so on the message path these never allocate.
 void put_u8(std::vector<std::uint8_t>& out, std::uint8_t v) { out.push_back(v); }
@@ -64,7 +67,7 @@ Result<std::unique_ptr<McapWriter>> McapWriter::open(const std::string& path) {
 
 McapWriter::McapWriter(CFile file, std::string path) : file_(std::move(file)), path_(std::move(path)) {
   record_.reserve(64 * 1024);
-  chunk_.reserve(kChunkMessages * (kMaxMessageBytes + 64));
+  chunk_.reserve(kChunkBytes);
   for (auto& entries : chunk_entries_) entries.reserve(kChunkMessages);
   chunk_indexes_.reserve(kMaxChunkIndexes);
 }
@@ -126,6 +129,7 @@ Status McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time_ns, st
   if (closed_ || channel_id == 0 || channel_id > channels_.size() || data.size() > kMaxMessageBytes) {
     return runtime_error(path_ + ": message on a closed file, an unknown channel, or too large");
   }
+  if (chunk_.size() + kMessageRecordBytes + data.size() > kChunkBytes) UNO_TRY(flush_chunk());
   const std::size_t offset = chunk_.size();
   const std::size_t at = begin_record(chunk_, kMessage);
   put_u16(chunk_, channel_id);

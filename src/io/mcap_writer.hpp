@@ -4,11 +4,13 @@
 // indexes; at close() the summary (schemas, channels, statistics, chunk
 // indexes, summary offsets, with its CRC) and the footer.
 //
-// Why chunks of at most kChunkMessages: a chunk reaches the file (fflush)
-// as soon as it is full, so a power loss costs at most the messages of the
-// chunk being filled; a reader streaming a file cut anywhere gets every
-// complete chunk before the cut (tests/mcap). No compression: the payloads
-// are small JSON texts, and a board's CPU is better spent on the odometry.
+// Why chunks of at most kChunkMessages and kChunkBytes: a chunk reaches the
+// file (fflush) as soon as it is full, so a power loss costs at most the
+// messages of the chunk being filled (under a second of a run); a reader
+// streaming a file cut anywhere gets every complete chunk before the cut
+// (tests/mcap). No compression: most payloads are short JSON texts, the
+// images base64 that a general compressor would gain little on, and a
+// board's CPU is better spent on the odometry.
 //
 // No allocation after open(): the chunk buffer, the message indexes and the
 // chunk indexes are reserved there. Beyond kMaxChunkIndexes chunks (an hour at
@@ -34,7 +36,10 @@ namespace uno::io {
 class McapWriter {
  public:
   static constexpr std::size_t kChunkMessages = 64;
-  static constexpr std::size_t kMaxMessageBytes = 4096;
+  // A chunk is written before a message would take its records past this.
+  static constexpr std::size_t kChunkBytes = 512 * 1024;
+  // The largest message: the path (~200 kB) or an image (~103 kB).
+  static constexpr std::size_t kMaxMessageBytes = 256 * 1024;
   static constexpr std::size_t kMaxChannels = 8;
   static constexpr std::size_t kMaxChunkIndexes = 4096;  // 262144 messages: over an hour at 30 Hz
 

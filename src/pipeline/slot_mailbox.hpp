@@ -66,7 +66,14 @@ class SlotMailbox {
     refused_.fetch_add(1, std::memory_order_relaxed);
     return nullptr;
   }
-  // Hands the slot of the last claim() to the reader.
+  // A free slot only, never a queued one: nullptr when the reader holds or
+  // has queued every slot. For a writer that would rather wait a frame than
+  // lose what is queued (a recording: the MCAP file's frame copies).
+  Slot* claim_free() {
+    if (auto index = free_.try_pop()) return hold(*index);
+    return nullptr;
+  }
+  // Hands the slot of the last claim() or claim_free() to the reader.
   void publish() { queued_.try_push(claimed_); }  // cannot fail: the ring has room for every slot
   // claim(), copy, publish(); false if value was refused.
   bool push(const Slot& value) {

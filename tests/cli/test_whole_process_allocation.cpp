@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -44,44 +45,73 @@ std::uint64_t mallocs_of_run(const std::string& log, const std::string& trajecto
   return support::malloc_count() - before;
 }
 
+// Records `source` at short_frames and long_frames, then runs both (after a
+// warm-up: what a process pays once, the first stage threads' start-up and
+// stdio buffers, is not a per-frame cost) into OUT files of `suffix`, which
+// must make as many heap calls (with `model`, if given). Returns the size of
+// the long run's OUT.
+std::uintmax_t expect_no_heap_call_per_frame(const std::string& source, int short_frames, int long_frames,
+                                             const std::string& suffix, int threads, const std::string& model = "") {
+  ScratchDir dir("alloc" + suffix);
+  // Names of equal length (f030, f120): a path one character longer can cost an allocation.
+  const auto name = [](const char* prefix, int frames) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%s%03d", prefix, frames);
+    return std::string(text);
+  };
+  const auto log = [&](int frames) { return (dir / (name("f", frames) + ".unolog")).string(); };
+  const auto out = [&](int frames) { return dir / (name("t", frames) + suffix); };
+  for (const int frames : {short_frames, long_frames}) {
+    EXPECT_EQ(run_cli(cli::record_command,
+                      {"record", source, log(frames), "--max-frames", std::to_string(frames), "--quiet"}),
+              0);
+  }
+  mallocs_of_run(log(short_frames), (dir / (name("t", 0) + suffix)).string(), threads, model);
+  const std::uint64_t short_run = mallocs_of_run(log(short_frames), out(short_frames).string(), threads, model);
+  const std::uint64_t long_run = mallocs_of_run(log(long_frames), out(long_frames).string(), threads, model);
+  EXPECT_GT(short_run, 0u) << "the counter saw no start-up allocation: it is not counting";
+  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames " << short_frames << ".."
+                                 << long_frames - 1;
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(out(long_frames), error);
+  return error ? 0 : bytes;
+}
+
 class WholeProcessAllocation : public ::testing::TestWithParam<int> {};
 
 TEST_P(WholeProcessAllocation, LongerReplayMakesNoMoreHeapCalls) {
   if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
-  ScratchDir dir("alloc");
-  const std::string short_log = (dir / "f030.unolog").string(), long_log = (dir / "f120.unolog").string();
-  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", short_log, "--max-frames", "30", "--quiet"}), 0);
-  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", long_log, "--max-frames", "120", "--quiet"}), 0);
-  const int threads = GetParam();
-  // Warm-up: what a process pays once (the first stage threads' start-up,
-  // stdio buffers) is not a per-frame cost.
-  mallocs_of_run(short_log, (dir / "t000.txt").string(), threads);
-  const std::uint64_t short_run = mallocs_of_run(short_log, (dir / "t030.txt").string(), threads);
-  const std::uint64_t long_run = mallocs_of_run(long_log, (dir / "t120.txt").string(), threads);
-  EXPECT_GT(short_run, 0u) << "the counter saw no start-up allocation: it is not counting";
-  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..119";
+  expect_no_heap_call_per_frame("synthetic:drone", 30, 120, ".txt", GetParam());
 }
 
 TEST(WholeProcessAllocationWithModel, LongerReplayMakesNoMoreHeapCalls) {
   if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
   ScratchDir dir("alloc_model");
-  const std::string short_log = (dir / "f030.unolog").string(), long_log = (dir / "f090.unolog").string();
-  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", short_log, "--max-frames", "30", "--quiet"}), 0);
-  ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:drone", long_log, "--max-frames", "90", "--quiet"}), 0);
   const std::string model = (dir / "constructed.unomodel").string();
   {
     const auto bytes = nn::test::ConstructedModel().bytes();
     std::ofstream(model, std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   }
-  mallocs_of_run(short_log, (dir / "t000.txt").string(), 4, model);
-  const std::uint64_t short_run = mallocs_of_run(short_log, (dir / "t030.txt").string(), 4, model);
-  const std::uint64_t long_run = mallocs_of_run(long_log, (dir / "t090.txt").string(), 4, model);
-  EXPECT_GT(short_run, 0u);
-  EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 30..89";
+  expect_no_heap_call_per_frame("synthetic:drone", 30, 90, ".txt", 4, model);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocation, ::testing::Values(1, 3, 4));
+
+// An MCAP output alone (issue #29), inline (--threads 1: the frame copies,
+// the image encoding and the chunk writes on the VO thread) and with the
+// output stage on its own thread: the image channels, the path and the
+// chunks add no heap call per frame.
+class WholeProcessAllocationMcap : public ::testing::TestWithParam<int> {};
+
+TEST_P(WholeProcessAllocationMcap, LongerReplayMakesNoMoreHeapCalls) {
+  if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
+  const std::uintmax_t bytes = expect_no_heap_call_per_frame("synthetic:car", 20, 60, ".mcap", GetParam());
+  // Images in the file: 30 of ~77 kB (base64) at 5 Hz of the 10 Hz sequence's 6 s.
+  EXPECT_GT(bytes, 30u * 70'000u) << "no image channels in the file";
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocationMcap, ::testing::Values(1, 3));
 
 // The same with `--mavlink`, `--foxglove` and an MCAP output on (issue
 // #29): the scale stage, the queues to both sender threads, the ODOMETRY

@@ -4,7 +4,7 @@
 if(NOT TARGET uno_platform_foxglove)
   return()
 endif()
-uno_add_test(test_foxglove websocket_test.cpp live_client_test.cpp live_frame_test.cpp LABELS unit)
+uno_add_test(test_foxglove websocket_test.cpp live_client_test.cpp LABELS unit)
 target_link_libraries(test_foxglove PRIVATE uno_platform_foxglove)
 uno_add_test(test_foxglove_cli foxglove_cli_test.cpp LABELS cli)
 add_dependencies(test_foxglove_cli uno_cli)

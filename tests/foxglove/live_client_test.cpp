@@ -43,7 +43,7 @@ TEST(LiveClient, SlowClientDropsTheOldestFrames) {
   const int small = 4096;
   ::setsockopt(fds[0], SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
   ::setsockopt(fds[1], SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-  PathStore path;
+  io::PathStore path;
   LatestMessages latest;
   LiveClient client(path, latest);
   client.attach(fds[0]);

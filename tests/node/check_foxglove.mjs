@@ -15,9 +15,9 @@
 // Neither of the last two may stall the run: uno must exit 0 on time.
 // Exits 0 when everything holds, 1 with one line per failure.
 import { spawn } from 'node:child_process';
-import { readFileSync } from 'node:fs';
 import protocol from '@foxglove/ws-protocol';
 import WebSocket from 'ws';
+import { checkFrameMessages, checkPoseChannels, checkStageTimes, readTrajectory } from './channel_checks.mjs';
 
 const { FoxgloveClient } = protocol;
 
@@ -95,32 +95,8 @@ const wantAdvertised = ['/uno/camera_info:foxglove.CameraCalibration:json', '/un
 if (advertised !== wantAdvertised) fail(`advertised ${advertised}`);
 for (const c of watcher.channels) { try { JSON.parse(c.schema); } catch (e) { fail(`${c.topic}: schema is not JSON`); } }
 
-const poses = readFileSync(trajectoryPath, 'utf8').split('\n').filter((l) => l.trim() && !l.startsWith('#'))
-  .map((l) => l.trim().split(/\s+/).map(Number));
-const close = (a, b) => Math.abs(a - b) <= 1e-6;
-function checkPose(where, p, want) {
-  [p.position.x, p.position.y, p.position.z].forEach((v, i) => { if (!close(v, want[1 + i])) fail(`${where} position[${i}] ${v} vs ${want[1 + i]}`); });
-  const q = p.orientation;
-  const dot = q.x * want[4] + q.y * want[5] + q.z * want[6] + q.w * want[7];
-  if (!close(Math.abs(dot), 1)) fail(`${where} orientation differs (|dot| ${Math.abs(dot)})`);
-}
-if (got.pose.length !== poses.length) fail(`${got.pose.length} /uno/pose messages, ${poses.length} poses in the trajectory`);
-got.pose.forEach(({ json, t }, i) => {
-  const want = poses[i];
-  if (!want) return;
-  const stamp = json.timestamp.sec + json.timestamp.nsec * 1e-9;
-  if (!close(stamp, want[0]) || !close(Number(t) * 1e-9, want[0])) fail(`pose ${i}: time ${stamp} vs ${want[0]}`);
-  if (json.frame_id !== 'world') fail(`pose ${i}: frame_id ${json.frame_id}`);
-  checkPose(`pose ${i} (t=${want[0]})`, json.pose, want);
-});
-if (got.state.length !== frames) fail(`${got.state.length} /uno/state messages for ${frames} frames`);
-got.state.forEach(({ json }, i) => { if (json.index !== i || typeof json.keyframe !== 'boolean') fail(`state ${i}: ${JSON.stringify(json)}`); });
-const path = got.path.at(-1)?.json;
-if (!path) fail('no /uno/path message');
-else {
-  if (path.poses.length !== poses.length) fail(`the last path has ${path.poses.length} poses, the trajectory ${poses.length}`);
-  path.poses.forEach((p, i) => { if (poses[i]) checkPose(`path pose ${i}`, p, poses[i]); });
-}
+const poses = readTrajectory(trajectoryPath);
+checkPoseChannels(fail, got, poses, frames);
 checkFrameChannels(poses);
 if (leaverGot.n < 3) fail(`the leaver got ${leaverGot.n} messages`);
 const summary = /foxglove: (.*)/.exec(output);
@@ -143,34 +119,13 @@ function checkFrameChannels(poses) {
   const byTime = (list) => new Map(list.map(({ json, t }) => [String(t), json]));
   const features = byTime(got.features), stages = byTime(got.stages);
   got.image.forEach(({ json, t }, i) => {
-    const where = `image ${i}`;
-    if (json.encoding !== 'mono8' || json.frame_id !== 'camera' || json.width !== width || json.height !== height || json.step !== width) {
-      fail(`${where}: ${json.encoding} ${json.frame_id} ${json.width}x${json.height} step ${json.step}`);
-    }
-    const pixels = Buffer.from(json.data, 'base64');
-    if (pixels.length !== json.step * json.height) fail(`${where}: ${pixels.length} bytes of pixels`);
-    let sum = 0, sum2 = 0;
-    for (const v of pixels) { sum += v; sum2 += v * v; }
-    const mean = sum / pixels.length;
-    if (!(sum2 / pixels.length - mean * mean > 25)) fail(`${where}: a flat image (mean ${mean})`);
-    if (!times.has((Number(t) * 1e-9).toFixed(6))) fail(`${where}: time ${t} is no frame's in the trajectory`);
-    const f = features.get(String(t)), s = stages.get(String(t));
-    if (!f || !s) { fail(`${where}: no features or stage times of its time`); return; }
-    const [withLandmark, trackOnly] = f.points;
-    const inside = (p) => p.x >= -0.5 && p.x <= width - 0.5 && p.y >= -0.5 && p.y <= height - 0.5;
-    if (f.points.length !== 2 || !f.points.every((g) => g.type === 1 && g.points.every(inside))) fail(`${where}: features off the image`);
-    else if (withLandmark.points.length !== s.landmarks || withLandmark.points.length + trackOnly.points.length !== s.tracked) {
-      fail(`${where}: ${withLandmark.points.length}+${trackOnly.points.length} points, stages say ${s.landmarks} of ${s.tracked}`);
-    }
-    if (s.tracked < 20) fail(`${where}: only ${s.tracked} tracked features`);
+    if (!times.has((Number(t) * 1e-9).toFixed(6))) fail(`image ${i}: time ${t} is no frame's in the trajectory`);
+    checkFrameMessages(fail, `image ${i}`, json, features.get(String(t)), stages.get(String(t)), width, height);
   });
   let frames = 0;
   got.stages.forEach(({ json }, i) => {
     frames += json.frames;
-    const names = Object.keys(json.ms_per_frame);
-    const sum = names.filter((n) => n !== 'total').reduce((a, n) => a + json.ms_per_frame[n], 0);
-    if (names.length !== 11 || !names.includes('klt') || !names.includes('bundle_solve')) fail(`stages ${i}: ${names}`);
-    if (Math.abs(sum - json.ms_per_frame.total) > 1e-3 * Math.max(1, sum) || !(json.ms_per_frame.total > 0)) fail(`stages ${i}: total ${json.ms_per_frame.total} vs ${sum}`);
+    checkStageTimes(fail, `stages ${i}`, json);
   });
   if (frames > got.state.length) fail(`the stage times cover ${frames} frames of ${got.state.length}`);
 }

@@ -1,5 +1,5 @@
 // SlotMailbox: FIFO while the reader keeps up, the oldest dropped (and
-// counted) when it does not, a held slot never handed out twice, and the
+// counted) when it does not (claim_free(): nothing dropped, nothing free), a held slot never handed out twice, and the
 // same with writer and reader on two threads (run under ThreadSanitizer by
 // .ci/test): every value the reader sees is whole, in order, and read +
 // dropped = written.
@@ -42,6 +42,33 @@ TEST(SlotMailbox, IsFifoWhileTheReaderKeepsUp) {
     }
   }
   EXPECT_FALSE(box.pop(&out));
+  EXPECT_EQ(box.dropped(), 0u);
+}
+
+TEST(SlotMailbox, ClaimFreeNeverTakesAQueuedSlot) {
+  SlotMailbox<Stamped, 4> box;
+  for (std::uint64_t seq = 0; seq < 4; ++seq) {
+    Stamped* slot = box.claim_free();
+    ASSERT_NE(slot, nullptr);
+    *slot = Stamped::of(seq);
+    box.publish();
+  }
+  EXPECT_EQ(box.claim_free(), nullptr) << "every slot queued: nothing free, nothing dropped";
+  EXPECT_EQ(box.dropped(), 0u);
+  const Stamped* held = box.take();
+  ASSERT_NE(held, nullptr);
+  EXPECT_EQ(held->seq, 0u);
+  EXPECT_EQ(box.claim_free(), nullptr) << "the reader's slot is not free until released";
+  box.release();
+  Stamped* slot = box.claim_free();
+  ASSERT_NE(slot, nullptr);
+  *slot = Stamped::of(4);
+  box.publish();
+  Stamped out;
+  for (std::uint64_t seq = 1; seq < 5; ++seq) {
+    ASSERT_TRUE(box.pop(&out));
+    EXPECT_EQ(out.seq, seq) << "every queued value reaches the reader, in order";
+  }
   EXPECT_EQ(box.dropped(), 0u);
 }
 

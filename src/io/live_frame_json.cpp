@@ -1,11 +1,11 @@
-#include "foxglove_ws/live_frame_json.hpp"
+#include "io/live_frame_json.hpp"
 
 #include <cstdio>
 #include <cstring>
 
-#include "foxglove_ws/base64.hpp"
+#include "io/base64.hpp"
 
-namespace uno::platform {
+namespace uno::io {
 namespace {
 
 #define UNO_LIVE_TIME R"({"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}})"
@@ -184,4 +184,4 @@ std::size_t format_stage_times(const StageTimesSample& s, char* out, std::size_t
   return close(ok, out, capacity, &at, "}}");
 }
 
-}  // namespace uno::platform
+}  // namespace uno::io

@@ -1,10 +1,10 @@
-#include "foxglove_ws/live_frame.hpp"
+#include "io/live_frame.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-namespace uno::platform {
+namespace uno::io {
 
 void LiveFrame::configure(int image_width, int image_height) {
   width = image_width;
@@ -17,6 +17,16 @@ bool LiveFrame::copy_image(const ImageView& image) {
   const auto row_bytes = static_cast<std::size_t>(width);
   for (int y = 0; y < height; ++y)
     std::memcpy(pixels.data() + static_cast<std::size_t>(y) * row_bytes, image.row(y), row_bytes);
+  return true;
+}
+
+bool LiveFrame::capture(const Frame& frame, const Odometry& odometry) {
+  if (!copy_image(frame.image)) return false;
+  index = frame.index;
+  t_ns = frame.t_ns;
+  feature_count = odometry.tracked_features(features);
+  stages = odometry.stage_profile();
+  frames = odometry.stats().frames;
   return true;
 }
 
@@ -51,4 +61,4 @@ void downsample(std::span<const std::uint8_t> pixels, int width, int height, Liv
   }
 }
 
-}  // namespace uno::platform
+}  // namespace uno::io

@@ -1,5 +1,5 @@
-// LiveFrame: what the VO thread hands the live view's sender about one
-// frame (the image at full size, the tracked features, the stage times so
+// LiveFrame: what the VO thread hands the live view's sender (and the MCAP
+// file's writer) about one frame (the image at full size, the tracked features, the stage times so
 // far), and the downsampling the sender applies before sending it. The
 // VO thread only copies (rows, a few hundred points, one StageProfile) into
 // a slot sized at start-up; scaling and encoding are the sender's.
@@ -12,18 +12,21 @@
 #include <span>
 #include <vector>
 
+#include "uno/frame.hpp"
 #include "uno/image_view.hpp"
 #include "uno/odometry.hpp"
 #include "uno/stage_profile.hpp"
 #include "uno/time.hpp"
 
-namespace uno::platform {
+namespace uno::io {
 
 // The sent image fits in this box (aspect kept; never enlarged): enough to
 // see what is tracked, ~77 kB a frame at most before base64.
 inline constexpr int kLiveImageMaxWidth = 320;
 inline constexpr int kLiveImageMaxHeight = 240;
-// At most this often (a viewer, not a recorder: the pose channels are per frame).
+// At most this often (a view of the run, not a recording of the camera: the
+// pose channels are per frame). The live view counts it on the wall clock, the
+// MCAP file on the frames' capture times (a replay's file is the same every run).
 inline constexpr std::chrono::milliseconds kLiveImagePeriod{200};
 // Features copied per frame; OdometryConfig::max_features defaults to 400.
 inline constexpr std::size_t kMaxLiveFeatures = 1024;
@@ -43,6 +46,9 @@ struct LiveFrame {
   void configure(int image_width, int image_height);
   // The VO thread's copy: false (nothing copied) if the image is not of the configured size.
   bool copy_image(const ImageView& image);
+  // The VO thread's copy of frame and what odometry made of it (after
+  // process()); false, and the slot as it was, for an image of another size.
+  bool capture(const Frame& frame, const Odometry& odometry);
 };
 
 struct LiveImageSize {
@@ -56,4 +62,4 @@ LiveImageSize live_image_size(int width, int height);
 void downsample(std::span<const std::uint8_t> pixels, int width, int height, LiveImageSize out_size,
                 std::span<std::uint32_t> column_sums, std::span<std::uint8_t> out);
 
-}  // namespace uno::platform
+}  // namespace uno::io

@@ -13,12 +13,12 @@
 #include <span>
 #include <string_view>
 
-#include "foxglove_ws/live_frame.hpp"
+#include "io/live_frame.hpp"
 #include "uno/camera/camera.hpp"
 #include "uno/odometry.hpp"
 #include "uno/stage_profile.hpp"
 
-namespace uno::platform {
+namespace uno::io {
 
 extern const std::string_view kRawImageSchema;           // foxglove.RawImage
 extern const std::string_view kImageAnnotationsSchema;   // foxglove.ImageAnnotations
@@ -67,4 +67,4 @@ struct StageTimesSample {
 StageTimesSample stage_times_since(const StageProfile& before, std::uint64_t frames_before, const LiveFrame& frame);
 std::size_t format_stage_times(const StageTimesSample& sample, char* out, std::size_t capacity);
 
-}  // namespace uno::platform
+}  // namespace uno::io

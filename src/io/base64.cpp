@@ -1,6 +1,6 @@
-#include "foxglove_ws/base64.hpp"
+#include "io/base64.hpp"
 
-namespace uno::platform {
+namespace uno::io {
 
 std::size_t base64_encode(std::span<const std::uint8_t> bytes, char* out) {
   constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -25,4 +25,4 @@ std::size_t base64_encode(std::span<const std::uint8_t> bytes, char* out) {
   return o;
 }
 
-}  // namespace uno::platform
+}  // namespace uno::io

@@ -1,7 +1,8 @@
-// The live view's frame channels, bytes only: base64 (RFC 4648 vectors),
-// the sent image's size and box downsampling, the calibration scaled with
-// the image, and texts that do not fit are refused rather than cut.
-#include "foxglove_ws/live_frame.hpp"
+// The image channels (the live view's and the MCAP file's), bytes only:
+// base64 (RFC 4648 vectors), the sent image's size and box downsampling,
+// the calibration scaled with the image, and texts that do not fit are
+// refused rather than cut.
+#include "io/live_frame.hpp"
 
 #include <array>
 #include <cstdint>
@@ -10,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "foxglove_ws/base64.hpp"
-#include "foxglove_ws/live_frame_json.hpp"
+#include "io/base64.hpp"
+#include "io/live_frame_json.hpp"
 
-namespace uno::platform {
+namespace uno::io {
 namespace {
 
 std::string encode(const std::string& text) {
@@ -101,4 +102,4 @@ TEST(LiveImage, RawImageCarriesThePixelsInBase64) {
 }
 
 }  // namespace
-}  // namespace uno::platform
+}  // namespace uno::io
