@@ -49,17 +49,27 @@ Result<OpenedSource> open_replay_log(const std::string& path, const SourceOption
   return opened;
 }
 
-// A bag carries no calibration uno reads (a CameraInfo topic is not used):
-// --calib is required, and must be for the images' size.
+// A bag's own calibration: its sensor_msgs/CameraInfo topic; without one, --calib is needed.
+Result<Camera> bag_calibration(const dataset::RosbagSource& bag, const std::string& path) {
+  auto info = bag.camera_info();
+  if (!info) return info.error();
+  if (!*info) {
+    return usage_error(path + ": a ROS bag without a sensor_msgs/CameraInfo topic needs --calib FILE (calib.txt, " +
+                       "Kalibr or OpenCV YAML, ...) for its " + std::to_string(bag.first_width()) + "x" +
+                       std::to_string(bag.first_height()) + " images");
+  }
+  auto camera = Camera::create(**info);
+  if (!camera) return Error{camera.error().code, path + ": " + bag.camera_info_topic() + ": " + camera.error().message};
+  return camera;
+}
+
+// The calibration: --calib, else the bag's CameraInfo; either must be for the images' size.
 Result<OpenedSource> open_rosbag(const std::string& path, const SourceOptions& options) {
   auto bag = dataset::RosbagSource::open(path, options.image_topic);
   if (!bag) return bag.error();
-  if (options.calib_path.empty()) {
-    return usage_error(path + ": a ROS bag needs --calib FILE (calib.txt, Kalibr or OpenCV YAML, ...) for its " +
-                       std::to_string((*bag)->first_width()) + "x" + std::to_string((*bag)->first_height()) +
-                       " images");
-  }
-  auto camera = load_calibration(options.calib_path, ImageSize{(*bag)->first_width(), (*bag)->first_height()});
+  auto camera = options.calib_path.empty()
+                    ? bag_calibration(**bag, path)
+                    : load_calibration(options.calib_path, ImageSize{(*bag)->first_width(), (*bag)->first_height()});
   if (!camera) return camera.error();
   UNO_TRY((*bag)->use_calibration(*camera));
   OpenedSource opened;

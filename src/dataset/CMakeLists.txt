@@ -5,6 +5,7 @@ target_sources(uno_dataset PRIVATE
   decimal_time.cpp
   rosbag_records.cpp
   ros_image.cpp
+  ros_camera_info.cpp
   rosbag_source.cpp
   euroc_layout.cpp
   image_folder.cpp

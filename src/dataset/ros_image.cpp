@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "dataset/ros_cursor.hpp"
 #include "dataset/rosbag_records.hpp"
 #include "io/c_file.hpp"
 #include "io/image_format.hpp"
@@ -16,48 +17,6 @@ namespace {
 std::string where(const std::string& path, std::uint64_t index) {
   return path + ": image message " + std::to_string(index);
 }
-
-// Reads the ROS 1 serialisation: little-endian integers, u32-prefixed strings and arrays.
-class Cursor {
- public:
-  explicit Cursor(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
-  bool u32(std::uint32_t* v) {
-    if (bytes_.size() - at_ < 4) return false;
-    *v = read_u32le(bytes_.data() + at_);
-    at_ += 4;
-    return true;
-  }
-  bool u8(std::uint8_t* v) {
-    if (at_ >= bytes_.size()) return false;
-    *v = bytes_[at_++];
-    return true;
-  }
-  bool bytes(std::span<const std::uint8_t>* v) {
-    std::uint32_t n = 0;
-    if (!u32(&n) || n > bytes_.size() - at_) return false;
-    *v = bytes_.subspan(at_, n);
-    at_ += n;
-    return true;
-  }
-  bool text(std::string_view* v) {
-    std::span<const std::uint8_t> b;
-    if (!bytes(&b)) return false;
-    *v = std::string_view(reinterpret_cast<const char*>(b.data()), b.size());
-    return true;
-  }
-  // std_msgs/Header: seq, stamp (sec, nsec), frame_id.
-  bool header(TimeNs* stamp_ns) {
-    std::uint32_t seq = 0, sec = 0, nsec = 0;
-    std::string_view frame_id;
-    if (!u32(&seq) || !u32(&sec) || !u32(&nsec) || !text(&frame_id)) return false;
-    *stamp_ns = static_cast<TimeNs>(sec) * 1'000'000'000 + nsec;
-    return true;
-  }
-
- private:
-  std::span<const std::uint8_t> bytes_;
-  std::size_t at_ = 0;
-};
 
 struct PixelLayout {
   int channels = 0, bytes_per_sample = 1;
@@ -95,7 +54,7 @@ void row_to_gray(const std::uint8_t* src, int width, const PixelLayout& l, bool 
   }
 }
 
-Status decode_raw(Cursor& c, const std::string& path, std::uint64_t index, Image* gray) {
+Status decode_raw(RosCursor& c, const std::string& path, std::uint64_t index, Image* gray) {
   std::uint32_t height = 0, width = 0, step = 0;
   std::uint8_t big_endian = 0;
   std::string_view encoding;
@@ -126,7 +85,7 @@ Status decode_raw(Cursor& c, const std::string& path, std::uint64_t index, Image
 }
 
 // Through a memory stream, so the codecs that read FILE* decode it as they decode a file.
-Status decode_compressed(Cursor& c, const std::string& path, std::uint64_t index, Image* gray) {
+Status decode_compressed(RosCursor& c, const std::string& path, std::uint64_t index, Image* gray) {
   std::string_view format;
   std::span<const std::uint8_t> data;
   if (!c.text(&format) || !c.bytes(&data))
@@ -146,7 +105,7 @@ Status decode_compressed(Cursor& c, const std::string& path, std::uint64_t index
 
 Status decode_ros_image(RosImageType type, std::span<const std::uint8_t> message, const std::string& path,
                         std::uint64_t index, Image* gray, TimeNs* stamp_ns) {
-  Cursor c(message);
+  RosCursor c(message);
   if (!c.header(stamp_ns)) return input_error(where(path, index) + ": truncated message header");
   return type == RosImageType::kImage ? decode_raw(c, path, index, gray) : decode_compressed(c, path, index, gray);
 }

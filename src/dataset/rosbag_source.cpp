@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "dataset/ros_camera_info.hpp"
 #include "dataset/rosbag_records.hpp"
 
 namespace uno::dataset {
@@ -91,6 +92,7 @@ Result<std::unique_ptr<RosbagSource>> RosbagSource::open(const std::string& path
   if (!read_exact(f, 0, magic, sizeof magic) || std::string_view(magic, sizeof magic) != kRosbagMagic) {
     return input_error(path + ": not a ROS bag of format 2.0 (no '#ROSBAG V2.0' at its start)");
   }
+  bag->file_bytes_ = *bytes;
   UNO_TRY(bag->read_index(*bytes, image_topic));
   // The first image's size, then back to the start.
   auto first = bag->next();
@@ -147,7 +149,9 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
   // The topic: as named, or the only image topic.
   std::string listing;
   std::vector<std::string> image_topics;
+  std::vector<std::pair<std::uint32_t, std::string>> info_topics;  // connection, topic
   for (const auto& [conn, tt] : topics) {
+    if (tt.second == kRosCameraInfoType) info_topics.emplace_back(conn, tt.first);
     if (listing.find("\n  " + tt.first + " ") == std::string::npos)
       listing += "\n  " + tt.first + " (" + tt.second + ")";
     const bool image = tt.second == kRosImageType || tt.second == kRosCompressedImageType;
@@ -172,14 +176,18 @@ Status RosbagSource::read_index(std::uint64_t file_bytes, const std::string& ima
     return usage_error(path_ + ": topic " + topic_ + " is " + type_ + ", not sensor_msgs/Image or CompressedImage");
   }
   image_type_ = type_ == kRosImageType ? RosImageType::kImage : RosImageType::kCompressedImage;
+  pick_camera_info(info_topics);
   std::vector<std::uint64_t> positions;
   std::sort(chunk_infos.begin(), chunk_infos.end());
+  const auto holds = [](const std::vector<std::uint32_t>& of, std::uint32_t conn) {
+    return std::find(of.begin(), of.end(), conn) != of.end();
+  };
   for (const auto& [pos, counts] : chunk_infos) {
     std::uint64_t n = 0;
     for (std::size_t i = 0; i < counts.size(); i += 8) {
       const std::uint32_t conn = read_u32le(counts.data() + i);
-      if (std::find(connections_.begin(), connections_.end(), conn) != connections_.end())
-        n += read_u32le(counts.data() + i + 4);
+      if (holds(connections_, conn)) n += read_u32le(counts.data() + i + 4);
+      if (camera_info_chunk_ == 0 && holds(camera_info_connections_, conn)) camera_info_chunk_ = pos;
     }
     if (n > 0) positions.push_back(pos);
     frames_ += n;
@@ -207,6 +215,55 @@ Status RosbagSource::read_chunks(const std::vector<std::uint64_t>& positions, st
   }
   chunk_.resize(largest);
   return ok_status();
+}
+
+// The image topic's sibling (/cam0/image_raw: /cam0/camera_info), else the bag's only CameraInfo topic.
+void RosbagSource::pick_camera_info(const std::vector<std::pair<std::uint32_t, std::string>>& info_topics) {
+  const std::string sibling = topic_.substr(0, topic_.rfind('/') + 1) + "camera_info";
+  std::string only;
+  bool several = false;
+  for (const auto& [conn, topic] : info_topics) {
+    if (topic == sibling) camera_info_topic_ = sibling;
+    several = several || (!only.empty() && topic != only);
+    only = topic;
+  }
+  if (camera_info_topic_.empty() && !several) camera_info_topic_ = only;
+  for (const auto& [conn, topic] : info_topics) {
+    if (topic == camera_info_topic_) camera_info_connections_.push_back(conn);
+  }
+}
+
+Result<std::optional<CameraIntrinsics>> RosbagSource::camera_info() const {
+  if (camera_info_topic_.empty()) return std::optional<CameraIntrinsics>{};
+  const std::string where = path_ + ": topic " + camera_info_topic_;
+  if (camera_info_chunk_ == 0) return input_error(where + " has no message");
+  auto chunk = read_record(file_.get(), path_, camera_info_chunk_, file_bytes_);
+  if (!chunk) return chunk.error();
+  const RosbagFields r(chunk->header);
+  const auto compression = r.text("compression");
+  if (r.op() != static_cast<std::uint8_t>(RosbagOp::kChunk) || !compression || *compression != "none") {
+    return input_error(where + ": its chunk is not an uncompressed chunk (`rosbag decompress` the bag first)");
+  }
+  std::vector<std::uint8_t> data(chunk->data_bytes);
+  if (!read_exact(file_.get(), chunk->data_offset, data.data(), data.size())) {
+    return input_error(at_byte(path_, camera_info_chunk_) + ": unreadable (truncated)");
+  }
+  for (std::size_t at = 0; at < data.size();) {
+    const auto record = parse_rosbag_record(std::span(data.data() + at, data.size() - at));
+    if (!record) break;
+    at += record->bytes;
+    const RosbagFields fields(record->header);
+    const auto conn = fields.u32("conn");
+    if (fields.op() != static_cast<std::uint8_t>(RosbagOp::kMessageData) || !conn ||
+        std::find(camera_info_connections_.begin(), camera_info_connections_.end(), *conn) ==
+            camera_info_connections_.end()) {
+      continue;
+    }
+    auto intrinsics = decode_ros_camera_info(record->data, where);
+    if (!intrinsics) return intrinsics.error();
+    return std::optional<CameraIntrinsics>(*intrinsics);
+  }
+  return input_error(where + ": no message in the chunk its index names (corrupt)");
 }
 
 Status RosbagSource::use_calibration(const Camera& camera) {

@@ -1,5 +1,5 @@
 // RosbagSource: the images of one topic of a ROS 1 bag (format 2.0) as a
-// replay-mode FrameSource: `uno run FILE.bag [--image-topic T] --calib F`.
+// replay-mode FrameSource: `uno run FILE.bag [--image-topic T] [--calib F]`.
 //
 // Our own reader of the format (rosbag_records.hpp), not Debian's
 // librosbag-storage: that one pulls in roscpp's serialisation, console
@@ -18,12 +18,16 @@
 // A bag cut short (no index at its end: a power loss while recording, or
 // a copy that stopped) or damaged fails with kInput, naming the byte; a
 // missing topic is kUsage and lists the bag's topics and types.
+//
+// Without --calib the calibration is the bag's sensor_msgs/CameraInfo
+// (camera_info(), read once at open: ros_camera_info.hpp).
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dataset/ros_image.hpp"
@@ -46,7 +50,12 @@ class RosbagSource final : public FrameSource {
   // The first image's size, for a calibration file without one.
   int first_width() const { return first_width_; }
   int first_height() const { return first_height_; }
-  // The calibration (a bag carries none uno reads); its size must be the images'.
+  // The calibration in the bag: the first message of its
+  // sensor_msgs/CameraInfo topic (the image topic's sibling camera_info,
+  // else the bag's only one); nullopt when the bag has none.
+  Result<std::optional<CameraIntrinsics>> camera_info() const;
+  const std::string& camera_info_topic() const { return camera_info_topic_; }
+  // The calibration (--calib, or camera_info()); its size must be the images'.
   Status use_calibration(const Camera& camera);
 
   SourceMode mode() const override { return SourceMode::kReplay; }
@@ -63,6 +72,7 @@ class RosbagSource final : public FrameSource {
   RosbagSource(io::CFile file, std::string path);
   Status read_index(std::uint64_t file_bytes, const std::string& image_topic);
   Status read_chunks(const std::vector<std::uint64_t>& positions, std::uint64_t file_bytes);
+  void pick_camera_info(const std::vector<std::pair<std::uint32_t, std::string>>& info_topics);
   Result<bool> load_next_chunk();
   Result<std::optional<Frame>> next_message();
 
@@ -72,6 +82,10 @@ class RosbagSource final : public FrameSource {
   RosImageType image_type_ = RosImageType::kImage;
   std::vector<std::uint32_t> connections_;  // of the topic
   std::vector<Chunk> chunks_;               // holding the topic, in file order
+  std::string camera_info_topic_;           // empty: none
+  std::vector<std::uint32_t> camera_info_connections_;
+  std::uint64_t camera_info_chunk_ = 0;  // the first chunk holding it (its position)
+  std::uint64_t file_bytes_ = 0;
   std::uint64_t frames_ = 0;
   std::vector<std::uint8_t> chunk_;  // the records of the current chunk, sized at open
   std::size_t chunk_index_ = 0, chunk_bytes_ = 0, chunk_at_ = 0;

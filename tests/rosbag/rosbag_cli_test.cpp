@@ -2,8 +2,9 @@
 // reference writer; write_rosbag.py) from the shared sequences: every
 // image encoding and CompressedImage (PNG, JPEG) gives the trajectory of
 // the folder replay bit for bit. Compressed chunks, a bag cut short, a
-// damaged chunk, a missing topic, two image topics and no --calib each
-// fail with the exit code and message that say what to do. Skips, saying
+// damaged chunk, a missing topic, two image topics and no calibration
+// (neither --calib nor a CameraInfo topic) each fail with the exit code and
+// message that say what to do; a CameraInfo topic stands in for --calib. Skips, saying
 // so, where python3-rosbag or the shared data is not installed.
 #include <chrono>
 #include <cstdio>
@@ -72,6 +73,27 @@ TEST(RosbagCli, CompressedJpegReplaysAsTheFolder) {
   UNO_REQUIRE_SEQUENCE(tsukuba, "tsukuba_matlab150");
   ScratchDir dir("rosbag_jpeg");
   expect_same_trajectory(tsukuba, "compressed", dir);
+}
+
+// Without --calib the bag's sensor_msgs/CameraInfo (written from the
+// folder's calib.txt) is the calibration: the same trajectory, bit for bit.
+TEST(RosbagCli, CameraInfoTopicIsTheCalibration) {
+  if (const std::string why = writer_missing(); !why.empty()) GTEST_SKIP() << why;
+  UNO_REQUIRE_SEQUENCE(kitti, "kitti06_0000_0050");
+  ScratchDir dir("rosbag_camera_info");
+  const auto bag = dir / "info.bag";
+  const CommandResult written = write_bag(kitti, bag, "mono8 --camera-info --frames " + std::to_string(kFrames));
+  ASSERT_EQ(written.exit_code, 0) << written.output;
+  const std::string quiet = " --quiet --max-frames " + std::to_string(kFrames) + " --out ";
+  const CommandResult from_folder = run_uno("run " + kitti.string() + quiet + (dir / "folder.txt").string());
+  ASSERT_EQ(from_folder.exit_code, 0) << from_folder.output;
+  const CommandResult from_bag = run_uno("run " + bag.string() + quiet + (dir / "bag.txt").string());
+  ASSERT_EQ(from_bag.exit_code, 0) << from_bag.output;
+  EXPECT_FALSE(read_text(dir / "folder.txt").empty());
+  EXPECT_EQ(read_text(dir / "bag.txt"), read_text(dir / "folder.txt")) << "CameraInfo gave another calibration";
+  const CommandResult described = run_uno("run " + bag.string() + " --max-frames 1 --out " +
+                                          (dir / "one.txt").string());
+  EXPECT_NE(described.output.find("fx=707.0912"), std::string::npos) << described.output;
 }
 
 TEST(RosbagCli, DamagedOrAmbiguousBagsFailClearly) {

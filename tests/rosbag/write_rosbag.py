@@ -3,13 +3,16 @@
 python3-rosbag (the reference writer, not uno's code), for tests/rosbag:
 
   write_rosbag.py FOLDER OUT.bag MODE [--frames N] [--compression none|bz2|lz4]
-                  [--topic T] [--extra-topic T]
+                  [--topic T] [--extra-topic T] [--camera-info]
 
 MODE: mono8, rgb8, bgr8 (sensor_msgs/Image from the folder's 8-bit grey
 PNGs, grey replicated into the colour channels), or compressed
 (sensor_msgs/CompressedImage carrying each image file's bytes as they are,
 PNG or JPEG). Stamps (header and record) are the times file's decimals,
-converted exactly. --extra-topic adds a second image topic."""
+converted exactly. --extra-topic adds a second image topic. --camera-info
+adds the folder's calib.txt (fx fy cx cy [k1 k2 p1 p2 [k3]]) as a
+sensor_msgs/CameraInfo on the image topic's sibling camera_info, one per
+image."""
 import argparse
 import os
 import struct
@@ -17,7 +20,7 @@ import zlib
 
 import genpy
 import rosbag
-from sensor_msgs.msg import CompressedImage, Image
+from sensor_msgs.msg import CameraInfo, CompressedImage, Image
 
 
 def exact_time(text):
@@ -57,6 +60,11 @@ def png_grey_pixels(data):
     return width, height, b''.join(rows)
 
 
+def png_size(data):
+    assert data[:8] == b'\x89PNG\r\n\x1a\n', '--camera-info with compressed images: PNG only'
+    return struct.unpack('>II', data[16:24])
+
+
 def message(mode, path, stamp, seq):
     data = open(path, 'rb').read()
     if mode == 'compressed':
@@ -73,6 +81,18 @@ def message(mode, path, stamp, seq):
     return msg
 
 
+def camera_info(folder, width, height, stamp, seq):
+    values = [float(v) for l in open(os.path.join(folder, 'calib.txt')) if not l.startswith('#') for v in l.split()]
+    fx, fy, cx, cy = values[:4]
+    msg = CameraInfo(height=height, width=width, distortion_model='plumb_bob')
+    msg.D = (values[4:] + [0.0] * 5)[:5]
+    msg.K = [fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0]
+    msg.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    msg.P = [fx, 0.0, cx, 0.0, 0.0, fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+    msg.header.seq, msg.header.stamp, msg.header.frame_id = seq, stamp, 'cam0'
+    return msg
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument('folder')
@@ -82,6 +102,7 @@ def main():
     parser.add_argument('--compression', default='none')
     parser.add_argument('--topic', default='/cam0/image_raw')
     parser.add_argument('--extra-topic', default='')
+    parser.add_argument('--camera-info', action='store_true')
     args = parser.parse_args()
     times = [l for l in open(os.path.join(args.folder, 'times.txt')) if l.strip()]
     images = sorted(os.listdir(os.path.join(args.folder, 'images')))
@@ -93,6 +114,10 @@ def main():
             bag.write(args.topic, msg, stamp)
             if args.extra_topic:
                 bag.write(args.extra_topic, msg, stamp)
+            if args.camera_info:
+                size = (msg.width, msg.height) if args.mode != 'compressed' else png_size(msg.data)
+                info = camera_info(args.folder, size[0], size[1], stamp, i)
+                bag.write(args.topic.rsplit('/', 1)[0] + '/camera_info', info, stamp)
 
 
 if __name__ == '__main__':
