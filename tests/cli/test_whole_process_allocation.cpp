@@ -28,7 +28,6 @@
 #include "support/in_process_cli.hpp"
 #include "support/malloc_counter.hpp"
 #include "support/test_data.hpp"
-#include "support/udp_receiver.hpp"
 
 namespace uno::test {
 namespace {
@@ -124,9 +123,17 @@ INSTANTIATE_TEST_SUITE_P(Threads, WholeProcessAllocationMcap, ::testing::Values(
 // dropped and both runs print summaries of the same shape.
 TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHeapCalls) {
   if (!support::malloc_counter_active()) GTEST_SKIP() << "malloc is owned by the sanitizer runtime";
-  const UdpReceiver rx;
-  ASSERT_GE(rx.fd(), 0);
-  const std::string link = rx.link();
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  int buffer_bytes = 1 << 20;
+  ::setsockopt(rx, SOL_SOCKET, SO_RCVBUF, &buffer_bytes, sizeof buffer_bytes);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  const std::string link = "udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
   ScratchDir dir("alloc_mavlink");
   const std::string short_log = (dir / "f020.unolog").string(), long_log = (dir / "f060.unolog").string();
   ASSERT_EQ(run_cli(cli::record_command, {"record", "synthetic:car", short_log, "--max-frames", "20", "--quiet"}), 0);
@@ -153,6 +160,7 @@ TEST(WholeProcessAllocationMavlink, LongerReplayWithMavlinkAndMcapMakesNoMoreHea
   run(short_log, (dir / "t000.mcap").string());
   const std::uint64_t short_run = run(short_log, (dir / "t020.mcap").string());
   const std::uint64_t long_run = run(long_log, (dir / "t060.mcap").string());
+  ::close(rx);
   EXPECT_GT(short_run, 0u);
   EXPECT_EQ(long_run, short_run) << (long_run - short_run) << " heap calls in frames 20..59";
 }

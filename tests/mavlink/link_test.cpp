@@ -15,7 +15,6 @@
 
 #include "mavlink_link/link_spec.hpp"
 #include "mavlink_link/mavlink_sink.hpp"
-#include "support/udp_receiver.hpp"
 
 namespace uno::platform {
 namespace {
@@ -50,16 +49,24 @@ PoseEstimate tracked(std::uint64_t index) {
 }
 
 TEST(MavlinkSink, SendsOneDatagramPerFrameAndAHeartbeatFirst) {
-  test::UdpReceiver rx;
-  ASSERT_GE(rx.fd(), 0);
-  auto sink = MavlinkSink::open(*parse_link_spec(rx.link()), mavlink::Endpoint{3, 197});
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  auto sink = MavlinkSink::open(*parse_link_spec("udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port))),
+                                mavlink::Endpoint{3, 197});
   ASSERT_TRUE(sink.ok()) << sink.error().message;
   for (std::uint64_t i = 0; i < 5; ++i) ASSERT_TRUE((*sink)->write(tracked(i)).ok());
   ASSERT_TRUE((*sink)->flush().ok());
   std::uint8_t datagram[300];
   int odometry = 0, heartbeats = 0;
-  rx.set_timeout_us(200'000);
-  for (ssize_t n; (n = ::recv(rx.fd(), datagram, sizeof datagram, 0)) > 0;) {
+  timeval timeout{0, 200'000};
+  ::setsockopt(rx, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  for (ssize_t n; (n = ::recv(rx, datagram, sizeof datagram, 0)) > 0;) {
     ASSERT_GE(n, 12);
     EXPECT_EQ(datagram[0], 0xFD);
     EXPECT_EQ(datagram[5], 3);
@@ -69,6 +76,7 @@ TEST(MavlinkSink, SendsOneDatagramPerFrameAndAHeartbeatFirst) {
     }
     (id == 331 ? odometry : heartbeats) += 1;
   }
+  ::close(rx);
   EXPECT_EQ(odometry, 5);
   EXPECT_GE(heartbeats, 1);
   EXPECT_EQ((*sink)->counters().odometry_sent, 5u);
@@ -77,20 +85,29 @@ TEST(MavlinkSink, SendsOneDatagramPerFrameAndAHeartbeatFirst) {
 // The "a HEARTBEAT at 1 Hz": with no pose at all (tracking not
 // started), the sender thread still sends one every kHeartbeatPeriod.
 TEST(MavlinkSink, HeartbeatsAtOneHertzWithoutPoses) {
-  test::UdpReceiver rx;
-  ASSERT_GE(rx.fd(), 0);
-  rx.set_timeout_us(1'500'000);
-  auto sink = MavlinkSink::open(*parse_link_spec(rx.link()), mavlink::Endpoint{});
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  timeval timeout{1, 500'000};
+  ::setsockopt(rx, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  auto sink = MavlinkSink::open(*parse_link_spec("udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port))),
+                                mavlink::Endpoint{});
   ASSERT_TRUE(sink.ok()) << sink.error().message;
   std::vector<std::chrono::steady_clock::time_point> arrivals;
   std::uint8_t datagram[300];
   while (arrivals.size() < 4) {
-    const ssize_t n = ::recv(rx.fd(), datagram, sizeof datagram, 0);
+    const ssize_t n = ::recv(rx, datagram, sizeof datagram, 0);
     ASSERT_GE(n, 12) << "no heartbeat within 1.5 s";
     ASSERT_EQ(datagram[7] | (datagram[8] << 8), 0) << "only heartbeats without poses";
     arrivals.push_back(std::chrono::steady_clock::now());
   }
   sink->reset();
+  ::close(rx);
   for (std::size_t i = 1; i < arrivals.size(); ++i) {
     const double period_s = std::chrono::duration<double>(arrivals[i] - arrivals[i - 1]).count();
     EXPECT_NEAR(period_s, 1.0, 0.15) << "heartbeat " << i;

@@ -22,7 +22,6 @@
 
 #include "cli/cli_runner.hpp"
 #include "support/test_data.hpp"
-#include "support/udp_receiver.hpp"
 
 namespace uno::test {
 namespace {
@@ -101,9 +100,18 @@ void run_and_decode(const std::string& name, int fd, const std::string& link) {
 
 TEST(MavlinkCli, UdpBytesDecodeToTheTrajectory) {
   if (const std::string missing = node_client_missing(); !missing.empty()) GTEST_SKIP() << missing;
-  const UdpReceiver rx;  // its buffer: the whole run, should the capture thread be descheduled
-  ASSERT_GE(rx.fd(), 0);
-  run_and_decode("mavlink_udp", rx.fd(), rx.link());
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  int buffer_bytes = 1 << 20;  // the whole run, should the capture thread be descheduled
+  ::setsockopt(rx, SOL_SOCKET, SO_RCVBUF, &buffer_bytes, sizeof buffer_bytes);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  run_and_decode("mavlink_udp", rx, "udp:127.0.0.1:" + std::to_string(ntohs(addr.sin_port)));
+  ::close(rx);
 }
 
 TEST(MavlinkCli, SerialBytesThroughAPtyDecodeToTheTrajectory) {
