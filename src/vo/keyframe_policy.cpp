@@ -1,9 +1,17 @@
 #include "vo/keyframe_policy.hpp"
 
+#include <algorithm>
+
 #include "core/median.hpp"
 #include "vo/vo_params.hpp"
 
 namespace uno {
+
+void KeyframePolicy::configure(int max_tracks, int grid_cells) {
+  depth_scratch_m_.resize(static_cast<std::size_t>(max_tracks));
+  const int grid_tracks = grid_cells * vo_params::kHeldTracksPerGridCells / vo_params::kGridCellsPerHeldTracks;
+  held_tracks_ = std::min(max_tracks, grid_tracks);
+}
 
 bool KeyframePolicy::wants_keyframe(const TrackSet& tracks, const KeyframeWindow& window, std::uint64_t frame_index,
                                     const SE3& T_world_cam) {
@@ -12,7 +20,7 @@ bool KeyframePolicy::wants_keyframe(const TrackSet& tracks, const KeyframeWindow
       moved_since_keyframe(tracks, window, T_world_cam)) {
     return true;
   }
-  return tracks.size() < vo_params::kRedetectRatio * tracks.capacity();
+  return tracks.size() < vo_params::kRedetectRatio * held_tracks_;
 }
 
 // Whether the camera centre is at least kKeyframeMinMotionDepthRatio of the

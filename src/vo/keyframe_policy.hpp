@@ -1,7 +1,8 @@
 // KeyframePolicy: which tracked frames become keyframes. A frame is one
 // when the tracked landmarks fall below vo_params::kKeyframePointRatio of
 // those at the last keyframe, when the tracks run low enough that new
-// corners are wanted (new tracks start only at keyframes), or after
+// corners are wanted (new tracks start only at keyframes; "low" against
+// what the image's detector grid can hold, not the capacity), or after
 // kKeyframeMaxGap frames once the camera has moved since the newest window
 // keyframe: a keyframe without baseline pushes an older one, and its
 // baseline, out of the fixed-size window.
@@ -18,7 +19,9 @@ namespace uno {
 
 class KeyframePolicy {
  public:
-  void configure(int max_tracks) { depth_scratch_m_.resize(static_cast<std::size_t>(max_tracks)); }
+  // max_tracks: the track set's capacity; grid_cells: the corner
+  // detector's cells at this image size (Tracker::grid_cells).
+  void configure(int max_tracks, int grid_cells);
 
   // For a frame just posed at T_world_cam (its tracks' landmarks updated).
   bool wants_keyframe(const TrackSet& tracks, const KeyframeWindow& window, std::uint64_t frame_index,
@@ -34,6 +37,7 @@ class KeyframePolicy {
   bool moved_since_keyframe(const TrackSet& tracks, const KeyframeWindow& window, const SE3& T_world_cam);
 
   std::vector<double> depth_scratch_m_;  // landmark depths in the current frame
+  int held_tracks_ = 0;                  // the tracks this image can hold, at most the capacity
   int points_at_keyframe_ = 0;
   std::uint64_t last_keyframe_index_ = 0;
 };

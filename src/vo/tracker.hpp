@@ -79,6 +79,8 @@ class Tracker {
   const FrameQuality& quality() const { return quality_; }
   // Frames whose exposure jump was compensated.
   int exposure_compensations() const { return exposure_compensations_; }
+  // The corner detector's grid cells at this image size (at most one new corner each).
+  int grid_cells() const { return detector_.cells_x() * detector_.cells_y(); }
 
  private:
   ImagePyramid& spare() { return pyramids_[current_pyramid_ ^ 1]; }

@@ -31,7 +31,7 @@ Status VisualOdometry::configure(const OdometryConfig& config, StageThreadHook* 
   tracks_.configure(n);
   kept_tracks_.configure(n);
   ground_.configure(n);
-  keyframes_.configure(n);
+  keyframes_.configure(n, tracker_.grid_cells());
   fitter_.configure(depth_prior_, n, config.depth_prior_one_map, config.depth_prior_map_blend);
   WindowBundleOptions bundle;
   bundle.adjuster.huber_delta_norm = px_to_norm(vo_params::kBundleHuberPx);

@@ -78,8 +78,17 @@ constexpr double kPhotometricPixelSigmaPx = 1.0;
 // one that many see.
 constexpr double kBrightnessPriorPixels = 1.0;
 
-// Top up with new corners when tracks fall below this fraction of the capacity.
+// Top up with new corners when tracks fall below this fraction of the
+// tracks the image can hold (KeyframePolicy::configure).
 constexpr double kRedetectRatio = 0.8;
+// What the image can hold: the detector adds at most one corner per grid
+// cell, yet tracks drift into cells that hold one already; 4 tracks for
+// every 3 cells is the density max_features = 400 gives at 640x480 (300
+// cells of 32 px), where the defaults were tuned. On a smaller grid (320x240:
+// 80 cells) the capacity is out of reach and the trigger would hold on every
+// tracked frame (bench/experiments/2026-12-24-soak-keyframes.md).
+constexpr int kHeldTracksPerGridCells = 4;
+constexpr int kGridCellsPerHeldTracks = 3;
 
 // Tracking through bad frames (issue 30): at most this many frames in a
 // row get a motion-model pose while the tracks wait at the last tracked
