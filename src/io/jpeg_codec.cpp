@@ -1,9 +1,13 @@
 #include "io/jpeg_codec.hpp"
 
+#include <sys/stat.h>
+
 // jpeglib.h needs FILE and size_t declared first.
 #include <csetjmp>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 
 #include <jerror.h>
 #include <jpeglib.h>
@@ -75,11 +79,31 @@ bool guarded_read_scanlines(j_decompress_ptr cinfo, std::uint8_t* rows, std::siz
   return true;
 }
 
+// Bytes in `file` when it is a regular file (nothing to bound for a pipe).
+std::optional<std::uint64_t> regular_file_bytes(std::FILE* file) {
+  struct stat st {};
+  if (fstat(fileno(file), &st) != 0 || !S_ISREG(st.st_mode)) return std::nullopt;
+  return static_cast<std::uint64_t>(st.st_size);
+}
+
+// The fewest bytes the entropy-coded data of a whole image can take: a
+// Huffman code is at least 1 bit, and every 8x8 block of every component
+// has its DC difference coded (sequential and progressive alike).
+// Arithmetic coding has no such floor.
+std::optional<std::uint64_t> least_entropy_bytes(const jpeg_decompress_struct& cinfo) {
+  if (cinfo.arith_code) return std::nullopt;
+  std::uint64_t blocks = 0;
+  for (int c = 0; c < cinfo.num_components; ++c) {
+    blocks += static_cast<std::uint64_t>(cinfo.comp_info[c].width_in_blocks) * cinfo.comp_info[c].height_in_blocks;
+  }
+  return blocks / 8;
+}
+
 // ---- the decoder --------------------------------------------------------------
 
 class JpegDecoder {
  public:
-  explicit JpegDecoder(std::FILE* file) {
+  explicit JpegDecoder(std::FILE* file) : file_(file) {
     cinfo_.err = jpeg_std_error(&errors_.base);
     errors_.base.error_exit = on_jpeg_error;
     errors_.base.emit_message = on_jpeg_message;
@@ -96,6 +120,16 @@ class JpegDecoder {
       return input_error(path + ": unsupported JPEG size " + std::to_string(cinfo_.image_width) + "x" +
                          std::to_string(cinfo_.image_height) + " (each side at most " +
                          std::to_string(kMaxImageSidePx) + " px)");
+    }
+    // A header claiming far more pixels than the file can hold is refused
+    // before its frame is allocated (a 368-byte file claimed 14864x8968:
+    // 133 MB cleared, then "premature end"; issue 28's fuzzing).
+    const std::optional<std::uint64_t> file_bytes = regular_file_bytes(file_);
+    const std::optional<std::uint64_t> least_bytes = least_entropy_bytes(cinfo_);
+    if (file_bytes && least_bytes && *file_bytes < *least_bytes) {
+      return input_error(path + ": truncated JPEG (" + std::to_string(width()) + "x" + std::to_string(height()) +
+                         " needs at least " + std::to_string(*least_bytes) + " bytes of image data, the file has " +
+                         std::to_string(*file_bytes) + ")");
     }
     return ok_status();
   }
@@ -119,6 +153,7 @@ class JpegDecoder {
     return input_error(path + ": corrupt or unsupported JPEG (" + errors_.message + ")");
   }
 
+  std::FILE* file_;  // not owned
   JpegErrors errors_{};
   jpeg_decompress_struct cinfo_{};
   bool created_ = false;

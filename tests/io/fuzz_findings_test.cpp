@@ -2,11 +2,16 @@
 // parsers of src/io and the configuration keys: each input that crashed or
 // hit undefined behaviour, now a defined error. (The camera buffers' finding
 // is tests/capture/grey_conversion_test.cpp's.)
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "fixture_writers.hpp"
 #include "support/test_data.hpp"
+#include "uno/tools/image_io.hpp"
 #include "uno/tools/odometry_config_io.hpp"
 
 namespace uno::test {
@@ -63,6 +68,55 @@ TEST(FuzzFindings, YamlThatHangsOpenCvIsRefusedWithItsLine) {
   ASSERT_FALSE(dash.ok());
   EXPECT_NE(dash.error().message.find(":1: unsupported YAML"), std::string::npos) << dash.error().message;
   EXPECT_TRUE(load(dir, "%YAML 1.2\n---\nmax_features: 300\n").ok());
+}
+
+// The JPEG's baseline frame header (SOF0) given another size: height and
+// width follow the marker, its length and the sample precision.
+void set_jpeg_size(std::vector<std::uint8_t>& jpeg, int width, int height) {
+  for (std::size_t i = 0; i + 8 < jpeg.size(); ++i) {
+    if (jpeg[i] != 0xFF || jpeg[i + 1] != 0xC0) continue;
+    jpeg[i + 5] = static_cast<std::uint8_t>(height >> 8);
+    jpeg[i + 6] = static_cast<std::uint8_t>(height & 0xFF);
+    jpeg[i + 7] = static_cast<std::uint8_t>(width >> 8);
+    jpeg[i + 8] = static_cast<std::uint8_t>(width & 0xFF);
+    return;
+  }
+  ADD_FAILURE() << "no SOF0 marker";
+}
+
+// fuzz_image (a timeout on the loaded machine, tests/fuzz/corpus/image/
+// jpeg_huge_header_fixed.jpg): a 368-byte JPEG whose header said 14864x8968
+// had a 133 MB frame allocated and cleared before the decoder ran out of
+// data. A Huffman-coded JPEG spends at least a bit on each 8x8 block, so
+// such a header is refused first; the most compressible real image, a
+// uniform one, still decodes.
+TEST(FuzzFindings, AJpegHeaderClaimingMorePixelsThanItsFileHoldsIsRefused) {
+  const ScratchDir dir("fuzz-findings");
+  const std::string path = (dir / "huge.jpg").string();
+  ASSERT_TRUE(write_jpeg_fixture(path, 16, 16, 1, std::vector<std::uint8_t>(16 * 16, 128), 90));
+  std::vector<std::uint8_t> jpeg = read_bytes(path);
+  set_jpeg_size(jpeg, 14864, 8968);
+  write_bytes(path, jpeg);
+  Image gray;
+  const Status decoded = read_gray_image(path, &gray);
+  ASSERT_FALSE(decoded.ok());
+  EXPECT_NE(decoded.error().message.find("truncated JPEG (14864x8968 needs at least 260352 bytes of image data, the "
+                                         "file has "),
+            std::string::npos)
+      << decoded.error().message;
+  EXPECT_EQ(gray.width(), 0);
+  int width = 0, height = 0;
+  EXPECT_FALSE(read_image_size(path, &width, &height).ok());
+
+  for (const int components : {1, 3}) {
+    const int side_px = 2048;
+    const std::string uniform = (dir / "uniform.jpg").string();
+    const std::size_t samples = static_cast<std::size_t>(side_px) * side_px * static_cast<std::size_t>(components);
+    ASSERT_TRUE(write_jpeg_fixture(uniform, side_px, side_px, components, std::vector<std::uint8_t>(samples, 77), 50));
+    const Status uniform_decoded = read_gray_image(uniform, &gray);
+    ASSERT_TRUE(uniform_decoded.ok()) << components << ": " << uniform_decoded.error().message;
+    EXPECT_EQ(gray.width(), side_px);
+  }
 }
 
 }  // namespace
