@@ -75,9 +75,9 @@ bool report(const std::vector<Sample>& curve, const TrajectorySummary& trajector
   const double late_ms = window_median(curve, curve.size() - kTimeWindows);
   std::printf("CPU ms / frame, median of %zu windows: early %.3f, late %.3f\n", kTimeWindows, early_ms, late_ms);
   std::printf(
-      "poses %d of %llu frames (without %llu), recovered %d, re-initialisations %llu, keyframes %llu, "
+      "poses %d of %llu frames (estimated %llu, without %llu), recovered %d, re-initialisations %llu, keyframes %llu, "
       "non-finite %d\n",
-      trajectory.poses, static_cast<unsigned long long>(stats.frames),
+      trajectory.poses, static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.estimated),
       static_cast<unsigned long long>(stats.without_pose), trajectory.recovered,
       static_cast<unsigned long long>(stats.reinitialisations), static_cast<unsigned long long>(stats.keyframes),
       trajectory.non_finite);
@@ -91,7 +91,8 @@ bool report(const std::vector<Sample>& curve, const TrajectorySummary& trajector
   ok &= check(trajectory.non_finite == 0, "non-finite poses");
   ok &= check(trajectory.poses > 0 && trajectory.max_step <= kMaxStepOverMedian * trajectory.median_step,
               "the trajectory jumped");
-  ok &= check(stats.with_pose >= stats.frames * 9 / 10, "fewer than 90 % of the frames have a pose");
+  // Placeholders (before an initialisation, predicted only) do not count.
+  ok &= check(stats.estimated >= stats.frames * 9 / 10, "fewer than 90 % of the frames have an estimated pose");
   std::printf("uno_soak: %s\n", ok ? "PASS" : "FAIL");
   return ok;
 }

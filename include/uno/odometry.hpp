@@ -28,15 +28,25 @@
 
 namespace uno {
 
+// A frame with a pose (with_pose: one line each in a trajectory file) has
+// either a real estimate or a placeholder:
+//   with_pose = estimated + before_initialisation + predicted.
 struct OdometryStats {
   std::uint64_t frames = 0;        // frames pushed
-  std::uint64_t with_pose = 0;     // frames that received a pose
+  std::uint64_t with_pose = 0;     // frames that received a pose, real or placeholder
   std::uint64_t without_pose = 0;  // frames reported as kNoEstimate
   std::uint64_t keyframes = 0;
   std::uint64_t reinitialisations = 0;  // tracking lost and recovered
   std::uint64_t predicted = 0;          // frames with a pose from the motion model only (TrackingState::kPredicted)
   std::uint64_t relocalisations = 0;    // tracking resumed from the last tracked frame after a lost frame
   std::uint64_t degraded = 0;           // frames processed with a capacity reached (e.g. features capped)
+  // Real estimates: tracked against the map, posed by PnP against it once
+  // it exists, or the reference the map was built from.
+  std::uint64_t estimated = 0;
+  // Placeholders while an initialisation waits for parallax: the frame's
+  // rotation at the reference's position (before the first initialisation,
+  // the origin), or a reference no map was built from.
+  std::uint64_t before_initialisation = 0;
 };
 
 // One feature the front-end follows, at the last processed frame.

@@ -108,7 +108,13 @@ class OdometryStage final : public pipeline::FrameProcessor {
     if (progress_ != nullptr) print_progress(progress_, odometry_.stats().frames, total_, odometry_.stats());
     return ok_status();
   }
-  Status finish(PoseSink& sink) override { return odometry_.finish(sink); }
+  // The frames still pending go out here: the last progress line then has
+  // the summary's counts.
+  Status finish(PoseSink& sink) override {
+    UNO_TRY(odometry_.finish(sink));
+    if (progress_ != nullptr) print_progress(progress_, odometry_.stats().frames, total_, odometry_.stats());
+    return ok_status();
+  }
 
  private:
   Odometry& odometry_;
@@ -257,9 +263,7 @@ void print_summary(std::FILE* out, const RunSession& session, const RunOptions& 
   const pipeline::PipelineReport& report = timed.report;
   const std::uint64_t frames = report.frames_processed;
   const OdometryStats& stats = session.odometry->stats();
-  std::fprintf(out, "frames %llu  with pose %llu  without pose %llu  keyframes %llu  re-initialisations %llu  %.2f ms/frame\n",
-               static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.with_pose),
-               static_cast<unsigned long long>(stats.without_pose), static_cast<unsigned long long>(stats.keyframes),
+  std::fprintf(out, "%s  re-initialisations %llu  %.2f ms/frame\n", pose_counts_line(stats).c_str(),
                static_cast<unsigned long long>(stats.reinitialisations),
                frames > 0 ? timed.elapsed_ms / static_cast<double>(frames) : 0.0);
   if (!options.quiet) std::fprintf(out, "%s\n", session.odometry->summary().c_str());

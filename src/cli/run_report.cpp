@@ -11,6 +11,8 @@ namespace {
 // `uno eval`'s default association window.
 constexpr TimeNs kEvalMaxDtNs = 20'000'000;
 
+std::uint64_t placeholders(const OdometryStats& s) { return s.before_initialisation + s.predicted; }
+
 }  // namespace
 
 std::string stage_profile_table(const StageProfile& profile, std::uint64_t frames) {
@@ -27,14 +29,29 @@ std::string stage_profile_table(const StageProfile& profile, std::uint64_t frame
   return table;
 }
 
+std::string pose_counts_line(const OdometryStats& s) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "frames %llu  with pose %llu (estimated %llu, placeholders %llu: %llu before initialisation, %llu "
+                "predicted only)  without pose %llu  keyframes %llu",
+                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.with_pose),
+                static_cast<unsigned long long>(s.estimated), static_cast<unsigned long long>(placeholders(s)),
+                static_cast<unsigned long long>(s.before_initialisation), static_cast<unsigned long long>(s.predicted),
+                static_cast<unsigned long long>(s.without_pose), static_cast<unsigned long long>(s.keyframes));
+  return line;
+}
+
 void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint64_t> total, const OdometryStats& s) {
+  const auto estimated = static_cast<unsigned long long>(s.estimated);
+  const auto placeholder = static_cast<unsigned long long>(placeholders(s));
   if (total) {
-    std::fprintf(err, "\r  frame %llu/%llu  pose %llu  none %llu  kf %llu ", static_cast<unsigned long long>(frame),
-                 static_cast<unsigned long long>(*total), static_cast<unsigned long long>(s.with_pose),
-                 static_cast<unsigned long long>(s.without_pose), static_cast<unsigned long long>(s.keyframes));
+    std::fprintf(err, "\r  frame %llu/%llu  estimated %llu  placeholders %llu  without pose %llu  keyframes %llu ",
+                 static_cast<unsigned long long>(frame), static_cast<unsigned long long>(*total), estimated,
+                 placeholder, static_cast<unsigned long long>(s.without_pose),
+                 static_cast<unsigned long long>(s.keyframes));
   } else {
-    std::fprintf(err, "\r  frame %llu  pose %llu ", static_cast<unsigned long long>(frame),
-                 static_cast<unsigned long long>(s.with_pose));
+    std::fprintf(err, "\r  frame %llu  estimated %llu  placeholders %llu ", static_cast<unsigned long long>(frame),
+                 estimated, placeholder);
   }
   std::fflush(err);
 }
@@ -91,10 +108,10 @@ void warn_predicted_share(std::FILE* err, const OdometryStats& stats) {
 // origin (src/vo/README.md); a run that never got further has a summary
 // that looks like success, so say what its poses are.
 void warn_if_never_initialised(std::FILE* err, const OdometryStats& stats) {
-  if (stats.keyframes > 0 || stats.with_pose == 0) return;
+  if (stats.estimated > 0 || stats.before_initialisation == 0) return;
   std::fprintf(err,
                "uno run: warning: VO never initialised (no keyframe): the %llu poses are rotation-only, at the origin "
                "(a still camera, too little parallax or texture, too few features, or a wrong calibration?)\n",
-               static_cast<unsigned long long>(stats.with_pose));
+               static_cast<unsigned long long>(stats.before_initialisation));
 }
 }  // namespace uno::cli

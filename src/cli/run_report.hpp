@@ -19,6 +19,12 @@ namespace uno::cli {
 // --stats: one row per VO stage that ran: runs, p50, p99, max, total and
 // the mean per frame over `frames`.
 std::string stage_profile_table(const StageProfile& profile, std::uint64_t frames);
+// "frames N  with pose M (estimated E, placeholders P: B before
+// initialisation, Q predicted only)  without pose W  keyframes K": a
+// trajectory file has a line for each of the M, the placeholders' too.
+std::string pose_counts_line(const OdometryStats& s);
+// On a terminal, after every frame and once more after the last: the same
+// counts (estimated, placeholders) as pose_counts_line.
 void print_progress(std::FILE* err, std::uint64_t frame, std::optional<std::uint64_t> total, const OdometryStats& s);
 void print_pipeline(std::FILE* out, const pipeline::PipelineReport& report);
 // Scale drift, ATE after Sim(3) and, with metric poses, after SE(3).

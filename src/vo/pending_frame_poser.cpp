@@ -21,8 +21,8 @@ void PendingFramePoser::push(const Frame& frame, const Mat3& R_ref_cam, const Tr
 Status PendingFramePoser::flush(int keep, Initialiser& initialiser, PoseOutput& out) {
   while (pending_.size() > keep) {
     const PendingFrame& f = pending_.record(0);
-    UNO_TRY(out.emit(f.index, f.t_ns, TrackingState::kInitialising, initialiser.pose_by_rotation(f.R_ref_cam, f.index),
-                     false));
+    UNO_TRY(out.emit_placeholder(f.index, f.t_ns, TrackingState::kInitialising,
+                                 initialiser.pose_by_rotation(f.R_ref_cam, f.index)));
     pending_.pop_front();
   }
   return ok_status();

@@ -113,8 +113,9 @@ Status VisualOdometry::start_reference(const Frame& frame, const SE3& T_world_ca
   initialiser_.start_reference(frame.index, T_world_cam, tracks_.size());
   moe_.hold_reference();
   phase_ = Phase::kInitialising;
-  return out.emit(frame.index, frame.t_ns, recovered ? TrackingState::kRecovered : TrackingState::kInitialising,
-                  T_world_cam, false);
+  // A placeholder until a map is built from it (start_tracking).
+  return out.emit_placeholder(frame.index, frame.t_ns,
+                              recovered ? TrackingState::kRecovered : TrackingState::kInitialising, T_world_cam);
 }
 
 // An unusable frame while the initialisation waits: the tracks stay at the
@@ -156,6 +157,7 @@ Status VisualOdometry::initialise(const Frame& frame, PoseOutput& out) {
 // waited get their poses, and the initialisation frame is the first keyframe.
 Status VisualOdometry::start_tracking(const Frame& frame, PoseOutput& out) {
   backend_.restart(initialiser_.reference_keyframe(), tracks_.ids(), initialiser_.reference_xy(tracks_.size()));
+  out.confirm_reference();
   UNO_TRY(pending_.pose_all(tracks_, initialiser_.T_world_ref(), motion_, out));
   phase_ = Phase::kTracking;
   const TrackingState state = initialiser_.recovering() ? TrackingState::kRecovered : TrackingState::kTracking;
@@ -335,8 +337,7 @@ Status VisualOdometry::finish(PoseSink& sink) {
 std::string VisualOdometry::gap_summary() const {
   char line[160];
   std::snprintf(line, sizeof line, ", %llu frame(s) tracked, %llu frame(s) predicted only",
-                static_cast<unsigned long long>(stats_.with_pose - stats_.predicted),
-                static_cast<unsigned long long>(stats_.predicted));
+                static_cast<unsigned long long>(stats_.estimated), static_cast<unsigned long long>(stats_.predicted));
   std::string text = line;
   if (stats_.predicted > 0) {
     text.append(" (frames ").append(predicted_ranges_.describe()).append(")");

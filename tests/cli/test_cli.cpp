@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +17,11 @@
 
 namespace {
 
+using uno::test::cli_path;
 using uno::test::last_line;
+using uno::test::line_count;
+using uno::test::read_file;
+using uno::test::run_shell;
 using uno::test::run_uno;
 using uno::test::write_file;
 
@@ -144,19 +149,72 @@ TEST(Cli, ImplausibleCalibrationsExitThreeSayingWhy) {
 }
 
 // Issue 28: a run that never initialises wrote "with pose N" and nothing
-// else; its poses are rotation-only placeholders at the origin: say so.
+// else; its poses are rotation-only placeholders at the origin: say so,
+// and count none of them as an estimate (the file still has one line per
+// frame: consumers align lines with frames).
 TEST(Cli, ARunThatNeverInitialisesSaysItsPosesAreRotationOnly) {
   uno::test::ScratchDir dir("cli");
   write_file(dir / "few.yaml", "max_features: 16\n");
-  const auto few = run_uno("run synthetic:car --max-frames 20 --quiet --config " + (dir / "few.yaml").string());
+  const auto few = run_uno("run synthetic:car --max-frames 20 --quiet --config " + (dir / "few.yaml").string() +
+                           " --out " + (dir / "few.txt").string());
   EXPECT_EQ(few.exit_code, 0) << few.output;
-  EXPECT_NE(few.output.find("keyframes 0 "), std::string::npos) << few.output;
+  EXPECT_NE(few.output.find("frames 20  with pose 20 (estimated 0, placeholders 20: 20 before initialisation, 0 "
+                            "predicted only)  without pose 0  keyframes 0 "),
+            std::string::npos)
+      << few.output;
+  EXPECT_EQ(line_count(read_file(dir / "few.txt")), 20u);
   EXPECT_NE(few.output.find("warning: VO never initialised (no keyframe): the 20 poses are rotation-only"),
             std::string::npos)
       << few.output;
   const auto normal = run_uno("run synthetic:car --max-frames 20 --quiet");
   EXPECT_EQ(normal.exit_code, 0) << normal.output;
+  EXPECT_NE(normal.output.find(
+                "with pose 20 (estimated 20, placeholders 0: 0 before initialisation, 0 predicted only)"),
+            std::string::npos)
+      << normal.output;
   EXPECT_EQ(normal.output.find("never initialised"), std::string::npos) << normal.output;
+}
+
+// The counts of the last progress line ("\r  frame N/T  estimated E
+// placeholders P  without pose W  keyframes K") on a terminal, or nullopt.
+std::optional<std::string> last_progress_counts(const std::string& output) {
+  const auto at = output.rfind("\r  frame ");
+  if (at == std::string::npos) return std::nullopt;
+  const auto from = output.find("estimated ", at);
+  const auto to = output.find_first_of("\r\n", at + 1);
+  if (from == std::string::npos || to == std::string::npos || from > to) return std::nullopt;
+  std::string counts = output.substr(from, to - from);
+  while (!counts.empty() && counts.back() == ' ') counts.pop_back();
+  return counts;
+}
+
+// Issue 28: the terminal's progress line ended at 50/48 where the summary
+// said 51/49 (kitti06: the frames finish() emits). The last progress line
+// now has the summary's counts, in the same words.
+TEST(Cli, TheLastProgressLineHasTheSummarysCounts) {
+  if (run_shell("script -qec true /dev/null").exit_code != 0) GTEST_SKIP() << "no script(1) to give uno a terminal";
+  uno::test::ScratchDir dir("cli");
+  write_file(dir / "few.yaml", "max_features: 16\n");
+  for (const std::string& options : {std::string(), " --config " + (dir / "few.yaml").string()}) {
+    const auto r = run_shell("script -qec '" + std::string(UNO_CLI_LAUNCHER) + cli_path() +
+                             " run synthetic:car --max-frames 20" + options + "' /dev/null");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::optional<std::string> progress = last_progress_counts(r.output);
+    ASSERT_TRUE(progress) << r.output;
+    // "estimated E  placeholders P  without pose W  keyframes K" against
+    // "with pose M (estimated E, placeholders P: ...)  without pose W  keyframes K".
+    unsigned long long e = 0, p = 0, w = 0, k = 0;
+    ASSERT_EQ(std::sscanf(progress->c_str(), "estimated %llu placeholders %llu without pose %llu keyframes %llu", &e,
+                          &p, &w, &k),
+              4)
+        << *progress;
+    char summary[160];
+    std::snprintf(summary, sizeof summary, "(estimated %llu, placeholders %llu: ", e, p);
+    EXPECT_NE(r.output.find(summary), std::string::npos) << options << "\n" << r.output;
+    std::snprintf(summary, sizeof summary, "  without pose %llu  keyframes %llu  re-initialisations", w, k);
+    EXPECT_NE(r.output.find(summary), std::string::npos) << options << "\n" << r.output;
+    EXPECT_EQ(e + p + w, 20u) << *progress;
+  }
 }
 
 TEST(Cli, DepthPriorFolderIsCheckedAtStartAndNamedInTheSummary) {
