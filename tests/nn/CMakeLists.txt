@@ -5,7 +5,6 @@ uno_add_test(test_nn
   test_layers_exact.cpp
   test_layers_vs_float.cpp
   test_model_file.cpp
-  test_network_golden.cpp
   test_simd_kernels.cpp
   LABELS unit cross)
 target_link_libraries(test_nn PRIVATE uno_allocation_counter)

@@ -2,8 +2,8 @@
 // learned pose expert, the gate, the graph scorer and the depth prior) at
 // their run-time shapes, with seeded pseudo-random weights and inputs: the
 // hash of their int8 outputs is pinned, so qemu-aarch64 and qemu-arm (the
-// `cross` label) check that every kernel the UNO model uses gives the
-// bits x86-64 gives. SIMD paths are compared with the scalar ones in
+// `golden` and `cross` labels) check that every kernel the UNO model uses
+// gives the bits x86-64 gives. SIMD paths are compared with the scalar ones in
 // test_simd_kernels.cpp; this is the whole-network check.
 #include <algorithm>
 #include <cstdio>
