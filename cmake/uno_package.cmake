@@ -37,8 +37,9 @@ endif()
 # GLIBCXX_3.4.29 = GCC 11); Debian 12 has glibc 2.36 and GCC 12.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS
     "libc6 (>= 2.35), libgcc-s1, libstdc++6 (>= 11), libpng16-16, libjpeg62-turbo")
-# The libcamera adapter links libcamera.so.0.0.3 (Debian's ABI-versioned
-# package name); a camera behind it also wants the IPA modules.
+# The libcamera adapter (lib/uno/uno_libcamera.so, which uno loads when a
+# libcamera camera is opened or listed) links libcamera.so.0.0.3 (Debian's
+# ABI-versioned package name); a camera behind it also wants the IPA modules.
 if(UNO_WITH_LIBCAMERA)
   string(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS ", libcamera0.0.3")
   set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "libcamera-ipa")

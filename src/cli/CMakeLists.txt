@@ -31,10 +31,11 @@ if(TARGET uno_platform_v4l2)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_V4L2=1)
 endif()
 
-# libcamera cameras (platform/libcamera) where built: likewise free of
-# libcamera's headers.
-if(TARGET uno_platform_libcamera)
-  target_link_libraries(uno_cli_commands PRIVATE uno_platform_libcamera)
+# libcamera cameras (platform/libcamera) where built: through the loader of
+# its module, so that libcamera is mapped only when a libcamera camera is
+# opened or listed (libcamera_plugin.hpp).
+if(TARGET uno_platform_libcamera_loader)
+  target_link_libraries(uno_cli_commands PRIVATE uno_platform_libcamera_loader)
   target_compile_definitions(uno_cli_commands PRIVATE UNO_HAVE_LIBCAMERA=1)
 endif()
 if(TARGET uno_platform_capture)
@@ -45,3 +46,11 @@ add_executable(uno_cli main.cpp)
 set_target_properties(uno_cli PROPERTIES OUTPUT_NAME uno)
 target_compile_definitions(uno_cli PRIVATE UNO_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(uno_cli PRIVATE uno_cli_commands)
+# The libcamera module takes uno's symbols from the executable: export them,
+# all of platform/capture's among them (the module converts and guesses the
+# camera with it, whichever adapters the executable itself uses).
+if(TARGET uno_libcamera)
+  add_dependencies(uno_cli uno_libcamera)
+  set_target_properties(uno_cli PROPERTIES ENABLE_EXPORTS ON)
+  target_sources(uno_cli PRIVATE $<TARGET_OBJECTS:uno_platform_capture>)
+endif()

@@ -11,7 +11,7 @@
 #include "v4l2/v4l2_source.hpp"
 #endif
 #ifdef UNO_HAVE_LIBCAMERA
-#include "libcamera/libcamera_source.hpp"
+#include "libcamera/libcamera_loader.hpp"
 #endif
 
 namespace uno::cli {
@@ -37,18 +37,19 @@ Result<ImageSize> parse_size(const std::string& text) {
   return ImageSize{static_cast<int>(w), static_cast<int>(h)};
 }
 
-// The calibration of a camera source: --calib (which must be of the
-// delivered size) or the pinhole guess with its warning.
-template <typename Source>
-Result<OpenedSource> with_calibration(std::unique_ptr<Source> source, const std::string& spec, const SourceOptions& options) {
+// The calibration of a camera source that delivers `size`: --calib (which
+// must be of that size, `use_calibration` installs it) or the pinhole guess
+// with its warning.
+template <typename UseCalibration>
+Result<OpenedSource> with_calibration(std::unique_ptr<FrameSource> source, ImageSize size, UseCalibration use_calibration,
+                                      const std::string& spec, const SourceOptions& options) {
   OpenedSource opened;
   if (options.calib_path.empty()) {
     opened.warning = platform::default_camera_warning(spec);
   } else {
-    const auto& format = source->format();
-    auto camera = load_calibration(options.calib_path, ImageSize{format.width, format.height});
+    auto camera = load_calibration(options.calib_path, size);
     if (!camera) return camera.error();
-    UNO_TRY(source->use_calibration(*camera));
+    UNO_TRY(use_calibration(*source, *camera));
   }
   opened.source = std::move(source);
   return opened;
@@ -84,7 +85,11 @@ Result<OpenedSource> open_v4l2(const std::string& spec, const SourceOptions& opt
   if (!request) return request.error();
   auto source = platform::V4l2Source::open(*request);
   if (!source) return source.error();
-  return with_calibration(std::move(*source), spec, options);
+  const auto& format = (*source)->format();
+  auto use_calibration = [](FrameSource& opened, const Camera& camera) {
+    return static_cast<platform::V4l2Source&>(opened).use_calibration(camera);
+  };
+  return with_calibration(std::move(*source), ImageSize{format.width, format.height}, use_calibration, spec, options);
 }
 #else
 Result<OpenedSource> open_v4l2(const std::string& spec, const SourceOptions&) {
@@ -105,15 +110,18 @@ Result<OpenedSource> open_libcamera(const std::string& spec, const SourceOptions
     request.size = *size;
   }
   if (!options.camera.fps.empty()) return usage_error("option '--fps' is for V4L2 cameras only (libcamera picks the rate)");
-  auto source = platform::LibcameraSource::open(request);
+  auto plugin = platform::libcamera_plugin();
+  if (!plugin) return plugin.error();
+  auto source = (*plugin)->open(request);
   if (!source) return source.error();
   // Say so when grey is computed rather than read out: a camera with a
   // luma format would be cheaper, and colour weights are a choice.
-  const auto& format = (*source)->format();
+  const auto& format = (*plugin)->format(**source);
   const std::string note = format.computed_grey ? "camera " + spec + " offers no luma format, uno computes grey from " +
                                                       format.pixel_format + " (integer BT.601 weights)"
                                                 : std::string();
-  auto opened = with_calibration(std::move(*source), spec, options);
+  auto opened = with_calibration(std::move(*source), ImageSize{format.width, format.height}, (*plugin)->use_calibration,
+                                 spec, options);
   if (opened && !note.empty()) opened->warning = opened->warning.empty() ? note : note + "; " + opened->warning;
   return opened;
 }

@@ -4,7 +4,7 @@
 #include "v4l2/camera_list.hpp"
 #endif
 #ifdef UNO_HAVE_LIBCAMERA
-#include "libcamera/libcamera_camera_list.hpp"
+#include "libcamera/libcamera_loader.hpp"
 #endif
 
 namespace uno::cli {
@@ -36,7 +36,12 @@ void list_v4l2(std::FILE* out) {
 // After the V4L2 nodes: a libcamera camera is often the same sensor seen
 // through its media-controller pipeline (that is how libcamera reaches it).
 void list_libcamera(std::FILE* out) {
-  const auto cameras = platform::list_libcamera_cameras();
+  auto plugin = platform::libcamera_plugin();
+  if (!plugin) {
+    std::fprintf(out, "no libcamera cameras: %s\n", plugin.error().message.c_str());
+    return;
+  }
+  const auto cameras = (*plugin)->list_cameras();
   if (cameras.empty()) std::fprintf(out, "no libcamera cameras found\n");
   for (const auto& camera : cameras) {
     std::fprintf(out, "%s  %s%s%s\n", camera.spec.c_str(), camera.id.c_str(), camera.note.empty() ? "" : "  ",

@@ -11,7 +11,7 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   string(APPEND uno_cli_launcher " ")
 endif()
 target_compile_definitions(test_cli PRIVATE UNO_CLI_LAUNCHER="${uno_cli_launcher}")
-if(TARGET uno_platform_libcamera)
+if(TARGET uno_libcamera)
   target_compile_definitions(test_cli PRIVATE UNO_HAVE_LIBCAMERA=1)
 endif()
 # In-process `uno run`, every malloc of the process counted (own binary: the
