@@ -41,8 +41,9 @@ Result<ImageSize> parse_size(const std::string& text) {
 // must be of that size, `use_calibration` installs it) or the pinhole guess
 // with its warning.
 template <typename UseCalibration>
-Result<OpenedSource> with_calibration(std::unique_ptr<FrameSource> source, ImageSize size, UseCalibration use_calibration,
-                                      const std::string& spec, const SourceOptions& options) {
+Result<OpenedSource> with_calibration(std::unique_ptr<FrameSource> source, ImageSize size,
+                                      UseCalibration use_calibration, const std::string& spec,
+                                      const SourceOptions& options) {
   OpenedSource opened;
   if (options.calib_path.empty()) {
     opened.warning = platform::default_camera_warning(spec);
