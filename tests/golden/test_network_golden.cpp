@@ -70,10 +70,11 @@ NetworkHash run_network(const NetworkSpec& spec, std::uint64_t seed, int frames 
 
 void expect_hash(const NetworkSpec& spec, std::uint64_t seed, std::uint64_t expected) {
   const NetworkHash h = run_network(spec, seed);
-  std::printf("[ golden ] %s %016llx (%zu distinct int8 values)\n", spec.name,
-              static_cast<unsigned long long>(h.hash), h.distinct_values);
+  std::printf("[ golden ] %s %016llx (%zu distinct int8 values)\n", spec.name, static_cast<unsigned long long>(h.hash),
+              h.distinct_values);
   EXPECT_EQ(h.hash, expected) << spec.name;
-  EXPECT_GE(h.distinct_values, std::min<std::size_t>(3, h.values)) << spec.name << ": the outputs barely vary, the hash checks little";
+  EXPECT_GE(h.distinct_values, std::min<std::size_t>(3, h.values))
+      << spec.name << ": the outputs barely vary, the hash checks little";
 }
 
 // Recorded on x86-64 (AVX2 kernels); aarch64 and armhf must agree.
