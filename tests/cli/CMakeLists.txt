@@ -18,3 +18,8 @@ endif()
 # interposed malloc must not change what the other CLI tests measure).
 uno_add_test(test_cli_allocation test_whole_process_allocation.cpp LABELS cli)
 target_link_libraries(test_cli_allocation PRIVATE uno_cli_commands uno_malloc_counter)
+# `uno run` and `uno record` killed with SIGKILL at seeded moments; what is left is read back.
+uno_add_test(test_kill test_kill.cpp LABELS cli kill)
+target_link_libraries(test_kill PRIVATE uno_tools)
+add_dependencies(test_kill uno_cli)
+target_compile_definitions(test_kill PRIVATE UNO_CLI_LAUNCHER="${uno_cli_launcher}")
