@@ -3,7 +3,7 @@
 # child process of another architecture could not be started).
 add_library(uno_cli_commands STATIC args.cpp expert_plot.cpp run_command.cpp run_report.cpp record_command.cpp source_factory.cpp
             camera_source.cpp cameras_command.cpp camera_height_scale.cpp mavlink_output.cpp foxglove_output.cpp run_options.cpp
-            perturbation.cpp perturbed_sequence.cpp perturb_command.cpp)
+            perturbation.cpp perturbed_sequence.cpp perturb_command.cpp stop_signal.cpp)
 target_include_directories(uno_cli_commands PUBLIC ${UNO_INCLUDE_ROOTS}/cli)
 target_link_libraries(uno_cli_commands PUBLIC uno_tools)
 # --realtime (platform/realtime) where the platform has it.

@@ -16,6 +16,7 @@
 #include "cli/run_options.hpp"
 #include "cli/run_report.hpp"
 #include "cli/source_factory.hpp"
+#include "cli/stop_signal.hpp"
 #include "pipeline/pipeline.hpp"
 #ifdef UNO_HAVE_REALTIME
 #include "realtime/linux_realtime.hpp"
@@ -248,19 +249,22 @@ struct TimedReport {
 };
 
 // The frames through the pipeline, with the progress line on a terminal.
-Result<TimedReport> run_session(RunSession& session, const RunOptions& options, std::FILE* err) {
+Result<TimedReport> run_session(RunSession& session, const RunOptions& options, const StopSignal& stop,
+                                std::FILE* err) {
   const bool progress = !options.quiet && isatty(fileno(err));
   const auto start = std::chrono::steady_clock::now();
   OdometryStage stage(*session.odometry, progress ? err : nullptr, session.total, session.foxglove.get(), session.mcap);
   pipeline::PipelineOptions pipeline_options{options.config.threads, session.total};
   pipeline_options.stage_hook = session.realtime.get();
+  pipeline_options.stop_requested = stop.flag();
 #ifndef UNO_HAVE_REALTIME
   if (options.realtime) std::fprintf(err, "uno run: warning: --realtime is not available on this platform; ignored\n");
 #endif
   auto report = pipeline::run_pipeline(*session.opened.source, stage, *session.sink, pipeline_options);
   if (!report) return report.error();
   if (progress) std::fprintf(err, "\n");
-  return TimedReport{std::move(*report), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+  return TimedReport{std::move(*report),
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
 }
 
 void print_summary(std::FILE* out, const RunSession& session, const RunOptions& options, const TimedReport& timed) {
@@ -303,14 +307,16 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
   if (!session) return fail(err, session.error());
   const FrameSource& source = *session->opened.source;
   if (!session->opened.warning.empty()) std::fprintf(err, "uno run: warning: %s\n", session->opened.warning.c_str());
-  if (!options->quiet) std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
+  if (!options->quiet)
+    std::fprintf(out, "source: %s\ncamera: %s\n", source.describe().c_str(), source.camera().describe().c_str());
   if (session->foxglove) {
     std::fprintf(err, "uno run: Foxglove live view on %s%s\n", session->foxglove->url().c_str(),
                  options->foxglove.wait_client ? " (waiting for a client to subscribe to /uno/pose)" : "");
     std::fflush(err);
     if (options->foxglove.wait_client) session->foxglove->wait_for_client();
   }
-  auto timed = run_session(*session, *options, err);
+  const StopSignal stop;  // Ctrl-C: the run ends as at the stream's end, with exit 130
+  auto timed = run_session(*session, *options, stop, err);
   if (session->mcap != nullptr) session->mcap_summary = session->mcap->summary();
   session->sink->close_file();
   session->mcap = nullptr;  // closed with the file
@@ -327,6 +333,11 @@ int run_command(int argc, const char* const* argv, std::FILE* out, std::FILE* er
     if (Status s = write_expert_plot(session->odometry->expert_usage(), options->expert_plot_path); !s) {
       return fail(err, s.error());
     }
+  }
+  if (timed->report.stopped) {
+    std::fprintf(err, "uno run: interrupted after %llu frames\n",
+                 static_cast<unsigned long long>(timed->report.frames_processed));
+    return kInterruptedExitCode;
   }
   // The run ends cleanly on an input failure (the trajectory so far is
   // written); the exit code still says what went wrong.

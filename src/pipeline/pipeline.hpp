@@ -18,6 +18,7 @@
 //           unprocessed frame, and counts it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 
@@ -34,14 +35,18 @@ struct PipelineOptions {
   int threads = 1;                          // stage threads, 1..kMaxStageThreads (more is clamped)
   std::optional<std::uint64_t> max_frames;  // stop after reading this many frames
   StageThreadHook* stage_hook = nullptr;    // e.g. real-time scheduling (platform/realtime)
+  // Raised from outside (a SIGINT handler): capture reads no further frame;
+  // the frames already read go through and the run ends as at the stream's end.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct PipelineReport {
-  int threads = 1;                    // stage threads actually used
+  int threads = 1;  // stage threads actually used
   SourceMode mode = SourceMode::kReplay;
   std::uint64_t frames_read = 0;       // frames the source delivered
   std::uint64_t frames_processed = 0;  // frames the VO stage ran on
   std::uint64_t frames_dropped = 0;    // live only: read, then dropped as stale
+  bool stopped = false;                // ended by stop_requested, not by the source
   // The source failed part-way; every frame before it went through.
   std::optional<Error> input_failure;
   PipelineLatency latency;

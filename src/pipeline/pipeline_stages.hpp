@@ -45,6 +45,10 @@ inline bool may_read_more(const PipelineOptions& options, std::uint64_t frames_r
 inline std::optional<Frame> read_next_frame(FrameSource& source, const PipelineOptions& options,
                                             PipelineReport& report) {
   if (!may_read_more(options, report.frames_read)) return std::nullopt;
+  if (options.stop_requested != nullptr && options.stop_requested->load(std::memory_order_acquire)) {
+    report.stopped = true;
+    return std::nullopt;
+  }
   auto frame = source.next();
   if (!frame) {
     report.input_failure = frame.error();

@@ -158,3 +158,30 @@ TEST(Kill, KilledRecordLeavesTheOldLogAndAReplayablePartial) {
 }
 
 }  // namespace
+
+// Ctrl-C (SIGINT, as coreutils' timeout sends it) stops the run cleanly:
+// the frames read so far are finished, OUT is the complete trajectory of
+// them, the summary is printed and the exit code is 130.
+TEST(Interrupt, CtrlCEndsTheRunWithItsSummaryAndTheOutput) {
+  ScratchDir dir("kill");
+  for (const char* threads : {"1", "3"}) {
+    SCOPED_TRACE(std::string("--threads ") + threads);
+    const fs::path out = dir / (std::string("t") + threads + ".txt");
+    write_file(out, kOld);
+    const auto r = uno::test::run_uno_interrupted(2, "run synthetic:car --max-frames " + std::to_string(kFramesAsked) +
+                                                         " --threads " + threads + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 130) << r.output;
+    const auto counts = uno::test::summary_counts(r.output);
+    ASSERT_TRUE(counts.found) << r.output;
+    EXPECT_GT(counts.frames, 0u) << r.output;
+    EXPECT_LT(counts.frames, static_cast<unsigned long long>(kFramesAsked));
+    EXPECT_NE(r.output.find("interrupted after " + std::to_string(counts.frames) + " frames"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+    // Every frame processed is in OUT (synthetic:car has a pose for each).
+    const std::string text = read_file(out);
+    EXPECT_EQ(uno::test::line_count(text), counts.with_pose);
+    EXPECT_EQ(counts.with_pose, counts.frames);
+    EXPECT_EQ(check_complete_lines(out, dir / "complete.txt"), static_cast<int>(counts.frames));
+  }
+}
