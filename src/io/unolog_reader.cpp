@@ -7,6 +7,7 @@
 #include <cstring>
 #include <utility>
 
+#include "core/seconds_text.hpp"
 #include "io/crc32.hpp"
 #include "io/little_endian.hpp"
 
@@ -67,8 +68,8 @@ Status UnologReader::use_calibration(const Camera& camera) {
 }
 
 std::string UnologReader::describe() const {
-  return "replay log: " + path_ + " (recorded from " + (header_.description.empty() ? "an unnamed source" : header_.description) +
-         ")";
+  return "replay log: " + path_ + " (recorded from " +
+         (header_.description.empty() ? "an unnamed source" : header_.description) + ")";
 }
 
 std::optional<std::uint64_t> UnologReader::frame_count() const {
@@ -76,9 +77,19 @@ std::optional<std::uint64_t> UnologReader::frame_count() const {
   return header_.frame_count;
 }
 
+namespace {
+
+std::string seconds_text(TimeNs t_ns) {
+  char buf[kMaxSecondsTextChars + 1];
+  format_seconds_text(buf, sizeof buf, t_ns);
+  return buf;
+}
+
+}  // namespace
+
 Error UnologReader::record_error(const std::string& what) {
-  failure_ = input_error(path_ + ": record " + std::to_string(next_record_) + " at byte " + std::to_string(next_offset_) +
-                         ": " + what);
+  failure_ = input_error(path_ + ": record " + std::to_string(next_record_) + " at byte " +
+                         std::to_string(next_offset_) + ": " + what);
   return *failure_;
 }
 
@@ -104,15 +115,24 @@ Result<std::optional<Frame>> UnologReader::next() {
   const std::uint32_t computed = crc32(record_.data(), crc_offset);
   // The CRC first: a damaged length or marker shows as what it is, damage.
   if (stored != computed) return record_error(crc_mismatch_text(stored, computed));
-  if (!std::equal(kRecordMarker.begin(), kRecordMarker.end(), record_.begin())) return record_error("bad record marker");
+  if (!std::equal(kRecordMarker.begin(), kRecordMarker.end(), record_.begin()))
+    return record_error("bad record marker");
   const std::uint32_t payload = load_u32_le(record_.data() + kRecordPayloadSizeOffset);
   if (payload != crc_offset - kRecordHeaderBytes) {
-    return record_error("payload of " + std::to_string(payload) + " bytes, " + size_text(camera_.width(), camera_.height()) +
-                        " " + to_string(header_.pixel_format) + " frames have " + std::to_string(crc_offset - kRecordHeaderBytes));
+    return record_error("payload of " + std::to_string(payload) + " bytes, " +
+                        size_text(camera_.width(), camera_.height()) + " " + to_string(header_.pixel_format) +
+                        " frames have " + std::to_string(crc_offset - kRecordHeaderBytes));
   }
   Frame frame;
   frame.index = load_u64_le(record_.data() + kRecordFrameIndexOffset);
   frame.t_ns = load_i64_le(record_.data() + kRecordTimeOffset);
+  // As a dataset's times file: the odometry's motion model divides by the
+  // time between frames, so a repeated or backward time is damage too.
+  if (previous_t_ns_ && frame.t_ns <= *previous_t_ns_) {
+    return record_error("time " + seconds_text(frame.t_ns) + " s does not come after the previous record's " +
+                        seconds_text(*previous_t_ns_) + " s (times must strictly increase)");
+  }
+  previous_t_ns_ = frame.t_ns;
   frame.image = ImageView{record_.data() + kRecordHeaderBytes, camera_.width(), camera_.height(), camera_.width()};
   ++next_record_;
   next_offset_ += record_.size();

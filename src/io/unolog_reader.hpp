@@ -10,7 +10,9 @@
 // Damage is reported, never skipped: every intact record before a
 // truncated or corrupt one is delivered, then next() returns kInput
 // "PATH: record N at byte B: CRC mismatch | truncated | ...", and keeps
-// returning it.
+// returning it. A record whose time does not come after the previous one's
+// (a repeated, decreasing or all-zero clock) is damage too, as in a
+// dataset's times file.
 #pragma once
 
 #include <cstdint>
@@ -60,8 +62,9 @@ class UnologReader final : public FrameSource {
   Camera camera_;
   std::vector<std::uint8_t> record_;  // one record, sized at open
   std::uint64_t next_record_ = 0;
-  std::uint64_t next_offset_ = 0;     // byte offset of record next_record_
-  std::optional<Error> failure_;      // sticky once a record is bad
+  std::uint64_t next_offset_ = 0;        // byte offset of record next_record_
+  std::optional<TimeNs> previous_t_ns_;  // of the last record delivered
+  std::optional<Error> failure_;         // sticky once a record is bad
 };
 
 }  // namespace uno::io

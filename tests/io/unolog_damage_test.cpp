@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/crc32.hpp"
 #include "io/little_endian.hpp"
 #include "io/unolog_format.hpp"
 #include "io/unolog_reader.hpp"
@@ -19,7 +20,7 @@ namespace {
 constexpr int kFrames = 10;
 
 struct ReadOutcome {
-  int frames = 0;               // delivered before the end or the error
+  int frames = 0;  // delivered before the end or the error
   std::optional<Error> error;
 };
 
@@ -61,7 +62,16 @@ class UnologDamage : public ::testing::Test {
   std::size_t record_bytes() const {
     return kRecordOverheadBytes + static_cast<std::size_t>(camera_.width() * camera_.height());
   }
-  std::size_t record_offset(int record) const { return header_bytes_ + static_cast<std::size_t>(record) * record_bytes(); }
+  std::size_t record_offset(int record) const {
+    return header_bytes_ + static_cast<std::size_t>(record) * record_bytes();
+  }
+  // Gives a record another time, its CRC recomputed: the log stays intact.
+  void set_time(int record, TimeNs t_ns) {
+    std::uint8_t* bytes = bytes_.data() + record_offset(record);
+    store_i64_le(bytes + kRecordTimeOffset, t_ns);
+    const std::size_t crc_offset = record_bytes() - kCrcBytes;
+    store_u32_le(bytes + crc_offset, crc32(bytes, crc_offset));
+  }
   std::string where(int record) const {
     return "record " + std::to_string(record) + " at byte " + std::to_string(record_offset(record)) + ": ";
   }
@@ -113,8 +123,8 @@ TEST_F(UnologDamage, FlippedPayloadByte) {
 }
 
 TEST_F(UnologDamage, FlippedRecordHeaderAndCrcBytes) {
-  for (const std::size_t offset : {std::size_t{0}, kRecordPayloadSizeOffset, kRecordFrameIndexOffset + 7,
-                                   kRecordTimeOffset, record_bytes() - 1}) {
+  for (const std::size_t offset :
+       {std::size_t{0}, kRecordPayloadSizeOffset, kRecordFrameIndexOffset + 7, kRecordTimeOffset, record_bytes() - 1}) {
     std::vector<std::uint8_t> damaged = bytes_;
     damaged[record_offset(2) + offset] ^= 0x80;
     test::write_bytes(path_, damaged);
@@ -140,8 +150,35 @@ TEST_F(UnologDamage, DataAfterTheLastRecord) {
   expect_error(outcome, where(kFrames) + "unexpected data");
 }
 
+// As in a dataset's times file, times must strictly increase.
+TEST_F(UnologDamage, RepeatedTime) {
+  set_time(5, test::frame_time(4));
+  test::write_bytes(path_, bytes_);
+  const ReadOutcome outcome = read_all(path_);
+  EXPECT_EQ(outcome.frames, 5);
+  expect_error(outcome, where(5) + "time -4.466666731 s does not come after the previous record's -4.466666731 s");
+}
+
+TEST_F(UnologDamage, DecreasingTime) {
+  set_time(3, test::frame_time(1));
+  test::write_bytes(path_, bytes_);
+  const ReadOutcome outcome = read_all(path_);
+  EXPECT_EQ(outcome.frames, 3);
+  expect_error(outcome, where(3) + "time -4.966666786 s does not come after the previous record's -4.866666775 s");
+  expect_error(outcome, "(times must strictly increase)");
+}
+
+TEST_F(UnologDamage, AllZeroTimes) {
+  for (int record = 0; record < kFrames; ++record) set_time(record, 0);
+  test::write_bytes(path_, bytes_);
+  const ReadOutcome outcome = read_all(path_);
+  EXPECT_EQ(outcome.frames, 1);
+  expect_error(outcome, where(1) + "time 0.000000000 s does not come after the previous record's 0.000000000 s");
+}
+
 TEST_F(UnologDamage, NotALog) {
-  test::write_bytes(path_, {'P', '5', '\n', '3', '2', ' ', '2', '4', '\n', '2', '5', '5', '\n', 0, 1, 2, 3, 4, 5, 6, 7, 8});
+  test::write_bytes(path_,
+                    {'P', '5', '\n', '3', '2', ' ', '2', '4', '\n', '2', '5', '5', '\n', 0, 1, 2, 3, 4, 5, 6, 7, 8});
   const ReadOutcome outcome = read_all(path_);
   EXPECT_EQ(outcome.frames, 0);
   expect_error(outcome, "not a uno replay log");
