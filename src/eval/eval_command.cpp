@@ -169,10 +169,56 @@ void print_kitti(std::FILE* out, const PosePairs& pairs, const AteStats& ate, bo
                with_scale ? "Sim3" : "SE3", kitti->segments, kitti->t_err_percent, kitti->r_err_deg_per_100m);
 }
 
+// One line; the usage follows only a mistake on the command line (eval_command).
 int fail(std::FILE* err, const Error& error) {
   std::fprintf(err, "uno eval: %s\n", error.message.c_str());
-  if (error.code == ErrorCode::kUsage) std::fputs(kUsage, err);
   return static_cast<int>(error.code);
+}
+
+Status write_plot(const EvalOptions& options, const PosePairs& pairs, const Sim3& alignment,
+                  const std::string& unaligned_note, std::FILE* out) {
+  if (options.plot_path.empty()) return ok_status();
+  const std::string title = std::filesystem::path(options.est_path).filename().string() + " vs " +
+                            std::filesystem::path(options.gt_path).filename().string();
+  UNO_TRY(write_trajectory_svg(options.plot_path, pairs, alignment, title, unaligned_note));
+  std::fprintf(out, "plot: %s\n", options.plot_path.c_str());
+  return ok_status();
+}
+
+std::vector<Vec3> positions_of(const std::vector<SE3>& poses) {
+  std::vector<Vec3> positions;
+  positions.reserve(poses.size());
+  for (const SE3& T : poses) positions.push_back(T.translation());
+  return positions;
+}
+
+Vec3 centroid_of(const std::vector<Vec3>& points) {
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : points) sum += p;
+  return sum / static_cast<double>(points.size());
+}
+
+// A trajectory that does not move (a still camera's ground truth, or the
+// estimate of a run that never initialised) admits no alignment, so no ATE.
+// Said where the ATE would be, as the last line; the plot is still drawn,
+// the estimate shifted onto the ground truth's centroid; exit 3 (an input
+// that cannot be evaluated). ate_error: the alignment's refusal, returned
+// when both trajectories move (some other failure).
+int report_still_trajectory(const EvalOptions& options, const PosePairs& pairs, const Error& ate_error, std::FILE* out,
+                            std::FILE* err) {
+  const std::vector<Vec3> est = positions_of(pairs.est);
+  const std::vector<Vec3> gt = positions_of(pairs.gt);
+  const bool gt_still = positions_coincide(gt);
+  if (!gt_still && !positions_coincide(est)) return fail(err, ate_error);
+  const std::string still = gt_still ? "the ground truth does not move" : "the estimate does not move";
+  std::fprintf(out, "ATE: undefined: %s (%zu matched poses at one position)\n", still.c_str(), pairs.size());
+  Sim3 shift;
+  shift.t = centroid_of(gt) - centroid_of(est);
+  if (Status s = write_plot(options, pairs, shift, still, out); !s) return fail(err, s.error());
+  std::fprintf(out, "ATE undefined (%s)\n", still.c_str());
+  std::fflush(out);
+  return fail(err,
+              input_error((gt_still ? options.gt_path : options.est_path) + ": " + still + ": the ATE is undefined"));
 }
 
 int run(const EvalOptions& options, std::FILE* out, std::FILE* err) {
@@ -200,7 +246,7 @@ int run(const EvalOptions& options, std::FILE* out, std::FILE* err) {
                                  (by_time ? " (check the timestamps or --max-dt)" : "")));
   }
   const Result<AteStats> ate = compute_ate(pairs, options.with_scale);
-  if (!ate.ok()) return fail(err, ate.error());
+  if (!ate.ok()) return report_still_trajectory(options, pairs, ate.error(), out, err);
   print_ate(out, *ate, options.with_scale);
   print_rpe(out, pairs, options.rpe_delta_frames, ate->alignment.scale);
   if (const Result<ScaleDrift> drift = compute_scale_drift(pairs); drift) {
@@ -208,13 +254,7 @@ int run(const EvalOptions& options, std::FILE* out, std::FILE* err) {
   }
   print_kitti(out, pairs, *ate, options.with_scale,
               est->format == TrajectoryFormat::kKitti || gt->format == TrajectoryFormat::kKitti);
-  if (!options.plot_path.empty()) {
-    const std::string title = std::filesystem::path(options.est_path).filename().string() + " vs " +
-                              std::filesystem::path(options.gt_path).filename().string();
-    const Status plotted = write_trajectory_svg(options.plot_path, pairs, ate->alignment, title);
-    if (!plotted.ok()) return fail(err, plotted.error());
-    std::fprintf(out, "plot: %s\n", options.plot_path.c_str());
-  }
+  if (Status s = write_plot(options, pairs, ate->alignment, {}, out); !s) return fail(err, s.error());
   std::fprintf(out, "%s\n", ate_summary_line(*ate, options.with_scale).c_str());
   return 0;
 }
@@ -223,7 +263,11 @@ int run(const EvalOptions& options, std::FILE* out, std::FILE* err) {
 
 int eval_command(int argc, const char* const* argv, std::FILE* out, std::FILE* err) {
   const Result<EvalOptions> options = parse_arguments(argc, argv);
-  if (!options.ok()) return fail(err, options.error());
+  if (!options.ok()) {
+    const int code = fail(err, options.error());
+    std::fputs(kUsage, err);
+    return code;
+  }
   if (options->help) {
     std::fputs(kUsage, out);
     return 0;

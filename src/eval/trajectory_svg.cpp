@@ -22,6 +22,8 @@ constexpr double kLegendTopPx = kPlotTopPx + kPlotSizePx + 35;
 constexpr double kScaleBarMaxShare = 0.25;
 constexpr const char* kGtColour = "#222222";
 constexpr const char* kEstColour = "#d62728";
+// The span of a plot whose points all coincide: they show as one, centred.
+constexpr double kSinglePointSpanM = 1.0;
 
 struct PlotFrame {
   int axis_h = 0, axis_v = 2;  // world axes drawn horizontally / vertically (up)
@@ -86,8 +88,9 @@ Result<PlotFrame> fit_frame(const std::vector<Vec3>& gt, const std::vector<Vec3>
       hi_v = std::max(hi_v, p[frame.axis_v]);
     }
   }
-  const double span_m = std::max(hi_h - lo_h, hi_v - lo_v);
-  if (!(span_m > 0.0) || !std::isfinite(span_m)) return input_error("plot: the trajectory does not extend in the top view");
+  double span_m = std::max(hi_h - lo_h, hi_v - lo_v);
+  if (!std::isfinite(span_m)) return input_error("plot: the trajectory does not fit a plot");
+  if (!(span_m > 0.0)) span_m = kSinglePointSpanM;
   frame.min_h = lo_h;
   frame.min_v = lo_v;
   frame.px_per_m = kPlotSizePx / span_m;
@@ -120,7 +123,7 @@ std::string endpoint_markers(const PlotFrame& frame, const std::vector<Vec3>& po
                        frame.y_px(b) - 5, colour);
 }
 
-std::string legend(double ate_rmse_m, double scale) {
+std::string legend(double ate_rmse_m, double scale, const std::string& unaligned_note) {
   const double y = kLegendTopPx;
   std::string svg;
   svg += printf_string("<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\" stroke-width=\"3\"/>\n",
@@ -129,8 +132,13 @@ std::string legend(double ate_rmse_m, double scale) {
                        kMarginPx + 40, y + 5);
   svg += printf_string("<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\" stroke-width=\"3\"/>\n",
                        kMarginPx, y + 25, kMarginPx + 30, y + 25, kEstColour);
-  svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">aligned estimate (scale %.4f): ATE %.4f m rmse</text>\n",
-                       kMarginPx + 40, y + 30, scale, ate_rmse_m);
+  if (unaligned_note.empty()) {
+    svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">aligned estimate (scale %.4f): ATE %.4f m rmse</text>\n",
+                         kMarginPx + 40, y + 30, scale, ate_rmse_m);
+  } else {
+    svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">estimate, not aligned: ", kMarginPx + 40, y + 30) +
+           xml_escaped(unaligned_note) + "</text>\n";
+  }
   return svg;
 }
 
@@ -159,7 +167,7 @@ std::string axis_labels(const PlotFrame& frame) {
 }  // namespace
 
 Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, const Sim3& alignment,
-                            const std::string& title) {
+                            const std::string& title, const std::string& unaligned_note) {
   if (pairs.size() == 0 || pairs.est.size() != pairs.gt.size()) return input_error("plot: no matched poses to draw");
   std::vector<Vec3> gt, est;
   double sum_sq = 0.0;
@@ -189,7 +197,7 @@ Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, con
   svg += endpoint_markers(*frame, gt, kGtColour);
   svg += endpoint_markers(*frame, est, kEstColour);
   svg += axis_labels(*frame);
-  svg += legend(ate_rmse_m, alignment.scale);
+  svg += legend(ate_rmse_m, alignment.scale, unaligned_note);
   svg += scale_bar(*frame);
   svg += "</svg>\n";
   return io::write_whole_file(path, svg, "plot");

@@ -45,6 +45,12 @@ bool all_finite(const std::vector<Vec3>& points) {
 // Collinear input (a straight drive) leaves the roll about the line free:
 // Sigma then has rank 1 and the SVD picks one of the equally good
 // rotations, deterministically. Positions, hence ATE, are unaffected.
+bool positions_coincide(const std::vector<Vec3>& points) {
+  if (points.empty()) return true;
+  const Vec3 mean = centroid(points);
+  return is_single_point(mean_squared_spread(points, mean), mean);
+}
+
 Result<Sim3> umeyama_alignment(const std::vector<Vec3>& src, const std::vector<Vec3>& dst, bool with_scale) {
   if (src.size() != dst.size()) {
     return input_error("alignment: " + std::to_string(src.size()) + " source points vs " +
@@ -58,7 +64,7 @@ Result<Sim3> umeyama_alignment(const std::vector<Vec3>& src, const std::vector<V
   const Vec3 mu_src = centroid(src);
   const Vec3 mu_dst = centroid(dst);
   const double var_src = mean_squared_spread(src, mu_src);
-  if (is_single_point(var_src, mu_src) || is_single_point(mean_squared_spread(dst, mu_dst), mu_dst)) {
+  if (positions_coincide(src) || positions_coincide(dst)) {
     return input_error("alignment: all points coincide (fewer than 2 distinct positions)");
   }
 

@@ -63,7 +63,7 @@ Status write_whole_file(const std::string& path, std::string_view bytes, const s
   const std::string partial = partial_path(path);
   std::FILE* file = std::fopen(partial.c_str(), "wb");
   if (file == nullptr)
-    return usage_error(what + ": cannot open '" + partial + "' for writing: " + std::strerror(errno));
+    return usage_error(what + ": cannot write '" + path + "' (opening '" + partial + "'): " + std::strerror(errno));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
   const int saved_errno = errno;
   if (std::fclose(file) != 0 || !written) {

@@ -121,6 +121,45 @@ TEST_F(EvalCommand, UsageErrorsExitWithTwoAndSayWhat) {
   EXPECT_EQ(run_eval({"--help"}).code, 0);
 }
 
+TEST_F(EvalCommand, PlotThatCannotBeWrittenIsOneErrorLine) {
+  const std::string plot = "/nonexistent/x.svg";
+  const CommandResult r = run_eval({est_path_, gt_path_, "--plot", plot});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(test::lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("cannot write '" + plot + "'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("usage:"), std::string::npos) << r.err;
+}
+
+// A trajectory that does not move has no ATE: the last line says which,
+// the plot is still drawn, the exit code is 3 (the input cannot be evaluated).
+TEST_F(EvalCommand, StillTrajectorySaysWhyThereIsNoAteAndStillPlots) {
+  Trajectory still = gt_;
+  for (StampedPose& p : still) p.T_world_cam = SE3(Mat3::Identity(), Vec3(1, 2, 3));
+  const std::string still_path = dir_ / "still.txt";
+  ASSERT_TRUE(write_trajectory(still_path, still, TrajectoryFormat::kTum).ok());
+  struct Case {
+    std::string est, gt, still_path, what;
+  };
+  for (const Case& c : {Case{est_path_, still_path, still_path, "the ground truth does not move"},
+                        Case{still_path, gt_path_, still_path, "the estimate does not move"},
+                        Case{still_path, still_path, still_path, "the ground truth does not move"}}) {
+    SCOPED_TRACE(c.est + " vs " + c.gt);
+    const std::string plot = dir_ / "still.svg";
+    std::filesystem::remove(plot);
+    const CommandResult r = run_eval({c.est, c.gt, "--plot", plot});
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_EQ(r.last_line(), "ATE undefined (" + c.what + ")") << r.out;
+    EXPECT_NE(r.out.find("ATE: undefined: " + c.what + " (60 matched poses at one position)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("plot: " + plot), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "uno eval: " + c.still_path + ": " + c.what + ": the ATE is undefined\n");
+    const std::string svg = test::read_text(plot);
+    EXPECT_NE(svg.find("<polyline"), std::string::npos);
+    EXPECT_NE(svg.find("estimate, not aligned: " + c.what), std::string::npos);
+    EXPECT_EQ(svg.find("nan"), std::string::npos);
+  }
+}
+
 TEST_F(EvalCommand, InputErrorsExitWithThreeAndNameFileAndLine) {
   const CommandResult missing = run_eval({dir_ / "nope.txt", gt_path_});
   EXPECT_EQ(missing.code, 3);

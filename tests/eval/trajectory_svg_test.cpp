@@ -51,7 +51,7 @@ TEST(TrajectorySvg, StraightLineIsFine) {
   EXPECT_EQ(count_of(test::read_text(dir / "line.svg"), "<polyline"), 2u);
 }
 
-TEST(TrajectorySvg, EmptyOrDegenerateInputIsAnErrorAndWritesNothing) {
+TEST(TrajectorySvg, EmptyOrNonFiniteInputIsAnErrorAndWritesNothing) {
   ScratchDir dir("eval");
   EXPECT_FALSE(write_trajectory_svg(dir / "empty.svg", PosePairs{}, Sim3{}, "empty").ok());
   EXPECT_FALSE(std::filesystem::exists(dir / "empty.svg"));
@@ -62,8 +62,11 @@ TEST(TrajectorySvg, EmptyOrDegenerateInputIsAnErrorAndWritesNothing) {
     still.gt.emplace_back(Mat3::Identity(), Vec3(1, 2, 3));
     still.est.emplace_back(Mat3::Identity(), Vec3(1, 2, 3));
   }
-  EXPECT_FALSE(write_trajectory_svg(dir / "still.svg", still, Sim3{}, "still").ok());
-  EXPECT_FALSE(std::filesystem::exists(dir / "still.svg"));
+  // A single point is drawn as one (uno eval plots a still trajectory).
+  ASSERT_TRUE(write_trajectory_svg(dir / "still.svg", still, Sim3{}, "still", "it does not move").ok());
+  const std::string svg = test::read_text(dir / "still.svg");
+  EXPECT_NE(svg.find("not aligned: it does not move"), std::string::npos);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
 
   still.est[2].translation().x() = std::nan("");
   still.gt[4].translation().x() = 5;

@@ -46,6 +46,10 @@ struct Sim3 {
 // rotations is returned, and positions (hence ATE) are still exact.
 Result<Sim3> umeyama_alignment(const std::vector<Vec3>& src, const std::vector<Vec3>& dst, bool with_scale);
 
+// True if the points are one position up to rounding (what the alignment
+// refuses): a trajectory that does not move, against which no ATE exists.
+bool positions_coincide(const std::vector<Vec3>& points);
+
 struct AteStats {
   std::size_t pairs = 0;
   double rmse_m = 0, mean_m = 0, median_m = 0, max_m = 0;
@@ -97,7 +101,11 @@ std::optional<KittiStats> compute_kitti_errors(const PosePairs& pairs);
 // Top view (x-z plane of the ground-truth world for OpenCV-style worlds,
 // chosen as the two axes of largest ground-truth extent) of the aligned
 // estimate against ground truth, as a self-contained SVG file.
+// unaligned_note: empty for an aligned estimate (the legend gives its scale
+// and ATE); else why there is no alignment (e.g. a trajectory that does not
+// move), said in the legend instead. A trajectory that is a single point is
+// drawn as one, in a plot 1 m across.
 Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, const Sim3& alignment,
-                            const std::string& title);
+                            const std::string& title, const std::string& unaligned_note = {});
 
 }  // namespace uno
