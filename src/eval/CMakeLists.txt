@@ -8,6 +8,7 @@ target_sources(uno_eval PRIVATE
   rpe.cpp
   kitti_errors.cpp
   scale_drift.cpp
+  plot_view.cpp
   trajectory_svg.cpp
   eval_command.cpp
   focal_consistency.cpp)

@@ -1,4 +1,4 @@
-// A top-view plot of an evaluation, as one self-contained SVG file.
+// A top-view plot of an evaluation (axes: eval/plot_view.hpp), as one self-contained SVG file.
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "eval/plot_view.hpp"
 #include "io/partial_output.hpp"
 #include "uno/tools/eval.hpp"
 
@@ -26,16 +27,16 @@ constexpr const char* kEstColour = "#d62728";
 constexpr double kSinglePointSpanM = 1.0;
 
 struct PlotFrame {
-  int axis_h = 0, axis_v = 2;  // world axes drawn horizontally / vertically (up)
+  PlotView view;  // world axes drawn horizontally / vertically (up)
   double min_h = 0, min_v = 0;
   double px_per_m = 1;
   double offset_h_px = 0, offset_v_px = 0;  // centres the data in the square
 
-  double x_px(const Vec3& p) const { return kMarginPx + offset_h_px + (p[axis_h] - min_h) * px_per_m; }
+  double h(const Vec3& p) const { return view.sign_h * p[view.axis_h]; }
+  double v(const Vec3& p) const { return p[view.axis_v]; }
+  double x_px(const Vec3& p) const { return kMarginPx + offset_h_px + (h(p) - min_h) * px_per_m; }
   // SVG y grows downwards; the plot's vertical axis grows upwards.
-  double y_px(const Vec3& p) const {
-    return kPlotTopPx + kPlotSizePx - offset_v_px - (p[axis_v] - min_v) * px_per_m;
-  }
+  double y_px(const Vec3& p) const { return kPlotTopPx + kPlotSizePx - offset_v_px - (v(p) - min_v) * px_per_m; }
 };
 
 std::string xml_escaped(const std::string& text) {
@@ -59,33 +60,16 @@ std::string printf_string(const char* format, auto... args) {
   return n < 0 ? std::string() : std::string(buf.data(), std::min<std::size_t>(static_cast<std::size_t>(n), buf.size() - 1));
 }
 
-// The two axes along which the ground truth spreads most, in index order.
-std::array<int, 2> top_view_axes(const std::vector<Vec3>& gt) {
-  Vec3 lo = gt.front(), hi = gt.front();
-  for (const Vec3& p : gt) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Vec3 extent = hi - lo;
-  int smallest = 0;
-  for (int a = 1; a < 3; ++a) {
-    if (extent[a] < extent[smallest]) smallest = a;
-  }
-  return smallest == 0 ? std::array<int, 2>{1, 2} : smallest == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
-}
-
-Result<PlotFrame> fit_frame(const std::vector<Vec3>& gt, const std::vector<Vec3>& est) {
+Result<PlotFrame> fit_frame(const PlotView& view, const std::vector<Vec3>& gt, const std::vector<Vec3>& est) {
   PlotFrame frame;
-  const std::array<int, 2> axes = top_view_axes(gt);
-  frame.axis_h = axes[0];
-  frame.axis_v = axes[1];
-  double lo_h = gt.front()[frame.axis_h], hi_h = lo_h, lo_v = gt.front()[frame.axis_v], hi_v = lo_v;
+  frame.view = view;
+  double lo_h = frame.h(gt.front()), hi_h = lo_h, lo_v = frame.v(gt.front()), hi_v = lo_v;
   for (const auto* points : {&gt, &est}) {
     for (const Vec3& p : *points) {
-      lo_h = std::min(lo_h, p[frame.axis_h]);
-      hi_h = std::max(hi_h, p[frame.axis_h]);
-      lo_v = std::min(lo_v, p[frame.axis_v]);
-      hi_v = std::max(hi_v, p[frame.axis_v]);
+      lo_h = std::min(lo_h, frame.h(p));
+      hi_h = std::max(hi_h, frame.h(p));
+      lo_v = std::min(lo_v, frame.v(p));
+      hi_v = std::max(hi_v, frame.v(p));
     }
   }
   double span_m = std::max(hi_h - lo_h, hi_v - lo_v);
@@ -153,15 +137,27 @@ std::string scale_bar(const PlotFrame& frame) {
                        length_m);
 }
 
+constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
+
+const char* axis_name(int axis) { return kAxisNames[static_cast<std::size_t>(axis)]; }
+
+// Each axis named (a mirrored one as -x, ...), and which view this is.
 std::string axis_labels(const PlotFrame& frame) {
-  static constexpr std::array<char, 3> kAxisNames = {'x', 'y', 'z'};
-  return printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">%c [m] &#8594;</text>\n",
-                       kMarginPx + 0.5 * kPlotSizePx, kPlotTopPx + kPlotSizePx + 15,
-                       kAxisNames[static_cast<std::size_t>(frame.axis_h)]) +
-         printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" transform=\"rotate(-90 %.0f %.0f)\">"
-                       "%c [m] &#8594;</text>\n",
-                       kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx, kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx,
-                       kAxisNames[static_cast<std::size_t>(frame.axis_v)]);
+  const PlotView& view = frame.view;
+  const std::string h = std::string(view.sign_h < 0 ? "-" : "") + axis_name(view.axis_h);
+  const std::string note = view.up_axis < 0
+                               ? std::string("view: the two axes of largest spread (no common camera down direction)")
+                               : std::string("top view, up: ") + (view.up_sign < 0 ? "-" : "+") +
+                                     axis_name(view.up_axis) + " (the cameras' down direction)";
+  return printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">%s [m] &#8594;</text>\n",
+                       kMarginPx + 0.5 * kPlotSizePx, kPlotTopPx + kPlotSizePx + 15, h.c_str()) +
+         printf_string(
+             "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" transform=\"rotate(-90 %.0f %.0f)\">"
+             "%s [m] &#8594;</text>\n",
+             kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx, kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx,
+             axis_name(view.axis_v)) +
+         printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" font-size=\"12\">%s</text>\n",
+                       0.5 * kCanvasWidthPx, kPlotTopPx - 8, note.c_str());
 }
 
 }  // namespace
@@ -177,7 +173,7 @@ Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, con
     if (!gt.back().allFinite() || !est.back().allFinite()) return input_error("plot: non-finite position");
     sum_sq += (gt.back() - est.back()).squaredNorm();
   }
-  Result<PlotFrame> frame = fit_frame(gt, est);
+  Result<PlotFrame> frame = fit_frame(choose_plot_view(pairs.gt), gt, est);
   if (!frame.ok()) return frame.error();
   const double ate_rmse_m = std::sqrt(sum_sq / static_cast<double>(pairs.size()));
 

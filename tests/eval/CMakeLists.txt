@@ -7,6 +7,7 @@ uno_add_test(test_eval
   kitti_errors_test.cpp
   scale_drift_test.cpp
   trajectory_svg_test.cpp
+  plot_view_test.cpp
   eval_command_test.cpp
   focal_consistency_test.cpp LABELS unit)
 target_link_libraries(test_eval PRIVATE uno_tools)

@@ -98,9 +98,10 @@ struct KittiStats {
 // pass an already scale-aligned estimate for monocular results).
 std::optional<KittiStats> compute_kitti_errors(const PosePairs& pairs);
 
-// Top view (x-z plane of the ground-truth world for OpenCV-style worlds,
-// chosen as the two axes of largest ground-truth extent) of the aligned
-// estimate against ground truth, as a self-contained SVG file.
+// Top view of the aligned estimate against ground truth, as a
+// self-contained SVG file: the ground plane when the ground-truth cameras
+// agree on a world down axis (KITTI: x/z; EuRoC: x/y), else the two axes of
+// largest ground-truth extent (src/eval/plot_view.hpp); axes labelled.
 // unaligned_note: empty for an aligned estimate (the legend gives its scale
 // and ATE); else why there is no alignment (e.g. a trajectory that does not
 // move), said in the legend instead. A trajectory that is a single point is
