@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/args.hpp"
@@ -15,8 +16,8 @@ namespace uno::cli {
 namespace {
 
 const std::vector<OptionSpec> kPerturbOptions = {
-    {"--every", true}, {"--blur", true},    {"--noise", true}, {"--gain", true},
-    {"--black", true}, {"--uniform", true}, {"--seed", true},  {"--force", false},
+    {"--every", true},   {"--blur", true},   {"--noise", true}, {"--gain", true},   {"--black", true},
+    {"--uniform", true}, {"--static", true}, {"--seed", true},  {"--force", false},
 };
 
 // Near-uniform frames: what is left of a scene behind a hand or in fog.
@@ -35,7 +36,7 @@ struct Schedule {
   long long blur_period = 0;
   double noise_sigma_grey = 0.0;
   int gain_permille = 1000;
-  FrameRange gain, black, uniform;
+  FrameRange gain, black, uniform, static_noise;
   std::uint64_t seed = 1;
 };
 
@@ -102,18 +103,19 @@ Status parse_schedule(const ParsedArgs& args, Schedule* s) {
     if (!seed.ok()) return seed.error();
     s->seed = static_cast<std::uint64_t>(*seed);
   }
-  for (const char* option : {"--black", "--uniform"}) {
+  for (auto [option, range] : {std::pair{"--black", &s->black}, std::pair{"--uniform", &s->uniform},
+                               std::pair{"--static", &s->static_noise}}) {
     if (auto v = args.get(option)) {
-      auto range = parse_range(option, split(*v), 0);
-      if (!range.ok()) return range.error();
-      (std::string(option) == "--black" ? s->black : s->uniform) = *range;
+      auto parsed = parse_range(option, split(*v), 0);
+      if (!parsed.ok()) return parsed.error();
+      *range = *parsed;
     }
   }
   return parse_blur_and_gain(args, s);
 }
 
 // Frame k's perturbations, in the order a camera would add them: scene
-// (uniform), optics (blur), exposure (gain, black), sensor (noise).
+// (uniform), optics (blur), exposure (gain, black), sensor (static, noise).
 std::string apply(const Schedule& s, int k, Image& image) {
   std::string what;
   auto note = [&](const char* word) {
@@ -135,6 +137,11 @@ std::string apply(const Schedule& s, int k, Image& image) {
   if (s.black.contains(k)) {
     perturb::fill_black(image);
     note("black");
+  }
+  if (s.static_noise.contains(k)) {
+    // Its own stream: the sensor noise of frame k stays what it was without --static.
+    perturb::fill_static(image, Prng::mix(~s.seed, static_cast<std::uint64_t>(k)));
+    note("static");
   }
   if (s.noise_sigma_grey > 0.0) {
     perturb::add_noise(image, s.noise_sigma_grey, Prng::mix(s.seed, static_cast<std::uint64_t>(k)));

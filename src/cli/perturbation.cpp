@@ -94,6 +94,11 @@ void fill_black(Image& image) {
   for (int y = 0; y < image.height(); ++y) std::fill(image.row(y), image.row(y) + image.width(), 0);
 }
 
+void fill_static(Image& image, std::uint64_t seed) {
+  Prng prng(seed);
+  for_each_pixel(image, [&](std::uint8_t) { return static_cast<std::uint8_t>(prng.uniform(256)); });
+}
+
 void flatten(Image& image, int blur_px, int contrast_percent) {
   box_blur(image, blur_px, true);
   box_blur(image, blur_px, false);

@@ -12,6 +12,7 @@
 #include "cli_runner.hpp"
 #include "support/test_data.hpp"
 #include "uno/tools/image_io.hpp"
+#include "uno/tools/trajectory_io.hpp"
 
 namespace {
 
@@ -124,6 +125,52 @@ TEST(PerturbCli, RunWarnsWhenManyFramesArePredictedOnly) {
   fs::remove_all(in);
   fs::remove_all(out);
   fs::remove(out.string() + ".txt");
+}
+
+double max_step_m(const uno::Trajectory& trajectory) {
+  double max_m = 0.0;
+  for (std::size_t i = 1; i < trajectory.size(); ++i) {
+    max_m = std::max(max_m,
+                     (trajectory[i].T_world_cam.translation() - trajectory[i - 1].T_world_cam.translation()).norm());
+  }
+  return max_m;
+}
+
+bool all_finite(const uno::Trajectory& trajectory) {
+  return std::all_of(trajectory.begin(), trajectory.end(), [](const uno::StampedPose& p) {
+    return p.T_world_cam.translation().allFinite() && p.T_world_cam.rotation().allFinite();
+  });
+}
+
+// Three frames of pure noise (--static) in synthetic:car: the run goes on
+// with a finite pose for every frame and no jump (no step longer than the
+// clean run's longest).
+TEST(PerturbCli, FramesOfPureNoiseLeaveTheTrajectoryFiniteAndContinuous) {
+  uno::test::ScratchDir dir("perturb");
+  const fs::path noisy = dir / "noisy";
+  auto r = run_uno("perturb synthetic:car " + noisy.string() + " --static 20:3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string log = slurp(noisy / "perturbations.txt");
+  EXPECT_NE(log.find("19 19 none\n20 20 static\n21 21 static\n22 22 static\n23 23 none\n"), std::string::npos) << log;
+  EXPECT_EQ(max_pixel(noisy / "images" / "000021.png"), 255);
+
+  constexpr int kRunFrames = 40;
+  const std::string frames = " --max-frames " + std::to_string(kRunFrames) + " --quiet --out ";
+  r = run_uno("run " + noisy.string() + frames + (dir / "noisy.txt").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames 40  with pose 40 "), std::string::npos) << r.output;
+  r = run_uno("run synthetic:car" + frames + (dir / "clean.txt").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto noisy_poses = uno::read_trajectory((dir / "noisy.txt").string(), uno::TrajectoryFormat::kTum);
+  const auto clean_poses = uno::read_trajectory((dir / "clean.txt").string(), uno::TrajectoryFormat::kTum);
+  ASSERT_TRUE(noisy_poses.ok() && clean_poses.ok());
+  ASSERT_EQ(noisy_poses->size(), static_cast<std::size_t>(kRunFrames));
+  EXPECT_TRUE(all_finite(*noisy_poses));
+  EXPECT_LE(max_step_m(*noisy_poses), 1.05 * max_step_m(*clean_poses));
+  // Up to the noise, the same frames give the same poses.
+  for (std::size_t i = 0; i < 20; ++i) {
+    EXPECT_EQ((*noisy_poses)[i].T_world_cam.translation(), (*clean_poses)[i].T_world_cam.translation()) << i;
+  }
 }
 
 }  // namespace
