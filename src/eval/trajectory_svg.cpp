@@ -1,4 +1,4 @@
-// A top-view plot of an evaluation, as one self-contained SVG file.
+// A top-view plot of an evaluation (axes: eval/plot_view.hpp), as one self-contained SVG file.
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "eval/plot_view.hpp"
 #include "io/partial_output.hpp"
 #include "uno/tools/eval.hpp"
 
@@ -22,18 +23,20 @@ constexpr double kLegendTopPx = kPlotTopPx + kPlotSizePx + 35;
 constexpr double kScaleBarMaxShare = 0.25;
 constexpr const char* kGtColour = "#222222";
 constexpr const char* kEstColour = "#d62728";
+// The span of a plot whose points all coincide: they show as one, centred.
+constexpr double kSinglePointSpanM = 1.0;
 
 struct PlotFrame {
-  int axis_h = 0, axis_v = 2;  // world axes drawn horizontally / vertically (up)
+  PlotView view;  // world axes drawn horizontally / vertically (up)
   double min_h = 0, min_v = 0;
   double px_per_m = 1;
   double offset_h_px = 0, offset_v_px = 0;  // centres the data in the square
 
-  double x_px(const Vec3& p) const { return kMarginPx + offset_h_px + (p[axis_h] - min_h) * px_per_m; }
+  double h(const Vec3& p) const { return view.sign_h * p[view.axis_h]; }
+  double v(const Vec3& p) const { return p[view.axis_v]; }
+  double x_px(const Vec3& p) const { return kMarginPx + offset_h_px + (h(p) - min_h) * px_per_m; }
   // SVG y grows downwards; the plot's vertical axis grows upwards.
-  double y_px(const Vec3& p) const {
-    return kPlotTopPx + kPlotSizePx - offset_v_px - (p[axis_v] - min_v) * px_per_m;
-  }
+  double y_px(const Vec3& p) const { return kPlotTopPx + kPlotSizePx - offset_v_px - (v(p) - min_v) * px_per_m; }
 };
 
 std::string xml_escaped(const std::string& text) {
@@ -57,37 +60,21 @@ std::string printf_string(const char* format, auto... args) {
   return n < 0 ? std::string() : std::string(buf.data(), std::min<std::size_t>(static_cast<std::size_t>(n), buf.size() - 1));
 }
 
-// The two axes along which the ground truth spreads most, in index order.
-std::array<int, 2> top_view_axes(const std::vector<Vec3>& gt) {
-  Vec3 lo = gt.front(), hi = gt.front();
-  for (const Vec3& p : gt) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Vec3 extent = hi - lo;
-  int smallest = 0;
-  for (int a = 1; a < 3; ++a) {
-    if (extent[a] < extent[smallest]) smallest = a;
-  }
-  return smallest == 0 ? std::array<int, 2>{1, 2} : smallest == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
-}
-
-Result<PlotFrame> fit_frame(const std::vector<Vec3>& gt, const std::vector<Vec3>& est) {
+Result<PlotFrame> fit_frame(const PlotView& view, const std::vector<Vec3>& gt, const std::vector<Vec3>& est) {
   PlotFrame frame;
-  const std::array<int, 2> axes = top_view_axes(gt);
-  frame.axis_h = axes[0];
-  frame.axis_v = axes[1];
-  double lo_h = gt.front()[frame.axis_h], hi_h = lo_h, lo_v = gt.front()[frame.axis_v], hi_v = lo_v;
+  frame.view = view;
+  double lo_h = frame.h(gt.front()), hi_h = lo_h, lo_v = frame.v(gt.front()), hi_v = lo_v;
   for (const auto* points : {&gt, &est}) {
     for (const Vec3& p : *points) {
-      lo_h = std::min(lo_h, p[frame.axis_h]);
-      hi_h = std::max(hi_h, p[frame.axis_h]);
-      lo_v = std::min(lo_v, p[frame.axis_v]);
-      hi_v = std::max(hi_v, p[frame.axis_v]);
+      lo_h = std::min(lo_h, frame.h(p));
+      hi_h = std::max(hi_h, frame.h(p));
+      lo_v = std::min(lo_v, frame.v(p));
+      hi_v = std::max(hi_v, frame.v(p));
     }
   }
-  const double span_m = std::max(hi_h - lo_h, hi_v - lo_v);
-  if (!(span_m > 0.0) || !std::isfinite(span_m)) return input_error("plot: the trajectory does not extend in the top view");
+  double span_m = std::max(hi_h - lo_h, hi_v - lo_v);
+  if (!std::isfinite(span_m)) return input_error("plot: the trajectory does not fit a plot");
+  if (!(span_m > 0.0)) span_m = kSinglePointSpanM;
   frame.min_h = lo_h;
   frame.min_v = lo_v;
   frame.px_per_m = kPlotSizePx / span_m;
@@ -120,7 +107,7 @@ std::string endpoint_markers(const PlotFrame& frame, const std::vector<Vec3>& po
                        frame.y_px(b) - 5, colour);
 }
 
-std::string legend(double ate_rmse_m, double scale) {
+std::string legend(double ate_rmse_m, double scale, const std::string& unaligned_note) {
   const double y = kLegendTopPx;
   std::string svg;
   svg += printf_string("<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\" stroke-width=\"3\"/>\n",
@@ -129,8 +116,13 @@ std::string legend(double ate_rmse_m, double scale) {
                        kMarginPx + 40, y + 5);
   svg += printf_string("<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\" stroke-width=\"3\"/>\n",
                        kMarginPx, y + 25, kMarginPx + 30, y + 25, kEstColour);
-  svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">aligned estimate (scale %.4f): ATE %.4f m rmse</text>\n",
-                       kMarginPx + 40, y + 30, scale, ate_rmse_m);
+  if (unaligned_note.empty()) {
+    svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">aligned estimate (scale %.4f): ATE %.4f m rmse</text>\n",
+                         kMarginPx + 40, y + 30, scale, ate_rmse_m);
+  } else {
+    svg += printf_string("<text x=\"%.0f\" y=\"%.0f\">estimate, not aligned: ", kMarginPx + 40, y + 30) +
+           xml_escaped(unaligned_note) + "</text>\n";
+  }
   return svg;
 }
 
@@ -145,21 +137,33 @@ std::string scale_bar(const PlotFrame& frame) {
                        length_m);
 }
 
+constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
+
+const char* axis_name(int axis) { return kAxisNames[static_cast<std::size_t>(axis)]; }
+
+// Each axis named (a mirrored one as -x, ...), and which view this is.
 std::string axis_labels(const PlotFrame& frame) {
-  static constexpr std::array<char, 3> kAxisNames = {'x', 'y', 'z'};
-  return printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">%c [m] &#8594;</text>\n",
-                       kMarginPx + 0.5 * kPlotSizePx, kPlotTopPx + kPlotSizePx + 15,
-                       kAxisNames[static_cast<std::size_t>(frame.axis_h)]) +
-         printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" transform=\"rotate(-90 %.0f %.0f)\">"
-                       "%c [m] &#8594;</text>\n",
-                       kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx, kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx,
-                       kAxisNames[static_cast<std::size_t>(frame.axis_v)]);
+  const PlotView& view = frame.view;
+  const std::string h = std::string(view.sign_h < 0 ? "-" : "") + axis_name(view.axis_h);
+  const std::string note = view.up_axis < 0
+                               ? std::string("view: the two axes of largest spread (no common camera down direction)")
+                               : std::string("top view, up: ") + (view.up_sign < 0 ? "-" : "+") +
+                                     axis_name(view.up_axis) + " (the cameras' down direction)";
+  return printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">%s [m] &#8594;</text>\n",
+                       kMarginPx + 0.5 * kPlotSizePx, kPlotTopPx + kPlotSizePx + 15, h.c_str()) +
+         printf_string(
+             "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" transform=\"rotate(-90 %.0f %.0f)\">"
+             "%s [m] &#8594;</text>\n",
+             kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx, kMarginPx - 15, kPlotTopPx + 0.5 * kPlotSizePx,
+             axis_name(view.axis_v)) +
+         printf_string("<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\" font-size=\"12\">%s</text>\n",
+                       0.5 * kCanvasWidthPx, kPlotTopPx - 8, note.c_str());
 }
 
 }  // namespace
 
 Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, const Sim3& alignment,
-                            const std::string& title) {
+                            const std::string& title, const std::string& unaligned_note) {
   if (pairs.size() == 0 || pairs.est.size() != pairs.gt.size()) return input_error("plot: no matched poses to draw");
   std::vector<Vec3> gt, est;
   double sum_sq = 0.0;
@@ -169,7 +173,7 @@ Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, con
     if (!gt.back().allFinite() || !est.back().allFinite()) return input_error("plot: non-finite position");
     sum_sq += (gt.back() - est.back()).squaredNorm();
   }
-  Result<PlotFrame> frame = fit_frame(gt, est);
+  Result<PlotFrame> frame = fit_frame(choose_plot_view(pairs.gt), gt, est);
   if (!frame.ok()) return frame.error();
   const double ate_rmse_m = std::sqrt(sum_sq / static_cast<double>(pairs.size()));
 
@@ -189,7 +193,7 @@ Status write_trajectory_svg(const std::string& path, const PosePairs& pairs, con
   svg += endpoint_markers(*frame, gt, kGtColour);
   svg += endpoint_markers(*frame, est, kEstColour);
   svg += axis_labels(*frame);
-  svg += legend(ate_rmse_m, alignment.scale);
+  svg += legend(ate_rmse_m, alignment.scale, unaligned_note);
   svg += scale_bar(*frame);
   svg += "</svg>\n";
   return io::write_whole_file(path, svg, "plot");
