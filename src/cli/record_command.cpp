@@ -12,6 +12,7 @@
 #include "cli/args.hpp"
 #include "cli/camera_source.hpp"
 #include "cli/source_factory.hpp"
+#include "io/input_guard.hpp"
 #include "io/partial_output.hpp"
 #include "io/unolog_format.hpp"
 #include "io/unolog_writer.hpp"
@@ -54,10 +55,7 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
   if (std::filesystem::path(options.out_path).extension() != io::kUnologExtension) {
     return usage_error("the output '" + options.out_path + "' must end in " + io::kUnologExtension);
   }
-  std::error_code ec;
-  if (!options.source.empty() && std::filesystem::equivalent(options.source, options.out_path, ec)) {
-    return usage_error("the output '" + options.out_path + "' is the source itself");
-  }
+  UNO_TRY(io::refuse_overwriting_input(options.out_path, options.source, "the output"));
   options.source_options.calib_path = parsed->get("--calib").value_or("");
   read_camera_options(*parsed, options.source_options);
   options.quiet = parsed->has("--quiet");

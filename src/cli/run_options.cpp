@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "io/input_guard.hpp"
 #include "uno/expert_usage.hpp"
 #include "uno/tools/odometry_config_io.hpp"
 
@@ -99,6 +100,18 @@ Status read_graph_options(const ParsedArgs& parsed, OdometryConfig* config) {
   return ok_status();
 }
 
+// The outputs (--out, --expert-plot) never replace an input: the source or
+// a file of its dataset, the calibration, the configuration, the prior.
+Status refuse_overwriting_inputs(const RunOptions& options, const ParsedArgs& parsed) {
+  const std::string inputs[] = {options.source, options.source_options.calib_path, parsed.get("--config").value_or(""),
+                                options.depth_prior_dir, options.model_path};
+  for (const auto& [path, what] :
+       {std::pair{&options.out_path, "--out"}, std::pair{&options.expert_plot_path, "--expert-plot"}}) {
+    for (const std::string& input : inputs) UNO_TRY(io::refuse_overwriting_input(*path, input, what));
+  }
+  return ok_status();
+}
+
 }  // namespace
 
 Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
@@ -118,6 +131,7 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
   options.model_path = parsed->get("--model").value_or("");
   options.expert_plot_path = parsed->get("--expert-plot").value_or("");
+  UNO_TRY(refuse_overwriting_inputs(options, *parsed));
   UNO_TRY(parse_mavlink_options(*parsed, options));
   UNO_TRY(parse_foxglove_options(*parsed, options));
   if (auto f = parsed->get("--format")) {

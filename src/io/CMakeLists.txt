@@ -5,6 +5,7 @@ uno_area(io)
 target_sources(uno_io PRIVATE
   c_file.cpp
   partial_output.cpp
+  input_guard.cpp
   image_format.cpp
   png_codec.cpp
   jpeg_codec.cpp

@@ -1,5 +1,5 @@
 uno_add_test(test_cli test_cli.cpp test_record_replay.cpp test_pipeline_cli.cpp test_camera_cli.cpp test_perturb_cli.cpp
-             test_partial_output.cpp
+             test_partial_output.cpp test_input_guard.cpp
              LABELS cli)
 target_link_libraries(test_cli PRIVATE uno_tools)
 add_dependencies(test_cli uno_cli)
