@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/seconds_text.hpp"
+#include "io/input_guard.hpp"
 #include "io/text_lines.hpp"
 #include "uno/tools/eval.hpp"
 #include "uno/tools/trajectory_io.hpp"
@@ -105,6 +106,8 @@ Result<EvalOptions> parse_arguments(int argc, const char* const* argv) {
   if (!options.help && n_positional < 2) {
     return usage_error(n_positional == 0 ? "missing arguments EST and GT" : "missing argument GT");
   }
+  UNO_TRY(io::refuse_overwriting_input(options.plot_path, options.est_path, "--plot"));
+  UNO_TRY(io::refuse_overwriting_input(options.plot_path, options.gt_path, "--plot"));
   return options;
 }
 

@@ -1,7 +1,7 @@
 // Issue 28: an output named on the command line never replaces an input
-// (src/io/input_guard.hpp). `uno run SEQ --out SEQ/groundtruth.txt`
-// overwrote the ground truth; it is a usage error (exit 2) that leaves every
-// input byte for byte as it was.
+// (src/io/input_guard.hpp). `uno run SEQ --out SEQ/groundtruth.txt` and
+// `uno eval EST GT --plot GT` overwrote the ground truth; both are usage
+// errors (exit 2) that leave every input byte for byte as it was.
 #include <filesystem>
 #include <string>
 
@@ -70,6 +70,25 @@ TEST(InputGuard, RecordRefusesItsSourceAndTheSameCheckNamesIt) {
   fs::create_hard_link(log, dir / "alias.unolog");
   expect_refused("record " + log.string() + " " + (dir / "alias.unolog").string(), "is the input");
   EXPECT_EQ(read_file(log), bytes);
+}
+
+TEST(InputGuard, EvalRefusesAPlotOntoEstimateOrGroundTruth) {
+  ScratchDir dir("guard");
+  const fs::path seq = write_sequence(dir);
+  const fs::path gt = seq / "groundtruth.txt";
+  const fs::path est = dir / "est.txt";  // a perfect estimate: eval itself succeeds
+  fs::copy_file(gt, est);
+  const std::string gt_bytes = read_file(gt);
+  const std::string est_bytes = read_file(est);
+  expect_refused("eval " + est.string() + " " + gt.string() + " --plot " + gt.string(), "--plot");
+  expect_refused("eval " + est.string() + " " + gt.string() + " --plot " + est.string(), "--plot");
+  fs::create_hard_link(gt, dir / "gt_alias.txt");
+  expect_refused("eval " + est.string() + " " + gt.string() + " --plot " + (dir / "gt_alias.txt").string(),
+                 "is the input");
+  EXPECT_EQ(read_file(gt), gt_bytes);
+  EXPECT_EQ(read_file(est), est_bytes);
+  const auto ok = run_uno("eval " + est.string() + " " + gt.string() + " --plot " + (dir / "plot.svg").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
 }  // namespace
