@@ -29,12 +29,19 @@ Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, cons
   return parsed;
 }
 
-Result<long long> parse_count(const std::string& option, const std::string& text) {
+Result<long long> parse_integer(const std::string& option, const std::string& text, long long min_value,
+                                long long max_value) {
+  const std::string range = max_value == kNoUpperBound ? "an integer >= " + std::to_string(min_value)
+                                                       : "an integer in " + std::to_string(min_value) + ".." +
+                                                             std::to_string(max_value);
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || value < 0) {
-    return usage_error("option '" + option + "' expects a non-negative integer, got '" + text + "'");
+  if (text.empty() || end == nullptr || *end != '\0' || end == text.c_str()) {
+    return usage_error("option '" + option + "' expects " + range + ", got '" + text + "'");
+  }
+  if (errno == ERANGE || value < min_value || value > max_value) {
+    return usage_error("option '" + option + "' must be " + range + ", got '" + text + "' (out of range)");
   }
   return value;
 }

@@ -3,6 +3,7 @@
 // errors that name the offending argument.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -31,8 +32,15 @@ struct ParsedArgs {
 
 Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, const std::vector<OptionSpec>& specs);
 
-// Parses a non-negative integer option value; the error names the option.
-Result<long long> parse_count(const std::string& option, const std::string& text);
+// For parse_integer: no upper bound beyond the parser's own (64 bits).
+inline constexpr long long kNoUpperBound = std::numeric_limits<long long>::max();
+
+// Parses an integer option value in [min_value, max_value]. Every integer
+// option goes through here with its own range, so a value too large for
+// the type it ends in (--threads 4294967298) is refused naming the option
+// and the range, never wrapped; so is one beyond 64 bits.
+Result<long long> parse_integer(const std::string& option, const std::string& text, long long min_value,
+                                long long max_value);
 
 // Parses a finite, positive decimal option value; the error names the option.
 Result<double> parse_positive(const std::string& option, const std::string& text);

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli/args.hpp"
+#include "io/image_limits.hpp"
 #include "uno/tools/calibration_io.hpp"
 #if defined(UNO_HAVE_V4L2) || defined(UNO_HAVE_LIBCAMERA)
 #include "capture/default_camera.hpp"
@@ -29,12 +31,14 @@ bool is_libcamera_spec(const std::string& spec) { return spec.rfind(kLibcameraSp
 #if defined(UNO_HAVE_V4L2) || defined(UNO_HAVE_LIBCAMERA)
 Result<ImageSize> parse_size(const std::string& text) {
   const auto x = text.find('x');
-  char* end = nullptr;
-  const long w = x == std::string::npos ? 0 : std::strtol(text.c_str(), &end, 10);
-  const bool w_ok = x != std::string::npos && end == text.c_str() + x;
-  const long h = w_ok ? std::strtol(text.c_str() + x + 1, &end, 10) : 0;
-  if (!w_ok || *end != '\0' || w <= 0 || h <= 0) return usage_error("option '--size' expects WIDTHxHEIGHT (e.g. 640x480), got '" + text + "'");
-  return ImageSize{static_cast<int>(w), static_cast<int>(h)};
+  if (x == std::string::npos) {
+    return usage_error("option '--size' expects WIDTHxHEIGHT (e.g. 640x480), got '" + text + "'");
+  }
+  auto width = parse_integer("--size", text.substr(0, x), 1, io::kMaxImageSidePx);
+  if (!width) return width.error();
+  auto height = parse_integer("--size", text.substr(x + 1), 1, io::kMaxImageSidePx);
+  if (!height) return height.error();
+  return ImageSize{static_cast<int>(*width), static_cast<int>(*height)};
 }
 
 // The calibration of a camera source: --calib (which must be of the
@@ -71,9 +75,8 @@ Result<platform::V4l2Request> v4l2_request(const std::string& spec, const Camera
     request.size = *size;
   }
   if (!camera.fps.empty()) {
-    auto fps = parse_count("--fps", camera.fps);
+    auto fps = parse_integer("--fps", camera.fps, 1, kMaxFramesPerSecond);
     if (!fps) return fps.error();
-    if (*fps < 1 || *fps > kMaxFramesPerSecond) return usage_error("option '--fps' must be 1.." + std::to_string(kMaxFramesPerSecond));
     request.frames_per_second = static_cast<int>(*fps);
   }
   return request;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ const std::vector<OptionSpec> kPerturbOptions = {
 // Near-uniform frames: what is left of a scene behind a hand or in fog.
 constexpr int kUniformBlurPxAt640 = 21;
 constexpr int kUniformContrastPercent = 20;
+
+// --every N keeps one frame in N; more than this leaves no sequence.
+constexpr long long kMaxEvery = 1000;
+// Frame numbers are ints (FrameRange::contains); FROM + COUNT stays exact.
+constexpr long long kMaxFrameNumber = std::numeric_limits<int>::max();
 
 struct FrameRange {
   long long from = 0;
@@ -54,9 +60,9 @@ std::vector<std::string> split(const std::string& text) {
 
 Result<FrameRange> parse_range(const std::string& option, const std::vector<std::string>& parts, std::size_t first) {
   if (parts.size() != first + 2) return usage_error("option '" + option + "' expects ...FROM:COUNT");
-  auto from = parse_count(option, parts[first]);
+  auto from = parse_integer(option, parts[first], 0, kMaxFrameNumber);
   if (!from.ok()) return from.error();
-  auto count = parse_count(option, parts[first + 1]);
+  auto count = parse_integer(option, parts[first + 1], 0, kMaxFrameNumber);
   if (!count.ok()) return count.error();
   return FrameRange{*from, *count};
 }
@@ -67,9 +73,8 @@ Status parse_blur_and_gain(const ParsedArgs& args, Schedule* s) {
     if (parts.size() != 2) return usage_error("option '--blur' expects SIGMA:PERIOD, got '" + *v + "'");
     auto sigma = parse_positive("--blur", parts[0]);
     if (!sigma.ok()) return sigma.error();
-    auto period = parse_count("--blur", parts[1]);
+    auto period = parse_integer("--blur", parts[1], 1, kMaxFrameNumber);
     if (!period.ok()) return period.error();
-    if (*period < 1) return usage_error("option '--blur': PERIOD must be >= 1");
     s->blur_sigma_px = *sigma;
     s->blur_period = *period;
   }
@@ -87,9 +92,8 @@ Status parse_blur_and_gain(const ParsedArgs& args, Schedule* s) {
 
 Status parse_schedule(const ParsedArgs& args, Schedule* s) {
   if (auto v = args.get("--every")) {
-    auto every = parse_count("--every", *v);
+    auto every = parse_integer("--every", *v, 1, kMaxEvery);
     if (!every.ok()) return every.error();
-    if (*every < 1 || *every > 1000) return usage_error("option '--every' expects 1..1000");
     s->every = static_cast<int>(*every);
   }
   if (auto v = args.get("--noise")) {
@@ -98,7 +102,7 @@ Status parse_schedule(const ParsedArgs& args, Schedule* s) {
     s->noise_sigma_grey = std::min(*sigma, 255.0);
   }
   if (auto v = args.get("--seed")) {
-    auto seed = parse_count("--seed", *v);
+    auto seed = parse_integer("--seed", *v, 0, kNoUpperBound);
     if (!seed.ok()) return seed.error();
     s->seed = static_cast<std::uint64_t>(*seed);
   }

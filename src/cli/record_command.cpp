@@ -60,7 +60,7 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
   read_camera_options(*parsed, options.source_options);
   options.quiet = parsed->has("--quiet");
   if (auto n = parsed->get("--max-frames")) {
-    auto count = parse_count("--max-frames", *n);
+    auto count = parse_integer("--max-frames", *n, 0, kNoUpperBound);
     if (!count) return count.error();
     options.max_frames = static_cast<std::uint64_t>(*count);
   }

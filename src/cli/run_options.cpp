@@ -1,6 +1,7 @@
 #include "cli/run_options.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@
 
 namespace uno::cli {
 namespace {
+
+// MAVLink system and component ids are one byte, 0 meaning "broadcast".
+constexpr long long kMaxMavlinkId = 255;
 
 const std::vector<OptionSpec> kRunOptions = with_camera_options({
     {"--calib", true},
@@ -47,9 +51,8 @@ Status parse_mavlink_options(const ParsedArgs& parsed, RunOptions& options) {
     auto text = parsed.get(name);
     if (!text) continue;
     if (options.mavlink.link.empty()) return usage_error(std::string("option '") + name + "' needs --mavlink");
-    auto value = parse_count(name, *text);
+    auto value = parse_integer(name, *text, 1, kMaxMavlinkId);
     if (!value) return value.error();
-    if (*value < 1 || *value > 255) return usage_error(std::string("option '") + name + "' must be in 1..255");
     *id = static_cast<int>(*value);
   }
   if (auto text = parsed.get("--camera-height")) {
@@ -76,6 +79,20 @@ Status parse_foxglove_options(const ParsedArgs& parsed, RunOptions& options) {
   return ok_status();
 }
 
+// An integer flag that sets a configuration key: the key's own range
+// applies (one range for the flag and the file) to any value an int holds.
+Status set_integer_key(const char* option, const std::string& text, const char* key, OdometryConfig* config) {
+  auto integer = parse_integer(option, text, 0, std::numeric_limits<int>::max());
+  if (!integer) return integer.error();
+  OdometryConfigValue value;
+  value.type = OdometryConfigValue::Type::kInteger;
+  value.integer = static_cast<int>(*integer);
+  if (Status s = set_odometry_config_key(key, value, config); !s) {
+    return usage_error(std::string("option '") + option + "': " + s.error().message);
+  }
+  return ok_status();
+}
+
 // --graph and --graph-samples go through the configuration's own keys, so
 // the flags and the file accept the same values.
 Status read_graph_options(const ParsedArgs& parsed, OdometryConfig* config) {
@@ -88,14 +105,7 @@ Status read_graph_options(const ParsedArgs& parsed, OdometryConfig* config) {
     }
   }
   if (auto n = parsed.get("--graph-samples")) {
-    auto count = parse_count("--graph-samples", *n);
-    if (!count) return count.error();
-    OdometryConfigValue value;
-    value.type = OdometryConfigValue::Type::kInteger;
-    value.integer = static_cast<int>(std::min<long long>(*count, 1'000'000));
-    if (Status s = set_odometry_config_key("graph_samples", value, config); !s) {
-      return usage_error("option '--graph-samples': " + s.error().message);
-    }
+    UNO_TRY(set_integer_key("--graph-samples", *n, "graph_samples", config));
   }
   return ok_status();
 }
@@ -145,21 +155,15 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
     options.config = *config;
   }
   if (auto n = parsed->get("--max-frames")) {
-    auto count = parse_count("--max-frames", *n);
+    auto count = parse_integer("--max-frames", *n, 0, kNoUpperBound);
     if (!count) return count.error();
     options.max_frames = static_cast<std::uint64_t>(*count);
   }
-  if (auto n = parsed->get("--threads")) {
-    auto count = parse_count("--threads", *n);
-    if (!count) return count.error();
-    if (*count < 1) return usage_error("option '--threads' must be at least 1");
-    options.config.threads = static_cast<int>(*count);
-  }
+  if (auto n = parsed->get("--threads")) UNO_TRY(set_integer_key("--threads", *n, "threads", &options.config));
   if (auto mode = parsed->get("--experts")) UNO_TRY(parse_expert_mode(*mode, &options.config.experts));
   if (auto n = parsed->get("--learned-experts")) {
-    auto count = parse_count("--learned-experts", *n);
+    auto count = parse_integer("--learned-experts", *n, 1, kMaxExperts - 1);
     if (!count) return count.error();
-    if (*count < 1 || *count > kMaxExperts - 1) return usage_error("option '--learned-experts' must be in 1 .. 8");
     options.config.learned_experts = static_cast<int>(*count);
   }
   UNO_TRY(read_graph_options(*parsed, &options.config));

@@ -52,6 +52,28 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_uno("eval only_one_file.txt").exit_code, 2);
 }
 
+// Issue 28: `--threads 4294967298` wrapped to 2 and ran. Every integer
+// option is read as 64 bits and checked against its own range.
+TEST(Cli, IntegerOptionsOutOfRangeAreRefusedNamingTheOption) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"run --threads 4294967298", "'--threads' must be an integer in 0..2147483647"},
+      {"run --threads 65", "'threads' = 65 is outside [1, 64]"},
+      {"run --max-frames 99999999999999999999", "'--max-frames' must be an integer >= 0"},
+      {"run --max-frames -1", "'--max-frames' must be an integer >= 0"},
+      {"run --graph-samples 4294967298", "'--graph-samples' must be an integer in 0..2147483647"},
+      {"run --learned-experts 4294967297", "'--learned-experts' must be an integer in 1..8"},
+      {"run --mavlink udp:127.0.0.1:14550 --mavlink-system 4294967297", "'--mavlink-system' must be an integer in 1..255"},
+      {"record synthetic:car x.unolog --max-frames 18446744073709551617", "'--max-frames' must be an integer >= 0"},
+      {"perturb synthetic:car x --every 4294967297", "'--every' must be an integer in 1..1000"},
+      {"perturb synthetic:car x --black 4294967296:1", "'--black' must be an integer in 0..2147483647"},
+  };
+  for (const auto& [args, why] : cases) {
+    const auto r = run_uno(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
 // --graph and --graph-samples take the configuration's values; gumbel
 // needs a graph scorer, which a run without a model has not.
 TEST(Cli, GraphOptionsAreCheckedAtStart) {
