@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "io/c_file.hpp"
+
 namespace uno::cli {
 
 Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, const std::vector<OptionSpec>& specs) {
@@ -27,6 +29,15 @@ Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, cons
     parsed.values[arg] = argv[++i];
   }
   return parsed;
+}
+
+Status check_file_option(const ParsedArgs& parsed, const std::string& option) {
+  const auto path = parsed.get(option);
+  if (!path) return ok_status();
+  if (const std::string why = io::regular_file_problem(*path); !why.empty()) {
+    return usage_error("option '" + option + "': " + *path + ": " + why);
+  }
+  return ok_status();
 }
 
 Result<long long> parse_integer(const std::string& option, const std::string& text, long long min_value,

@@ -32,6 +32,11 @@ struct ParsedArgs {
 
 Result<ParsedArgs> parse_args(int argc, const char* const* argv, int first, const std::vector<OptionSpec>& specs);
 
+// A usage error when `option` names something other than a regular file
+// (a directory, /dev/null, a FIFO, nothing), saying which; ok when the
+// option is absent. For the files read whole at start (--calib, --config).
+Status check_file_option(const ParsedArgs& parsed, const std::string& option);
+
 // For parse_integer: no upper bound beyond the parser's own (64 bits).
 inline constexpr long long kNoUpperBound = std::numeric_limits<long long>::max();
 

@@ -56,6 +56,7 @@ Result<RecordOptions> parse_record_options(int argc, const char* const* argv) {
     return usage_error("the output '" + options.out_path + "' must end in " + io::kUnologExtension);
   }
   UNO_TRY(io::refuse_overwriting_input(options.out_path, options.source, "the output"));
+  UNO_TRY(check_file_option(*parsed, "--calib"));
   options.source_options.calib_path = parsed->get("--calib").value_or("");
   read_camera_options(*parsed, options.source_options);
   options.quiet = parsed->has("--quiet");

@@ -141,6 +141,8 @@ Result<RunOptions> parse_run_options(int argc, const char* const* argv) {
   options.depth_prior_dir = parsed->get("--depth-prior").value_or("");
   options.model_path = parsed->get("--model").value_or("");
   options.expert_plot_path = parsed->get("--expert-plot").value_or("");
+  UNO_TRY(check_file_option(*parsed, "--calib"));
+  UNO_TRY(check_file_option(*parsed, "--config"));
   UNO_TRY(refuse_overwriting_inputs(options, *parsed));
   UNO_TRY(parse_mavlink_options(*parsed, options));
   UNO_TRY(parse_foxglove_options(*parsed, options));

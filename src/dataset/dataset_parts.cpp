@@ -22,8 +22,6 @@ std::filesystem::path normalized_dir(const std::string& dir) {
 }
 
 Result<Camera> load_calibration_file(const std::filesystem::path& path, std::optional<ImageSize> size_hint) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return input_error("missing calibration file " + path.string());
   return load_calibration(path.string(), size_hint);
 }
 

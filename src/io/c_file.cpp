@@ -24,6 +24,22 @@ Result<CFile> open_for_reading(const std::string& path) {
   return file;
 }
 
+std::string regular_file_problem(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    return errno == ENOENT ? "no such file" : std::string("cannot be read (") + std::strerror(errno) + ")";
+  }
+  const mode_t type = info.st_mode & S_IFMT;
+  if (type == S_IFREG) return {};
+  if (type == S_IFDIR) return "is a directory";
+  const char* kind = type == S_IFIFO    ? "a FIFO"
+                     : type == S_IFCHR  ? "a character device"
+                     : type == S_IFBLK  ? "a block device"
+                     : type == S_IFSOCK ? "a socket"
+                                        : "something";
+  return std::string("is ") + kind + ", not a regular file";
+}
+
 Result<CFile> open_for_writing(const std::string& path) {
   CFile file(std::fopen(path.c_str(), "wb"));
   if (!file) {

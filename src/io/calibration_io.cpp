@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/c_file.hpp"
 #include "io/calib_txt.hpp"
 #include "io/kitti_calib.hpp"
 #include "io/text_lines.hpp"
@@ -65,6 +66,9 @@ Result<Camera> build_camera(const std::string& path, io::ParsedCalibration parse
 }  // namespace
 
 Result<Camera> load_calibration(const std::string& path, std::optional<ImageSize> size_hint) {
+  if (const std::string why = io::regular_file_problem(path); !why.empty()) {
+    return input_error(path + ": " + why + " (a calibration file is read whole)");
+  }
   auto text = io::read_text_file(path, io::kMaxCalibrationFileBytes);
   if (!text.ok()) return text.error();
   auto parsed = parse_by_content(path, *text);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "io/c_file.hpp"
 #include "io/text_lines.hpp"
 #include "io/yaml_file.hpp"
 #include "uno/tools/odometry_config_io.hpp"
@@ -33,6 +34,9 @@ OdometryConfigValue typed_value(const io::YamlNode& node) {
 }  // namespace
 
 Result<OdometryConfig> load_odometry_config(const std::string& path) {
+  if (const std::string why = io::regular_file_problem(path); !why.empty()) {
+    return usage_error(path + ": " + why + " (--config names a YAML file)");
+  }
   std::ifstream in(path);
   if (!in) return usage_error("cannot open config file '" + path + "'");
   std::stringstream text;

@@ -1,5 +1,7 @@
 // The CLI contract: exit codes and messages for bad input, and the shape
 // of `uno run` / `uno eval` output. Runs the built binary as users do.
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -62,7 +64,8 @@ TEST(Cli, IntegerOptionsOutOfRangeAreRefusedNamingTheOption) {
       {"run --max-frames -1", "'--max-frames' must be an integer >= 0"},
       {"run --graph-samples 4294967298", "'--graph-samples' must be an integer in 0..2147483647"},
       {"run --learned-experts 4294967297", "'--learned-experts' must be an integer in 1..8"},
-      {"run --mavlink udp:127.0.0.1:14550 --mavlink-system 4294967297", "'--mavlink-system' must be an integer in 1..255"},
+      {"run --mavlink udp:127.0.0.1:14550 --mavlink-system 4294967297",
+       "'--mavlink-system' must be an integer in 1..255"},
       {"record synthetic:car x.unolog --max-frames 18446744073709551617", "'--max-frames' must be an integer >= 0"},
       {"perturb synthetic:car x --every 4294967297", "'--every' must be an integer in 1..1000"},
       {"perturb synthetic:car x --black 4294967296:1", "'--black' must be an integer in 0..2147483647"},
@@ -72,6 +75,41 @@ TEST(Cli, IntegerOptionsOutOfRangeAreRefusedNamingTheOption) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(why), std::string::npos) << args << "\n" << r.output;
   }
+}
+
+// Issue 28: `--config DIR` ran with defaults, and `--calib` on a directory,
+// /dev/null or a FIFO said "missing calibration file" (or blocked on the
+// FIFO). Each is refused at start saying what the path is.
+TEST(Cli, ConfigAndCalibMustBeRegularFiles) {
+  uno::test::ScratchDir dir("cli");
+  std::filesystem::create_directories(dir / "folder");
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const std::string folder = (dir / "folder").string();
+  const std::string fifo = (dir / "fifo").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run --config " + folder, "option '--config': " + folder + ": is a directory"},
+      {"run --calib " + folder, "option '--calib': " + folder + ": is a directory"},
+      {"run --calib /dev/null", "/dev/null: is a character device, not a regular file"},
+      {"run --calib " + fifo, fifo + ": is a FIFO, not a regular file"},
+      {"record --calib " + fifo + " " + (dir / "x.unolog").string(), "is a FIFO, not a regular file"},
+  };
+  for (const auto& [args, why] : cases) {
+    // timeout: a FIFO opened for reading would block the run forever.
+    const auto r = run_shell(std::string("timeout 20 ") + UNO_CLI_LAUNCHER + cli_path() + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << args << "\n" << r.output;
+  }
+  // A dataset's own calib.txt as a folder: an input error naming it.
+  uno::SyntheticConfig config;
+  config.frames = 2;
+  config.width = 160;
+  config.height = 120;
+  ASSERT_TRUE(uno::write_synthetic_dataset(config, (dir / "seq").string()).ok());
+  std::filesystem::remove(dir / "seq" / "calib.txt");
+  std::filesystem::create_directories(dir / "seq" / "calib.txt");
+  const auto r = run_uno("run " + (dir / "seq").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("calib.txt: is a directory"), std::string::npos) << r.output;
 }
 
 // --graph and --graph-samples take the configuration's values; gumbel
