@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "dataset/decimal_time.hpp"
+#include "io/gray_conversion.hpp"
 #include "uno/tools/image_io.hpp"
 
 namespace uno::dataset {
@@ -26,11 +27,18 @@ Result<std::unique_ptr<ImageListSource>> ImageListSource::create(const Camera& c
                          format_seconds(frames[i - 1].t_ns) + " s");
     }
   }
-  return std::unique_ptr<ImageListSource>(new ImageListSource(camera, std::move(frames), std::move(description)));
+  // One scale for every frame, from the first: per frame, the brightness
+  // would jump whenever the brightest pixel crossed a power of two. A first
+  // frame that cannot be read keeps the default; its decode says why.
+  const Result<int> measured = read_sample_bits(frames.front().path);
+  const int sample_bits = measured.ok() ? *measured : io::kFullSampleBits;
+  return std::unique_ptr<ImageListSource>(
+      new ImageListSource(camera, std::move(frames), std::move(description), sample_bits));
 }
 
-ImageListSource::ImageListSource(const Camera& camera, std::vector<ImageEntry> frames, std::string description)
-    : camera_(camera), frames_(std::move(frames)), description_(std::move(description)) {
+ImageListSource::ImageListSource(const Camera& camera, std::vector<ImageEntry> frames, std::string description,
+                                 int sample_bits)
+    : camera_(camera), frames_(std::move(frames)), description_(std::move(description)), sample_bits_(sample_bits) {
   image_.reserve(static_cast<std::size_t>(camera_.width()) * static_cast<std::size_t>(camera_.height()));
 }
 
@@ -38,7 +46,7 @@ Result<std::optional<Frame>> ImageListSource::next() {
   if (next_index_ >= frames_.size()) return std::optional<Frame>{};
   const std::size_t index = next_index_++;
   const ImageEntry& entry = frames_[index];
-  const Status decoded = read_gray_image(entry.path, &image_);
+  const Status decoded = read_gray_image(entry.path, &image_, sample_bits_);
   if (!decoded.ok()) {
     // The decoder's messages usually start with the path already.
     const std::string& reason = decoded.error().message;

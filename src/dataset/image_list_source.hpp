@@ -5,7 +5,8 @@
 // size at construction, so that next() allocates nothing once the decoder
 // has seen the first frame. Each decoded frame must have the calibrated
 // size: a dataset whose images disagree with its calibration fails on the
-// frame that disagrees, naming it.
+// frame that disagrees, naming it. 16-bit frames are scaled to 8 bits as
+// the first frame's sample bits say (src/io/README.md, "16-bit images").
 #pragma once
 
 #include <cstdint>
@@ -47,11 +48,12 @@ class ImageListSource final : public FrameSource {
   const std::vector<ImageEntry>& frames() const { return frames_; }
 
  private:
-  ImageListSource(const Camera& camera, std::vector<ImageEntry> frames, std::string description);
+  ImageListSource(const Camera& camera, std::vector<ImageEntry> frames, std::string description, int sample_bits);
 
   Camera camera_;
   std::vector<ImageEntry> frames_;
   std::string description_;
+  int sample_bits_;  // of 16-bit PNG frames, from the first (read_sample_bits)
   std::size_t next_index_ = 0;
   Image image_;
 };

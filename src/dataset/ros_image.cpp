@@ -5,6 +5,7 @@
 #include "dataset/ros_cursor.hpp"
 #include "dataset/rosbag_records.hpp"
 #include "io/c_file.hpp"
+#include "io/gray_conversion.hpp"
 #include "io/image_format.hpp"
 #include "io/jpeg_codec.hpp"
 #include "io/png_codec.hpp"
@@ -97,7 +98,7 @@ Status decode_compressed(RosCursor& c, const std::string& path, std::uint64_t in
   if (!kind)
     return input_error(where(path, index) + ": CompressedImage format '" + std::string(format) +
                        "' is neither JPEG nor PNG");
-  return *kind == io::ImageFormat::kPng ? io::decode_png_gray(file.get(), path, gray)
+  return *kind == io::ImageFormat::kPng ? io::decode_png_gray(file.get(), path, io::kFullSampleBits, gray)
                                         : io::decode_jpeg_gray(file.get(), path, gray);
 }
 

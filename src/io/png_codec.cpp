@@ -2,9 +2,12 @@
 
 #include <png.h>
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "io/c_file.hpp"
 #include "io/gray_conversion.hpp"
@@ -81,6 +84,7 @@ struct GrayRowTarget {
   int width = 0;
   int channels = 0;
   int bytes_per_sample = 0;
+  int sample_bits = kFullSampleBits;
 };
 
 bool guarded_read_rows_to_gray(png_structp png, png_bytep scratch_row, png_uint_32 height,
@@ -88,7 +92,7 @@ bool guarded_read_rows_to_gray(png_structp png, png_bytep scratch_row, png_uint_
   if (setjmp(png_jmpbuf(png))) return false;
   for (png_uint_32 y = 0; y < height; ++y) {
     png_read_row(png, scratch_row, nullptr);
-    row_to_gray(scratch_row, target->width, target->channels, target->bytes_per_sample,
+    row_to_gray(scratch_row, target->width, target->channels, target->bytes_per_sample, target->sample_bits,
                 target->gray + y * target->gray_stride);
   }
   return true;
@@ -158,6 +162,13 @@ class PngDecoder {
   int color_type() const { return png_get_color_type(png_, info_); }
   int channels() const { return png_get_channels(png_, info_); }
   std::size_t row_bytes() const { return png_get_rowbytes(png_, info_); }
+  // The sBIT chunk's significant bits (the largest over the colours), 0 without one.
+  int declared_bits() const {
+    png_color_8p bits = nullptr;
+    if ((png_get_sBIT(png_, info_, &bits) & PNG_INFO_sBIT) == 0 || bits == nullptr) return 0;
+    if ((color_type() & PNG_COLOR_MASK_COLOR) == 0) return bits->gray;
+    return std::max({bits->red, bits->green, bits->blue});
+  }
   int passes() const { return passes_; }
 
  private:
@@ -193,7 +204,7 @@ std::size_t rows_to_hold(std::size_t bytes, int width) {
 // Decodes once the header is read. Anything but 8-bit grey needs room for
 // the decoded samples; it is borrowed from the tail of `gray` (rows past
 // `height`), so a sequence of same-sized frames allocates only once.
-Status decode_gray_pixels(PngDecoder& decoder, const std::string& path, Image* gray) {
+Status decode_gray_pixels(PngDecoder& decoder, const std::string& path, int sample_bits, Image* gray) {
   UNO_TRY(decoder.configure(path, /*expand=*/true));
   const int width = decoder.width();
   const int height = decoder.height();
@@ -211,12 +222,13 @@ Status decode_gray_pixels(PngDecoder& decoder, const std::string& path, Image* g
   const std::size_t scratch_bytes = interlaced ? row_bytes * static_cast<std::size_t>(height) : row_bytes;
   gray->resize(width, height + static_cast<int>(rows_to_hold(scratch_bytes, width)));
   std::uint8_t* scratch = gray->row(height);
-  GrayRowTarget target{gray->data(), static_cast<std::size_t>(width), width, decoder.channels(), bit_depth / 8};
+  GrayRowTarget target{gray->data(), static_cast<std::size_t>(width), width, decoder.channels(), bit_depth / 8,
+                       sample_bits};
   if (!interlaced) return decoder.read_rows_to_gray(path, scratch, target);
   UNO_TRY(decoder.read_rows(path, scratch, row_bytes));
   for (int y = 0; y < height; ++y) {
     row_to_gray(scratch + static_cast<std::size_t>(y) * row_bytes, width, target.channels, target.bytes_per_sample,
-                gray->row(y));
+                sample_bits, gray->row(y));
   }
   return ok_status();
 }
@@ -273,10 +285,10 @@ Status write_and_close(CFile file, const std::string& path, const ImageView& ima
 
 }  // namespace
 
-Status decode_png_gray(std::FILE* file, const std::string& path, Image* gray) {
+Status decode_png_gray(std::FILE* file, const std::string& path, int sample_bits, Image* gray) {
   PngDecoder decoder(file);
   Status decoded = decoder.read_header(path);
-  if (decoded.ok()) decoded = decode_gray_pixels(decoder, path, gray);
+  if (decoded.ok()) decoded = decode_gray_pixels(decoder, path, sample_bits, gray);
   if (decoded.ok()) decoded = decoder.read_end(path);
   // Drop the scratch rows; a failure leaves no half-decoded frame behind.
   gray->resize(decoded.ok() ? decoder.width() : 0, decoded.ok() ? decoder.height() : 0);
@@ -288,6 +300,32 @@ Status read_png_size(std::FILE* file, const std::string& path, int* width, int* 
   UNO_TRY(decoder.read_header(path));
   *width = decoder.width();
   *height = decoder.height();
+  return ok_status();
+}
+
+Status read_png_sample_bits(std::FILE* file, const std::string& path, int* sample_bits) {
+  PngDecoder decoder(file);
+  UNO_TRY(decoder.read_header(path));
+  *sample_bits = kFullSampleBits;
+  if (decoder.bit_depth() != 16) return ok_status();
+  if (const int declared = decoder.declared_bits(); declared > 0) {
+    *sample_bits = std::clamp(declared, 8, kFullSampleBits);
+    return ok_status();
+  }
+  UNO_TRY(decoder.configure(path, /*expand=*/true));
+  std::vector<std::uint8_t> rows(decoder.row_bytes() * static_cast<std::size_t>(decoder.height()));
+  UNO_TRY(decoder.read_rows(path, rows.data(), decoder.row_bytes()));
+  const int channels = decoder.channels();
+  const bool alpha = channels == 2 || channels == 4;  // opacity, not light: left out
+  unsigned largest = 0;
+  for (std::size_t i = 0; 2 * i + 1 < rows.size(); ++i) {
+    if (alpha && i % static_cast<std::size_t>(channels) == static_cast<std::size_t>(channels - 1)) continue;
+    largest = std::max(largest, (static_cast<unsigned>(rows[2 * i]) << 8) | rows[2 * i + 1]);
+  }
+  // Rounded up to an even width (10, 12, 14 bits: what sensors deliver), so
+  // a frame whose brightest pixel is 3000 of 4095 still reads as 12-bit.
+  const int bits = std::bit_width(largest);
+  *sample_bits = std::clamp(bits + (bits & 1), 8, kFullSampleBits);
   return ok_status();
 }
 

@@ -26,6 +26,11 @@ bool png_write_guarded(png_structp png, png_infop info, const PngFixture* f, std
     for (int i = 0; i < count; ++i) colors[i] = {f->palette[3 * i], f->palette[3 * i + 1], f->palette[3 * i + 2]};
     png_set_PLTE(png, info, colors, count);
   }
+  if (f->significant_bits > 0) {
+    const auto bits = static_cast<png_byte>(f->significant_bits);
+    png_color_8 sig{bits, bits, bits, bits, bits};  // red, green, blue, gray, alpha
+    png_set_sBIT(png, info, &sig);
+  }
   png_write_info(png, info);
   const std::size_t row_bytes = f->rows.size() / static_cast<std::size_t>(f->height);
   const int passes = png_set_interlace_handling(png);
