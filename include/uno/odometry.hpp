@@ -76,6 +76,9 @@ class Odometry {
   // model (optional, not owned, must outlive the Odometry: the networks
   // borrow its weights; see uno/model.hpp): runs the mixture of pose
   // experts as config.experts says. nullptr: the geometric pipeline.
+  // Images wider than 2048 or taller than 1536 px are refused (kUsage),
+  // naming the limit: the front-end's buffers have compile-time sizes
+  // (kMaxImageWidth, kMaxImageHeight in src/frontend/frontend_types.hpp).
   static Result<std::unique_ptr<Odometry>> create(const Camera& camera, const OdometryConfig& config,
                                                   DepthPrior* depth_prior = nullptr,
                                                   StageThreadHook* thread_hook = nullptr, const Model* model = nullptr);

@@ -32,6 +32,8 @@ constexpr const char* kUsage =
     "      synthetic:car|drone|handheld|rotation or a camera: /dev/videoN (V4L2), libcamera:INDEX or\n"
     "      libcamera:ID;\n"
     "      none: the built-in synthetic sequence.\n"
+    "      Images up to 2048x1536 px (buffers of fixed size): rotate a portrait 1080x1920 video to landscape\n"
+    "      (and its calibration with it) or scale larger images down.\n"
     "      --pixel-format, --size, --fps: camera capture format (default: the cheapest to convert, 640x480;\n"
     "      libcamera: its format names, e.g. R8, NV12, YUYV, BGR888; no --fps).\n"
     "      --out: a trajectory file (TUM or KITTI text), or RUN.mcap: an MCAP file of the live view's channels\n"

@@ -1,10 +1,33 @@
 #include "uno/odometry.hpp"
 
 #include <algorithm>
+#include <string>
 
+#include "frontend/frontend_types.hpp"
 #include "vo/visual_odometry.hpp"
 
 namespace uno {
+namespace {
+
+std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+// The front-end's buffers have compile-time sizes; say so before anything
+// is configured, and what to do, rather than let the pyramid refuse.
+Status check_image_size(const Camera& camera) {
+  const int w = camera.width();
+  const int h = camera.height();
+  if (w <= kMaxImageWidth && h <= kMaxImageHeight) return ok_status();
+  std::string advice = "scale the images down (and fx, fy, cx, cy by the same factor)";
+  if (h <= kMaxImageWidth && w <= kMaxImageHeight) {
+    advice = "rotate them to landscape (" + size_text(h, w) + " fits, with the calibration rotated alike), or " +
+             advice;
+  }
+  return usage_error("images of " + size_text(w, h) + " are larger than uno supports, " +
+                     size_text(kMaxImageWidth, kMaxImageHeight) +
+                     " (its buffers are sized at compile time, uno/odometry.hpp): " + advice);
+}
+
+}  // namespace
 
 class Odometry::Impl {
  public:
@@ -16,6 +39,7 @@ class Odometry::Impl {
 Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config,
                                                    DepthPrior* depth_prior, StageThreadHook* thread_hook,
                                                    const Model* model) {
+  UNO_TRY(check_image_size(camera));
   auto impl = std::make_unique<Impl>(camera, depth_prior, model);
   if (Status s = impl->vo.configure(config, thread_hook); !s) return s.error();
   return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));

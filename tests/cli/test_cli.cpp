@@ -2,7 +2,10 @@
 // of `uno run` / `uno eval` output. Runs the built binary as users do.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -14,7 +17,9 @@
 
 #include "cli_runner.hpp"
 #include "support/test_data.hpp"
+#include "uno/image.hpp"
 #include "uno/se3.hpp"
+#include "uno/tools/image_io.hpp"
 #include "uno/tools/synthetic.hpp"
 
 namespace {
@@ -110,6 +115,34 @@ TEST(Cli, ConfigAndCalibMustBeRegularFiles) {
   const auto r = run_uno("run " + (dir / "seq").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("calib.txt: is a directory"), std::string::npos) << r.output;
+}
+
+// Issue 28: a portrait 1080x1920 video failed with "ImagePyramid: image
+// size ... outside ...". Images over the limit are refused at start naming
+// it and what to do (rotate when that fits, else scale down).
+TEST(Cli, ImagesOverTheSizeLimitAreRefusedSayingWhatToDo) {
+  uno::test::ScratchDir dir("cli");
+  const std::pair<std::pair<int, int>, const char*> cases[] = {
+      {{8, 1600}, "rotate them to landscape (1600x8 fits"},
+      {{3000, 8}, "larger than uno supports, 2048x1536 (its buffers are sized at compile time"},
+  };
+  for (const auto& [size, why] : cases) {
+    const auto [width, height] = size;
+    const auto seq = dir / ("seq" + std::to_string(width));
+    std::filesystem::create_directories(seq / "images");
+    uno::Image image(width, height);
+    std::fill(image.data(), image.data() + static_cast<std::size_t>(width) * height, std::uint8_t{90});
+    ASSERT_TRUE(uno::write_gray_png((seq / "images" / "0.png").string(), image.view()).ok());
+    write_file(seq / "times.txt", "0\n");
+    write_file(seq / "calib.txt",
+               "500 500 " + std::to_string(width / 2) + " " + std::to_string(height / 2) + "\n" +
+                   std::to_string(width) + " " + std::to_string(height) + "\n");
+    const auto r = run_uno("run " + seq.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("ImagePyramid"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(run_uno("run --help").output.find("Images up to 2048x1536 px"), std::string::npos);
 }
 
 // --graph and --graph-samples take the configuration's values; gumbel
