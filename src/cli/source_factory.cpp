@@ -33,6 +33,17 @@ bool has_unolog_extension(const std::string& path) {
   return std::filesystem::path(path).extension() == io::kUnologExtension;
 }
 
+// A pipe or FIFO (`cat x.unolog | uno run /dev/stdin`) is read once:
+// sniffing its magic would consume the first bytes. Of the file sources
+// only a replay log is read front to back without seeking (a bag seeks,
+// a dataset is a folder), so a stream is read as one.
+bool is_stream(const std::string& path) {
+  std::error_code ec;
+  const auto type = std::filesystem::status(path, ec).type();
+  return type == std::filesystem::file_type::fifo || type == std::filesystem::file_type::character ||
+         type == std::filesystem::file_type::socket;
+}
+
 Result<OpenedSource> open_replay_log(const std::string& path, const SourceOptions& options) {
   auto reader = io::UnologReader::open(path);
   if (!reader) return reader.error();
@@ -101,6 +112,11 @@ Result<OpenedSource> open_source(const std::string& spec, const SourceOptions& o
   }
   // By extension, so that a damaged log says what is wrong with it, or by
   // magic, so that a log renamed on its way still replays.
+  if (is_stream(spec)) {
+    auto opened = open_replay_log(spec, options);
+    if (!opened) return Error{opened.error().code, opened.error().message + " (a pipe carries a replay log only)"};
+    return opened;
+  }
   if (has_unolog_extension(spec) || io::looks_like_unolog(spec)) return open_replay_log(spec, options);
   if (!options.image_topic.empty() && !dataset::looks_like_rosbag(spec))
     return usage_error("--image-topic is for ROS bags (FILE.bag) only");

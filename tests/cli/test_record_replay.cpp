@@ -2,6 +2,8 @@
 // same trajectory file, byte for byte, as running the source itself, and
 // a damaged log keeps the trajectory of every intact frame before the
 // damage and exits 3 naming the bad record.
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -222,6 +224,32 @@ TEST(CliRecord, LogIsFoundByItsMagicWhateverItsName) {
   const auto r = run_uno("run " + (dir / "renamed.bin").string() + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("frames 3 "), std::string::npos) << r.output;
+}
+
+// Issue 28: `cat x.unolog | uno run /dev/stdin` said "not a uno replay
+// log": sniffing the magic consumed the pipe's first bytes. The reader
+// reads front to back, so a pipe or FIFO replays like the file.
+TEST(CliRecord, APipedLogReplaysLikeTheFile) {
+  ScratchDir dir("cli_record");
+  const auto log = dir / "car.unolog";
+  record("synthetic:car " + log.string() + " --max-frames 12 --quiet");
+  const auto from_file = run_uno("run " + log.string() + " --quiet --out " + (dir / "file.txt").string());
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.output;
+  const auto piped = run_shell("cat " + log.string() + " | " + UNO_CLI_LAUNCHER + cli_path() +
+                               " run /dev/stdin --quiet --out " + (dir / "pipe.txt").string());
+  ASSERT_EQ(piped.exit_code, 0) << piped.output;
+  EXPECT_EQ(read_file(dir / "pipe.txt"), read_file(dir / "file.txt"));
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const auto fifo = run_shell("cat " + log.string() + " > " + (dir / "fifo").string() + " & " + UNO_CLI_LAUNCHER +
+                              cli_path() + " run " + (dir / "fifo").string() + " --quiet --out " +
+                              (dir / "fifo.txt").string() + "; r=$?; wait; exit $r");
+  ASSERT_EQ(fifo.exit_code, 0) << fifo.output;
+  EXPECT_EQ(read_file(dir / "fifo.txt"), read_file(dir / "file.txt"));
+  // Anything else on a pipe is refused saying what a pipe may carry.
+  const auto junk = run_shell("echo hello | " + std::string(UNO_CLI_LAUNCHER) + cli_path() + " run /dev/stdin");
+  EXPECT_EQ(junk.exit_code, 3) << junk.output;
+  EXPECT_NE(junk.output.find("not a uno replay log"), std::string::npos) << junk.output;
+  EXPECT_NE(junk.output.find("a pipe carries a replay log only"), std::string::npos) << junk.output;
 }
 
 TEST(CliRecord, UsageErrorsExitTwo) {
