@@ -1,6 +1,11 @@
 // The CLI contract: exit codes and messages for bad input, and the shape
 // of `uno run` / `uno eval` output. Runs the built binary as users do.
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -12,7 +17,9 @@
 
 #include "cli_runner.hpp"
 #include "support/test_data.hpp"
+#include "uno/image.hpp"
 #include "uno/se3.hpp"
+#include "uno/tools/image_io.hpp"
 #include "uno/tools/synthetic.hpp"
 
 namespace {
@@ -50,6 +57,92 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_uno("run --format xml").exit_code, 2);
   EXPECT_EQ(run_uno("run synthetic:submarine").exit_code, 2);
   EXPECT_EQ(run_uno("eval only_one_file.txt").exit_code, 2);
+}
+
+// Issue 28: `--threads 4294967298` wrapped to 2 and ran. Every integer
+// option is read as 64 bits and checked against its own range.
+TEST(Cli, IntegerOptionsOutOfRangeAreRefusedNamingTheOption) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"run --threads 4294967298", "'--threads' must be an integer in 0..2147483647"},
+      {"run --threads 65", "'threads' = 65 is outside [1, 64]"},
+      {"run --max-frames 99999999999999999999", "'--max-frames' must be an integer >= 0"},
+      {"run --max-frames -1", "'--max-frames' must be an integer >= 0"},
+      {"run --graph-samples 4294967298", "'--graph-samples' must be an integer in 0..2147483647"},
+      {"run --learned-experts 4294967297", "'--learned-experts' must be an integer in 1..8"},
+      {"run --mavlink udp:127.0.0.1:14550 --mavlink-system 4294967297",
+       "'--mavlink-system' must be an integer in 1..255"},
+      {"record synthetic:car x.unolog --max-frames 18446744073709551617", "'--max-frames' must be an integer >= 0"},
+      {"perturb synthetic:car x --every 4294967297", "'--every' must be an integer in 1..1000"},
+      {"perturb synthetic:car x --black 4294967296:1", "'--black' must be an integer in 0..2147483647"},
+  };
+  for (const auto& [args, why] : cases) {
+    const auto r = run_uno(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+// Issue 28: `--config DIR` ran with defaults, and `--calib` on a directory,
+// /dev/null or a FIFO said "missing calibration file" (or blocked on the
+// FIFO). Each is refused at start saying what the path is.
+TEST(Cli, ConfigAndCalibMustBeRegularFiles) {
+  uno::test::ScratchDir dir("cli");
+  std::filesystem::create_directories(dir / "folder");
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const std::string folder = (dir / "folder").string();
+  const std::string fifo = (dir / "fifo").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"run --config " + folder, "option '--config': " + folder + ": is a directory"},
+      {"run --calib " + folder, "option '--calib': " + folder + ": is a directory"},
+      {"run --calib /dev/null", "/dev/null: is a character device, not a regular file"},
+      {"run --calib " + fifo, fifo + ": is a FIFO, not a regular file"},
+      {"record --calib " + fifo + " " + (dir / "x.unolog").string(), "is a FIFO, not a regular file"},
+  };
+  for (const auto& [args, why] : cases) {
+    // timeout: a FIFO opened for reading would block the run forever.
+    const auto r = run_shell(std::string("timeout 20 ") + UNO_CLI_LAUNCHER + cli_path() + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << args << "\n" << r.output;
+  }
+  // A dataset's own calib.txt as a folder: an input error naming it.
+  uno::SyntheticConfig config;
+  config.frames = 2;
+  config.width = 160;
+  config.height = 120;
+  ASSERT_TRUE(uno::write_synthetic_dataset(config, (dir / "seq").string()).ok());
+  std::filesystem::remove(dir / "seq" / "calib.txt");
+  std::filesystem::create_directories(dir / "seq" / "calib.txt");
+  const auto r = run_uno("run " + (dir / "seq").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("calib.txt: is a directory"), std::string::npos) << r.output;
+}
+
+// Issue 28: a portrait 1080x1920 video failed with "ImagePyramid: image
+// size ... outside ...". Images over the limit are refused at start naming
+// it and what to do (rotate when that fits, else scale down).
+TEST(Cli, ImagesOverTheSizeLimitAreRefusedSayingWhatToDo) {
+  uno::test::ScratchDir dir("cli");
+  const std::pair<std::pair<int, int>, const char*> cases[] = {
+      {{8, 1600}, "rotate them to landscape (1600x8 fits"},
+      {{3000, 8}, "larger than uno supports, 2048x1536 (its buffers are sized at compile time"},
+  };
+  for (const auto& [size, why] : cases) {
+    const auto [width, height] = size;
+    const auto seq = dir / ("seq" + std::to_string(width));
+    std::filesystem::create_directories(seq / "images");
+    uno::Image image(width, height);
+    std::fill(image.data(), image.data() + static_cast<std::size_t>(width) * height, std::uint8_t{90});
+    ASSERT_TRUE(uno::write_gray_png((seq / "images" / "0.png").string(), image.view()).ok());
+    write_file(seq / "times.txt", "0\n");
+    write_file(seq / "calib.txt",
+               "500 500 " + std::to_string(width / 2) + " " + std::to_string(height / 2) + "\n" +
+                   std::to_string(width) + " " + std::to_string(height) + "\n");
+    const auto r = run_uno("run " + seq.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("ImagePyramid"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(run_uno("run --help").output.find("Images up to 2048x1536 px"), std::string::npos);
 }
 
 // --graph and --graph-samples take the configuration's values; gumbel
