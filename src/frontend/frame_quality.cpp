@@ -14,6 +14,12 @@ constexpr std::int32_t kMinTextureQ4 = 4;
 // Relative to the reference (percent). A frame keeping less than this share
 // of the reference's coarse texture is fogged out or nearly black.
 constexpr std::int32_t kMinTexturePercent = 30;
+// A frame with more than this share of the reference's coarse texture, or
+// of its sharpness ratio, is not the scene moving: a burst of sensor noise
+// or interference (noise lives on the fine level), whose "texture" KLT
+// cannot follow and which would drag the reference up.
+constexpr std::int32_t kMaxTexturePercent = 400;
+constexpr std::int32_t kMaxSharpnessPercent = 250;
 // A frame whose sharpness ratio falls below this share of the reference's
 // is blurred (camera shake, defocus).
 constexpr std::int32_t kMinSharpnessPercent = 80;
@@ -79,11 +85,24 @@ FrameVerdict FrameQualityGate::judge(const FrameQuality& q) const {
   if (!have_reference_) return FrameVerdict::kUsable;
   const FrameQuality& r = reference_;
   if (100 * q.texture_q4 < kMinTexturePercent * r.texture_q4) return FrameVerdict::kUnusable;
+  if (100 * q.texture_q4 > kMaxTexturePercent * r.texture_q4) return FrameVerdict::kUnusable;
+  if (100 * q.sharpness_q10 > kMaxSharpnessPercent * r.sharpness_q10) return FrameVerdict::kUnusable;
   if (100 * q.sharpness_q10 < kMinSharpnessPercent * r.sharpness_q10) return FrameVerdict::kUnusable;
   if (100 * q.mean_grey < kExposureLowPercent * r.mean_grey || 100 * q.mean_grey > kExposureHighPercent * r.mean_grey) {
     return FrameVerdict::kExposureJump;
   }
   return FrameVerdict::kUsable;
+}
+
+FrameVerdict FrameQualityGate::judge_next(const FrameQuality& q) {
+  const FrameVerdict verdict = judge(q);
+  if (verdict != FrameVerdict::kUnusable) {
+    unusable_run_ = 0;
+    return verdict;
+  }
+  if (++unusable_run_ <= kReanchorFrames || q.texture_q4 < kMinTextureQ4) return verdict;
+  reset();
+  return judge(q);
 }
 
 void FrameQualityGate::accept(const FrameQuality& q) {

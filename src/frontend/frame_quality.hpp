@@ -34,15 +34,29 @@ FrameQuality measure_frame_quality(const ImagePyramid& pyramid);
 enum class FrameVerdict : std::uint8_t {
   kUsable,
   kExposureJump,  // usable after a global gain and bias (see exposure_gain)
-  kUnusable,      // blurred, black or without texture: not tracked
+  kUnusable,      // blurred, black, without texture or all noise: not tracked
 };
 const char* to_string(FrameVerdict verdict);
 
+// After this many unusable frames in a row the reference is what is wrong:
+// one burst of noise or a flash moved it, or the scene itself changed (a
+// plain wall after a textured room), and no frame would ever match it
+// again. Longer than the stretches the odometry bridges (12 predicted
+// frames), so that a blackout or blur it waits out keeps the reference.
+inline constexpr int kReanchorFrames = 16;
+
 class FrameQualityGate {
  public:
-  void reset() { have_reference_ = false; }
+  void reset() {
+    have_reference_ = false;
+    unusable_run_ = 0;
+  }
   // Judges `q` against the reference; the first frame after reset() is usable.
   FrameVerdict judge(const FrameQuality& q) const;
+  // judge() for the stream's next frame: after kReanchorFrames unusable
+  // frames in a row, a frame above the absolute texture floor starts the
+  // gate again (reset) and is usable.
+  FrameVerdict judge_next(const FrameQuality& q);
   // The frame was tracked: it moves the reference (only frames judged kUsable).
   void accept(const FrameQuality& q);
   // For a kExposureJump frame: grey' = (gain_q8 * grey) / 256 + bias, which
@@ -51,6 +65,7 @@ class FrameQualityGate {
 
  private:
   bool have_reference_ = false;
+  int unusable_run_ = 0;
   FrameQuality reference_;
 };
 

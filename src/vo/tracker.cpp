@@ -35,7 +35,7 @@ FrameVerdict Tracker::build(const ImageView& image) {
   const ScopedStageTimer timer(times_, VoStage::kPyramid);
   spare().build(image);
   quality_ = measure_frame_quality(spare());
-  verdict_ = gate_.judge(quality_);
+  verdict_ = gate_.judge_next(quality_);
   if (verdict_ == FrameVerdict::kExposureJump) compensate_exposure(image);
   return verdict_;
 }

@@ -144,8 +144,10 @@ bool all_finite(const uno::Trajectory& trajectory) {
 
 // Three frames of pure noise (--static) in synthetic:car: the run goes on
 // with a finite pose for every frame and no jump (no step longer than the
-// clean run's longest).
-TEST(PerturbCli, FramesOfPureNoiseLeaveTheTrajectoryFiniteAndContinuous) {
+// clean run's longest). The noise once dragged the frame-quality
+// reference up, so that every real frame after it looked blurred and the
+// odometry never initialised again.
+TEST(PerturbCli, FramesOfPureNoiseAreBridgedLikeBlackOnes) {
   uno::test::ScratchDir dir("perturb");
   const fs::path noisy = dir / "noisy";
   auto r = run_uno("perturb synthetic:car " + noisy.string() + " --static 20:3");
@@ -159,6 +161,11 @@ TEST(PerturbCli, FramesOfPureNoiseLeaveTheTrajectoryFiniteAndContinuous) {
   r = run_uno("run " + noisy.string() + frames + (dir / "noisy.txt").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("frames 40  with pose 40 "), std::string::npos) << r.output;
+  // Like black frames, the noise is bridged: no re-initialisation, and
+  // only the three noise frames lack an estimate.
+  EXPECT_NE(r.output.find("(estimated 37, placeholders 3: 0 before initialisation, 3 predicted only)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("re-initialisations 0 "), std::string::npos) << r.output;
   r = run_uno("run synthetic:car" + frames + (dir / "clean.txt").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto noisy_poses = uno::read_trajectory((dir / "noisy.txt").string(), uno::TrajectoryFormat::kTum);

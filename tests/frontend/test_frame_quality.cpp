@@ -55,6 +55,37 @@ TEST_F(FrameQualityTest, BlackAndFlatFramesAreUnusable) {
   EXPECT_EQ(gate.judge(measure(flat)), FrameVerdict::kUnusable);
 }
 
+// A frame of pure noise (sensor interference) has more fine detail than
+// any scene: unusable, so it neither gets tracked nor drags the reference
+// up until the real frames after it look blurred.
+TEST_F(FrameQualityTest, AFrameOfPureNoiseIsUnusable) {
+  FrameQualityGate gate = seasoned_gate();
+  Image noise = frame();
+  perturb::fill_static(noise, 3);
+  EXPECT_EQ(gate.judge_next(measure(noise)), FrameVerdict::kUnusable);
+  EXPECT_EQ(gate.judge_next(measure(frame())), FrameVerdict::kUsable);
+}
+
+// A reference no frame matches any more (here: one taken from noise, as
+// on the first frame after a reset) is given up after kReanchorFrames
+// unusable frames in a row; a black stretch never re-anchors the gate.
+TEST_F(FrameQualityTest, AReferenceNoFrameMatchesIsGivenUp) {
+  FrameQualityGate gate;
+  Image noise = frame();
+  perturb::fill_static(noise, 3);
+  ASSERT_EQ(gate.judge_next(measure(noise)), FrameVerdict::kUsable);
+  gate.accept(measure(noise));
+  const FrameQuality scene = measure(frame());
+  for (int k = 0; k < kReanchorFrames; ++k) EXPECT_EQ(gate.judge_next(scene), FrameVerdict::kUnusable) << k;
+  EXPECT_EQ(gate.judge_next(scene), FrameVerdict::kUsable);
+  gate.accept(scene);
+  Image black = frame();
+  perturb::fill_black(black);
+  const FrameQuality dark = measure(black);
+  for (int k = 0; k < 2 * kReanchorFrames; ++k) EXPECT_EQ(gate.judge_next(dark), FrameVerdict::kUnusable) << k;
+  EXPECT_EQ(gate.judge_next(scene), FrameVerdict::kUsable);
+}
+
 TEST_F(FrameQualityTest, ABlurredFrameIsUnusableAgainstSharpOnes) {
   const FrameQualityGate gate = seasoned_gate();
   Image blurred = frame();
