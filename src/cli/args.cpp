@@ -42,9 +42,9 @@ Status check_file_option(const ParsedArgs& parsed, const std::string& option) {
 
 Result<long long> parse_integer(const std::string& option, const std::string& text, long long min_value,
                                 long long max_value) {
-  const std::string range = max_value == kNoUpperBound ? "an integer >= " + std::to_string(min_value)
-                                                       : "an integer in " + std::to_string(min_value) + ".." +
-                                                             std::to_string(max_value);
+  const std::string range = max_value == kNoUpperBound
+                                ? "an integer >= " + std::to_string(min_value)
+                                : "an integer in " + std::to_string(min_value) + ".." + std::to_string(max_value);
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(text.c_str(), &end, 10);

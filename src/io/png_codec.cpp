@@ -1,13 +1,13 @@
 #include "io/png_codec.hpp"
 
-#include <png.h>
-
 #include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
+
+#include <png.h>
 
 #include "io/c_file.hpp"
 #include "io/gray_conversion.hpp"

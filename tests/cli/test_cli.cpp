@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -134,9 +134,8 @@ TEST(Cli, ImagesOverTheSizeLimitAreRefusedSayingWhatToDo) {
     std::fill(image.data(), image.data() + static_cast<std::size_t>(width) * height, std::uint8_t{90});
     ASSERT_TRUE(uno::write_gray_png((seq / "images" / "0.png").string(), image.view()).ok());
     write_file(seq / "times.txt", "0\n");
-    write_file(seq / "calib.txt",
-               "500 500 " + std::to_string(width / 2) + " " + std::to_string(height / 2) + "\n" +
-                   std::to_string(width) + " " + std::to_string(height) + "\n");
+    write_file(seq / "calib.txt", "500 500 " + std::to_string(width / 2) + " " + std::to_string(height / 2) + "\n" +
+                                      std::to_string(width) + " " + std::to_string(height) + "\n");
     const auto r = run_uno("run " + seq.string() + " --quiet");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(why), std::string::npos) << r.output;

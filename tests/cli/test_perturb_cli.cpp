@@ -163,7 +163,8 @@ TEST(PerturbCli, FramesOfPureNoiseAreBridgedLikeBlackOnes) {
   EXPECT_NE(r.output.find("frames 40  with pose 40 "), std::string::npos) << r.output;
   // Like black frames, the noise is bridged: no re-initialisation, and
   // only the three noise frames lack an estimate.
-  EXPECT_NE(r.output.find("(estimated 37, placeholders 3: 0 before initialisation, 3 predicted only)"), std::string::npos)
+  EXPECT_NE(r.output.find("(estimated 37, placeholders 3: 0 before initialisation, 3 predicted only)"),
+            std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("re-initialisations 0 "), std::string::npos) << r.output;
   r = run_uno("run synthetic:car" + frames + (dir / "clean.txt").string());

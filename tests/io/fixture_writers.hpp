@@ -16,7 +16,7 @@ struct PngFixture {
   int color_type = 0;  // PNG_COLOR_TYPE_*
   int bit_depth = 8;
   bool interlaced = false;
-  int significant_bits = 0;  // an sBIT chunk for every channel when > 0
+  int significant_bits = 0;           // an sBIT chunk for every channel when > 0
   std::vector<std::uint8_t> rows;     // packed rows as PNG stores them (16-bit big-endian)
   std::vector<std::uint8_t> palette;  // RGB triplets, palette images only
 };
