@@ -16,6 +16,16 @@ int next_level_side(int side) { return (side + 1) / 2; }
 
 }  // namespace
 
+int min_pyramid_image_side_px(int levels) {
+  int side = kMinPyramidLevelSidePx;
+  for (int l = 1; l < levels; ++l) {
+    int smaller = 2 * side - 2;
+    while (next_level_side(smaller) >= side) --smaller;
+    side = smaller + 1;
+  }
+  return side;
+}
+
 Status ImagePyramid::configure(int width, int height, int levels) {
   if (width <= 0 || height <= 0 || width > kMaxImageWidth || height > kMaxImageHeight) {
     return usage_error("ImagePyramid: image size " + std::to_string(width) + "x" + std::to_string(height) +

@@ -34,6 +34,9 @@ constexpr int kMinPyramidLevelSidePx = 8;
 // plus its gradient and bilinear taps).
 constexpr int kPyramidBorderPx = 32;
 
+// The smallest image side whose `levels` levels all keep kMinPyramidLevelSidePx.
+int min_pyramid_image_side_px(int levels);
+
 class ImagePyramid {
  public:
   // Allocates all levels; fails (kUsage) for sizes above kMaxImageWidth x

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "frontend/frontend_types.hpp"
+#include "frontend/image_pyramid.hpp"
 #include "vo/visual_odometry.hpp"
 
 namespace uno {
@@ -13,9 +14,7 @@ std::string size_text(int width, int height) { return std::to_string(width) + "x
 
 // The front-end's buffers have compile-time sizes; say so before anything
 // is configured, and what to do, rather than let the pyramid refuse.
-Status check_image_size(const Camera& camera) {
-  const int w = camera.width();
-  const int h = camera.height();
+Status check_image_size_limit(int w, int h) {
   if (w <= kMaxImageWidth && h <= kMaxImageHeight) return ok_status();
   std::string advice = "scale the images down (and fx, fy, cx, cy by the same factor)";
   if (h <= kMaxImageWidth && w <= kMaxImageHeight) {
@@ -25,6 +24,19 @@ Status check_image_size(const Camera& camera) {
   return usage_error("images of " + size_text(w, h) + " are larger than uno supports, " +
                      size_text(kMaxImageWidth, kMaxImageHeight) +
                      " (its buffers are sized at compile time, uno/odometry.hpp): " + advice);
+}
+
+// Every pyramid level must hold a tracking patch.
+Status check_image_size(const Camera& camera, int pyramid_levels) {
+  const int w = camera.width();
+  const int h = camera.height();
+  UNO_TRY(check_image_size_limit(w, h));
+  const int min_side = min_pyramid_image_side_px(std::max(pyramid_levels, 1));
+  if (std::min(w, h) >= min_side) return ok_status();
+  const bool fewer_levels = std::min(w, h) >= kMinPyramidLevelSidePx;
+  return usage_error("images of " + size_text(w, h) + " are smaller than uno supports: at least " +
+                     size_text(min_side, min_side) + " with " + std::to_string(pyramid_levels) + " pyramid levels" +
+                     (fewer_levels ? " (fewer levels: `pyramid_levels` in --config)" : ""));
 }
 
 }  // namespace
@@ -39,7 +51,7 @@ class Odometry::Impl {
 Result<std::unique_ptr<Odometry>> Odometry::create(const Camera& camera, const OdometryConfig& config,
                                                    DepthPrior* depth_prior, StageThreadHook* thread_hook,
                                                    const Model* model) {
-  UNO_TRY(check_image_size(camera));
+  UNO_TRY(check_image_size(camera, config.pyramid_levels));
   auto impl = std::make_unique<Impl>(camera, depth_prior, model);
   if (Status s = impl->vo.configure(config, thread_hook); !s) return s.error();
   return std::unique_ptr<Odometry>(new Odometry(std::move(impl)));

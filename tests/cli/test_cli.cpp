@@ -120,11 +120,13 @@ TEST(Cli, ConfigAndCalibMustBeRegularFiles) {
 // Issue 28: a portrait 1080x1920 video failed with "ImagePyramid: image
 // size ... outside ...". Images over the limit are refused at start naming
 // it and what to do (rotate when that fits, else scale down).
-TEST(Cli, ImagesOverTheSizeLimitAreRefusedSayingWhatToDo) {
+TEST(Cli, ImagesOutsideTheSizeLimitsAreRefusedSayingWhatToDo) {
   uno::test::ScratchDir dir("cli");
   const std::pair<std::pair<int, int>, const char*> cases[] = {
       {{8, 1600}, "rotate them to landscape (1600x8 fits"},
       {{3000, 8}, "larger than uno supports, 2048x1536 (its buffers are sized at compile time"},
+      {{1, 1}, "images of 1x1 are smaller than uno supports: at least 57x57 with 4 pyramid levels\n"},
+      {{40, 300}, "images of 40x300 are smaller than uno supports: at least 57x57 with 4 pyramid levels (fewer"},
   };
   for (const auto& [size, why] : cases) {
     const auto [width, height] = size;
