@@ -47,6 +47,18 @@ inline CommandResult run_uno_interrupted(int seconds, const std::string& args) {
                    " " + args);
 }
 
+// `uno ARGS`, sent SIGINT once `partial` (the run's OUT.partial, flushed
+// line by line) holds `lines` lines: the run is then under way whatever
+// the machine's speed, where a fixed delay let a fast run end first. The
+// exit code is uno's own.
+inline CommandResult run_uno_interrupted_after_lines(const std::filesystem::path& partial, int lines,
+                                                     const std::string& args) {
+  const std::string count = "$(cat '" + partial.string() + "' 2>/dev/null | wc -l)";
+  return run_shell(std::string(UNO_CLI_LAUNCHER) + cli_path() + " " + args +
+                   " 2>&1 & pid=$!; while kill -0 $pid 2>/dev/null && [ " + count + " -lt " + std::to_string(lines) +
+                   " ]; do sleep 0.01; done; kill -INT $pid 2>/dev/null; wait $pid");
+}
+
 // The counts of the run summary's "frames N  with pose M" (found = false
 // when the output has no such line; stderr may come before it).
 struct SummaryCounts {

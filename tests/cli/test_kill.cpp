@@ -168,8 +168,10 @@ TEST(Interrupt, CtrlCEndsTheRunWithItsSummaryAndTheOutput) {
     SCOPED_TRACE(std::string("--threads ") + threads);
     const fs::path out = dir / (std::string("t") + threads + ".txt");
     write_file(out, kOld);
-    const auto r = uno::test::run_uno_interrupted(2, "run synthetic:car --max-frames " + std::to_string(kFramesAsked) +
-                                                         " --threads " + threads + " --out " + out.string());
+    const auto r = uno::test::run_uno_interrupted_after_lines(out.string() + ".partial", 5,
+                                                              "run synthetic:car --max-frames " +
+                                                                  std::to_string(kFramesAsked) + " --threads " +
+                                                                  threads + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 130) << r.output;
     const auto counts = uno::test::summary_counts(r.output);
     ASSERT_TRUE(counts.found) << r.output;
