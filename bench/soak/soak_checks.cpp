@@ -54,7 +54,10 @@ bool check(bool ok, const char* what) {
 }  // namespace
 
 TrajectorySummary summarise_steps(std::vector<double> steps, int poses, int non_finite, int recovered) {
-  TrajectorySummary t{poses, non_finite, recovered, 0, 0};
+  TrajectorySummary t;
+  t.poses = poses;
+  t.non_finite = non_finite;
+  t.recovered = recovered;
   for (double s : steps) t.max_step = std::max(t.max_step, s);
   t.median_step = median_of(std::move(steps));
   return t;
@@ -83,6 +86,13 @@ bool report(const std::vector<Sample>& curve, const TrajectorySummary& trajector
       trajectory.non_finite);
   std::printf("step between poses: median %.6f, max %.6f (x%.1f)\n", trajectory.median_step, trajectory.max_step,
               trajectory.median_step > 0 ? trajectory.max_step / trajectory.median_step : 0.0);
+  std::printf("re-localisations %llu, predicted only %llu\n", static_cast<unsigned long long>(stats.relocalisations),
+              static_cast<unsigned long long>(stats.predicted));
+  if (trajectory.black_frames > 0) {
+    std::printf("blackouts: %d black frames (%d given an estimate), %d of %d recovered, at most %d frames to track\n",
+                trajectory.black_frames, trajectory.estimated_in_blackouts, trajectory.blackouts_recovered,
+                trajectory.blackouts, trajectory.max_frames_to_track);
+  }
   bool ok = true;
   ok &= check(rss.last <= rss.first + kRssSlackKib, "resident memory grew");
   ok &= check(fds.max == fds.first && fds.last == fds.first, "open file descriptors changed");
@@ -91,8 +101,15 @@ bool report(const std::vector<Sample>& curve, const TrajectorySummary& trajector
   ok &= check(trajectory.non_finite == 0, "non-finite poses");
   ok &= check(trajectory.poses > 0 && trajectory.max_step <= kMaxStepOverMedian * trajectory.median_step,
               "the trajectory jumped");
+  ok &= check(trajectory.blackouts_recovered == trajectory.blackouts, "tracking did not recover after a blackout");
   // Placeholders (before an initialisation, predicted only) do not count.
-  ok &= check(stats.estimated >= stats.frames * 9 / 10, "fewer than 90 % of the frames have an estimated pose");
+  // Black frames show nothing to estimate from: they leave the count on
+  // both sides (an estimate bridged over them is not one of the frames
+  // that could be seen), while the frames after a blackout, until tracking
+  // is back, stay in it as misses.
+  const auto seen = stats.frames - static_cast<std::uint64_t>(trajectory.black_frames);
+  const auto estimated_seen = stats.estimated - static_cast<std::uint64_t>(trajectory.estimated_in_blackouts);
+  ok &= check(estimated_seen >= seen * 9 / 10, "fewer than 90 % of the frames seen have an estimated pose");
   std::printf("uno_soak: %s\n", ok ? "PASS" : "FAIL");
   return ok;
 }

@@ -21,6 +21,14 @@ struct TrajectorySummary {
   int recovered = 0;
   double median_step = 0;  // between consecutive poses, map units
   double max_step = 0;
+  // Blackouts (blackout.hpp): those followed by a full stretch of frames,
+  // those after which a frame was tracked against a map within it, and the
+  // most frames that took after a blackout's end.
+  int black_frames = 0;
+  int estimated_in_blackouts = 0;  // black frames tracked (posed against the map afterwards)
+  int blackouts = 0;
+  int blackouts_recovered = 0;
+  int max_frames_to_track = 0;
 };
 
 TrajectorySummary summarise_steps(std::vector<double> steps, int poses, int non_finite, int recovered);

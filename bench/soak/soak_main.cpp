@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "blackout.hpp"
 #include "process_sampler.hpp"
 #include "soak_checks.hpp"
 #include "uno/image.hpp"
@@ -32,6 +33,7 @@ struct Options {
   int height = 240;
   int threads = 1;
   int sample_every = 250;
+  BlackoutSchedule blackout;
 };
 
 bool parse_options(int argc, char** argv, Options& o) {
@@ -50,20 +52,31 @@ bool parse_options(int argc, char** argv, Options& o) {
       o.threads = std::atoi(value.c_str());
     else if (key == "--sample-every")
       o.sample_every = std::atoi(value.c_str());
+    else if (key == "--blackout-every")
+      o.blackout.every = std::atoi(value.c_str());
+    else if (key == "--blackout-frames")
+      o.blackout.frames = std::atoi(value.c_str());
     else
       return false;
   }
-  return argc % 2 == 1 && o.frames > 0 && o.sample_every > 0 && o.frames >= 4 * o.sample_every;
+  return argc % 2 == 1 && o.frames > 0 && o.sample_every > 0 && o.frames >= 4 * o.sample_every &&
+         o.blackout.every >= 0 && o.blackout.frames >= 0 && o.blackout.valid();
 }
 
-// Every frame's estimate: finite or not, and the step from the previous pose.
+// Every frame's estimate: finite or not, the step from the previous pose,
+// and after each blackout the first frame tracked against a map again.
 class TrajectoryWatch final : public PoseSink {
  public:
-  explicit TrajectoryWatch(int frames) { steps_m_.reserve(static_cast<std::size_t>(frames)); }
+  TrajectoryWatch(int frames, const BlackoutSchedule& blackout) : frames_(frames), blackout_(blackout) {
+    steps_m_.reserve(static_cast<std::size_t>(frames));
+    if (blackout.enabled()) first_tracked_.assign(static_cast<std::size_t>(frames / blackout.every + 1), -1);
+  }
   Status write(const PoseEstimate& e) override {
     if (!e.has_pose()) return ok_status();
     ++poses_;
     if (e.state == TrackingState::kRecovered) ++recovered_;
+    if (blackout_.covers(e.index) && e.state == TrackingState::kTracking) ++estimated_in_blackouts_;
+    if (e.state == TrackingState::kTracking) note_tracked(e.index);
     const Vec3& t = e.T_world_cam.translation();
     if (!t.allFinite() || !e.T_world_cam.rotation().allFinite()) {
       ++non_finite_;
@@ -75,15 +88,42 @@ class TrajectoryWatch final : public PoseSink {
     return ok_status();
   }
   Status flush() override { return ok_status(); }
-  TrajectorySummary summary() const { return summarise_steps(steps_m_, poses_, non_finite_, recovered_); }
+  TrajectorySummary summary() const {
+    TrajectorySummary t = summarise_steps(steps_m_, poses_, non_finite_, recovered_);
+    t.estimated_in_blackouts = estimated_in_blackouts_;
+    t.black_frames = static_cast<int>(blackout_.black_frames(static_cast<std::uint64_t>(frames_)));
+    // A blackout is judged when the whole stretch up to the next one was run.
+    for (std::size_t q = 1; q < first_tracked_.size(); ++q) {
+      if (static_cast<int>(q) * blackout_.every + blackout_.every - blackout_.frames > frames_) break;
+      ++t.blackouts;
+      if (first_tracked_[q] < 0) continue;
+      ++t.blackouts_recovered;
+      t.max_frames_to_track = std::max(t.max_frames_to_track, first_tracked_[q]);
+    }
+    return t;
+  }
 
  private:
+  // Frames from the end of the last blackout to `index`, kept per blackout.
+  void note_tracked(std::uint64_t index) {
+    if (!blackout_.enabled() || blackout_.covers(index)) return;
+    const auto period = static_cast<std::uint64_t>(blackout_.every);
+    const std::size_t q = static_cast<std::size_t>(index / period);
+    if (q == 0 || q >= first_tracked_.size()) return;
+    const int since_end = static_cast<int>(index % period);
+    if (first_tracked_[q] < 0 || since_end < first_tracked_[q]) first_tracked_[q] = since_end;
+  }
+
+  int frames_;
+  BlackoutSchedule blackout_;
   std::vector<double> steps_m_;
+  std::vector<int> first_tracked_;  // per period: frames after its start (a blackout's end) to tracked; -1: never
   Vec3 previous_ = Vec3::Zero();
   bool has_previous_ = false;
   int poses_ = 0;
   int non_finite_ = 0;
   int recovered_ = 0;
+  int estimated_in_blackouts_ = 0;
 };
 
 double cpu_seconds() {
@@ -127,12 +167,14 @@ int run(const Options& o) {
   if (!odometry) return std::fprintf(stderr, "uno_soak: %s\n", odometry.error().message.c_str()), 2;
 
   const TimeNs period_ns = 1'000'000'000 / frame_rate_hz(*profile);
-  TrajectoryWatch watch(o.frames);
+  TrajectoryWatch watch(o.frames, o.blackout);
+  const Image black(images->front().width(), images->front().height());  // all zero
   std::vector<Sample> curve;
   curve.reserve(static_cast<std::size_t>(o.frames / o.sample_every + 1));
   double window_cpu_s = 0;
   for (int k = 0; k < o.frames; ++k) {
-    const Image& image = (*images)[ping_pong(static_cast<std::uint64_t>(k), images->size())];
+    const Image& scene = (*images)[ping_pong(static_cast<std::uint64_t>(k), images->size())];
+    const Image& image = o.blackout.covers(static_cast<std::uint64_t>(k)) ? black : scene;
     const Frame frame{static_cast<std::uint64_t>(k), k * period_ns, image.view()};
     const double start = cpu_seconds();
     if (Status s = (*odometry)->process(frame, watch); !s) {
@@ -148,6 +190,8 @@ int run(const Options& o) {
     return std::fprintf(stderr, "uno_soak: %s\n", s.error().message.c_str()), 1;
   std::printf("uno_soak: %s %dx%d, %d frames (ping-pong over %zu), threads %d, sampled every %d frames\n",
               o.profile.c_str(), o.width, o.height, o.frames, images->size(), o.threads, o.sample_every);
+  if (o.blackout.enabled())
+    std::printf("blackouts: %d black frames closing every %d frames\n", o.blackout.frames, o.blackout.every);
   std::printf("%s\n", (*odometry)->summary().c_str());
   return report(curve, watch.summary(), (*odometry)->stats()) ? 0 : 1;
 }
@@ -160,7 +204,7 @@ int main(int argc, char** argv) {
   if (!uno::soak::parse_options(argc, argv, options)) {
     std::fprintf(stderr,
                  "usage: uno_soak [--frames N] [--profile car|drone|handheld] [--width W] [--height H] [--threads T] "
-                 "[--sample-every K]   (N >= 4 K)\n");
+                 "[--sample-every K] [--blackout-every P --blackout-frames B]   (N >= 4 K, B < P)\n");
     return 2;
   }
   return uno::soak::run(options);
