@@ -7,6 +7,9 @@
 # and, where built, BUILD/bin/test_libcamera_vm there, in the same boot
 # (host-built binaries, unchanged).
 #   tests/vm/run_vm_tests.sh BUILD [gtest args...]
+# UNO_VM_COMMAND, when set, is run there instead of the tests (a by-hand
+# run such as bench/soak/vm_soak.sh; its status is the VM's), and
+# UNO_VM_TIMEOUT_S bounds the whole boot (default 900).
 # Exit: the tests' status; 77 (ctest: skipped) when qemu, busybox, the
 # kernel or the test binary is missing, with the reason on stderr (1 with
 # UNO_VM_REQUIRED=1, as in CI, where a skip would hide a broken stage).
@@ -32,10 +35,11 @@ version=$(cat "$vm/kernel/version")
 root="$vm/kernel/root"
 modules="$root/lib/modules/$version"
 test_binary="$build/bin/test_v4l2_vm"
-[ -x "$test_binary" ] || skip "no $test_binary (cmake --build $build --target test_v4l2_vm uno_cli)"
+command=${UNO_VM_COMMAND:-}
+[ -n "$command" ] || [ -x "$test_binary" ] || skip "no $test_binary (cmake --build $build --target test_v4l2_vm uno_cli)"
 # The libcamera adapter's tests, when the build has them, against vimc.
 libcamera_binary="$build/bin/test_libcamera_vm"
-[ -x "$libcamera_binary" ] || libcamera_binary=""
+[ -z "$command" ] && [ -x "$libcamera_binary" ] || libcamera_binary=""
 
 # ---- modules, in dependency order (read from each .ko's .modinfo) -----------
 # The initramfs loads them with busybox insmod: no depmod, no modules.dep.
@@ -101,7 +105,9 @@ done
 # The command run in the host root: the test binaries from the host's build
 # tree (same path inside, the root is the host's), in a writable /tmp; its
 # status is the first failure's (both run, so one log shows both).
-{
+if [ -n "$command" ]; then
+  printf '%s' "$command"
+else
   printf 'status=0; '
   printf '%q ' "$test_binary" "$@"
   printf '|| status=$?; '
@@ -110,7 +116,7 @@ done
     printf '|| { [ $status -ne 0 ] || status=$?; }; '
   fi
   printf 'exit $status'
-} > "$initramfs/test_command"
+fi > "$initramfs/test_command"
 printf '%s' "$build" > "$initramfs/build_dir"
 cp "$here/vm_init.sh" "$initramfs/init"
 chmod +x "$initramfs/init"
@@ -121,7 +127,7 @@ chmod +x "$initramfs/init"
 # this script reads for the result. readonly=on: the VM cannot touch the host.
 log="$vm/console.log"
 echo "vm tests: booting $version under qemu (TCG), ${#order[@]} modules, log in $log" >&2
-timeout 900 "$qemu" -machine q35 -cpu max -m 1024 -smp 1 -nographic -no-reboot -nic none \
+timeout "${UNO_VM_TIMEOUT_S:-900}" "$qemu" -machine q35 -cpu max -m 1024 -smp 1 -nographic -no-reboot -nic none \
   -kernel "$root/boot/vmlinuz-$version" -initrd "$vm/initramfs.cpio.gz" \
   -append "console=ttyS0 panic=-1 quiet loglevel=4" \
   -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap \
