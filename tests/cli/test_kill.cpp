@@ -38,11 +38,16 @@ constexpr int kKillsPerCommand = 16;
 // Kill moments spread over start-up and the first frames (a synthetic:car
 // frame takes ~25 ms to estimate, ~20 ms to record).
 constexpr int kMaxKillDelayMs = 700;
+// After the first frames, kills come within this (a whole 120-frame run
+// takes well over a second).
+constexpr int kMaxDelayAfterProgressMs = 100;
 constexpr int kFramesAsked = 100000;  // never reached: every run is killed or would run for minutes
 
-// Starts `uno ARGS` (its output discarded), kills it with SIGKILL after
-// delay_ms; false if it had ended by itself before.
-bool run_and_kill(const std::string& args, int delay_ms) {
+// Starts `uno ARGS` (its output discarded) and kills it with SIGKILL
+// delay_ms after `progress` (a file the run writes; empty: at once) first
+// holds min_bytes, so that the later kills come after the first frames
+// however slow the build (sanitizers, qemu); false if it had ended by itself.
+bool run_and_kill(const std::string& args, int delay_ms, const fs::path& progress = {}, std::uintmax_t min_bytes = 0) {
   const std::string command = std::string("exec ") + UNO_CLI_LAUNCHER + uno::test::cli_path() + " " + args +
                               " >/dev/null 2>&1";
   const pid_t pid = fork();
@@ -51,8 +56,15 @@ bool run_and_kill(const std::string& args, int delay_ms) {
     _exit(127);
   }
   EXPECT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   int status = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  std::error_code ec;
+  while (!progress.empty() && std::chrono::steady_clock::now() < give_up) {
+    if (fs::exists(progress, ec) && fs::file_size(progress, ec) >= min_bytes) break;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   if (waitpid(pid, &status, WNOHANG) == pid) return false;
   kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
@@ -84,16 +96,19 @@ TEST(Kill, KilledRunLeavesTheOldOutputAndReadablePoses) {
     SCOPED_TRACE("kill " + std::to_string(kill_index));
     write_file(out, kOld);
     fs::remove(out.string() + ".partial");
+    // The second half waits for the first poses (a TUM line is under 100 bytes).
+    const bool after_progress = kill_index >= kKillsPerCommand / 2;
     const bool killed = run_and_kill("run synthetic:car --quiet --max-frames " + std::to_string(kFramesAsked) +
                                          " --out " + out.string(),
-                                     delay_ms(random));
+                                     after_progress ? delay_ms(random) % kMaxDelayAfterProgressMs : delay_ms(random),
+                                     after_progress ? fs::path(out.string() + ".partial") : fs::path(), 200);
     ASSERT_TRUE(killed);
     EXPECT_EQ(read_file(out), kOld);
     if (fs::exists(out.string() + ".partial")) {
       poses_recovered += check_complete_lines(out.string() + ".partial", dir / "complete.txt");
     }
   }
-  // The later kills come after the first frames: poses were there to keep.
+  // The second half came after the first frames: poses were there to keep.
   std::printf("%d kills, %d poses recovered\n", kKillsPerCommand, poses_recovered);
   EXPECT_GT(poses_recovered, 0);
 }
@@ -146,9 +161,13 @@ TEST(Kill, KilledRecordLeavesTheOldLogAndAReplayablePartial) {
     SCOPED_TRACE("kill " + std::to_string(kill_index));
     write_file(log, kOld);
     fs::remove(log.string() + ".partial");
+    // The second half waits for the first records (a 640x480 frame each).
+    const bool after_progress = kill_index >= kKillsPerCommand / 2;
     const bool killed = run_and_kill("record synthetic:car " + log.string() + " --quiet --max-frames " +
                                          std::to_string(kFramesAsked),
-                                     delay_ms(random));
+                                     after_progress ? delay_ms(random) % kMaxDelayAfterProgressMs : delay_ms(random),
+                                     after_progress ? fs::path(log.string() + ".partial") : fs::path(),
+                                     uno::io::kMaxHeaderBytes + 2 * 640 * 480);
     ASSERT_TRUE(killed);
     EXPECT_EQ(read_file(log), kOld);
     if (fs::exists(log.string() + ".partial")) frames_recovered += check_killed_log(log.string() + ".partial");
