@@ -30,6 +30,11 @@ bool append(char* out, std::size_t capacity, std::size_t* at, const char* format
   return true;
 }
 
+// Plain text: through "%s", never as a format (a '%' in it would be read as one).
+bool append(char* out, std::size_t capacity, std::size_t* at, const char* text) {
+  return append(out, capacity, at, "%s", text);
+}
+
 bool append_numbers(char* out, std::size_t capacity, std::size_t* at, const double* values, std::size_t count) {
   bool ok = append(out, capacity, at, "[");
   for (std::size_t i = 0; i < count && ok; ++i) ok = append(out, capacity, at, "%s%.9g", i > 0 ? "," : "", values[i]);
