@@ -41,7 +41,7 @@ constexpr int kMaxKillDelayMs = 700;
 // After the first frames, kills come within this (a whole 120-frame run
 // takes well over a second).
 constexpr int kMaxDelayAfterProgressMs = 100;
-constexpr int kFramesAsked = 100000;  // never reached: every run is killed or would run for minutes
+constexpr int kFramesAsked = 100000;  // more than synthetic:car has: the run ends with the source
 
 // Starts `uno ARGS` (its output discarded) and kills it with SIGKILL
 // delay_ms after `progress` (a file the run writes; empty: at once) first
